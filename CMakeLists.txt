@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(ocpaudit VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(ocpaudit_top_level ON)
+else()
+  set(ocpaudit_top_level OFF)
+endif()
+option(OCPAUDIT_BUILD_TESTS "Build the GoogleTest suite and the cases" ${ocpaudit_top_level})
+option(OCPAUDIT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${ocpaudit_top_level})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode arkode kinsol nvecserial)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(core)
+add_subdirectory(importers)
+add_subdirectory(propagator)
+add_subdirectory(checks)
+add_subdirectory(reports)
+add_subdirectory(app)
+
+# Directory holding the CEO's shared material (solution-format.md, samples/,
+# hostile-hdf5/). Tests that need it skip with a message when it is absent.
+set(OCPAUDIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Optional shared test material")
+
+if(OCPAUDIT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+# Reference-solution generators are programs; the cases register ctest tests
+# only when OCPAUDIT_BUILD_TESTS is on.
+add_subdirectory(cases)
+if(OCPAUDIT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

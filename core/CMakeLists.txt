@@ -1,0 +1,10 @@
+add_library(ocpaudit_core
+  src/solution.cpp
+  src/input_error.cpp
+  src/lgl.cpp
+  src/model_registry.cpp
+  src/sail2d_polar.cpp
+  src/units.cpp)
+add_library(ocpaudit::core ALIAS ocpaudit_core)
+target_include_directories(ocpaudit_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ocpaudit_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)

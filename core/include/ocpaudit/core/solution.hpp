@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// In-memory form of a solution file (format version 1, see docs/solution-format.md).
+/// A solution is a list of phases joined by knots, so single- and multi-phase
+/// solutions share one type.
+
+#include <Eigen/Core>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ocpaudit {
+
+/// Node data of one phase. Rows are nodes, columns are components.
+struct phase {
+    std::string name;                               ///< optional `@name`
+    Eigen::VectorXd time;                           ///< N, strictly increasing
+    Eigen::MatrixXd states;                         ///< N x nx
+    Eigen::MatrixXd controls;                       ///< N x nu
+    std::optional<Eigen::MatrixXd> costates;        ///< N x nx
+    std::optional<Eigen::VectorXd> hamiltonian;     ///< N, the producer's own H
+    std::optional<Eigen::MatrixXd> control_multipliers; ///< N x nu
+
+    [[nodiscard]] Eigen::Index nodes() const { return time.size(); }
+    [[nodiscard]] double t0() const { return time(0); }
+    [[nodiscard]] double tf() const { return time(time.size() - 1); }
+};
+
+enum class knot_kind { continuous, swingby, impulse, stay };
+
+/// Junction between phase k and phase k + 1.
+struct knot {
+    knot_kind kind = knot_kind::continuous;
+    std::string body;                      ///< optional, e.g. "mars"
+    std::optional<Eigen::VectorXd> delta_v; ///< nx, x(k+1, first) - x(k, last)
+};
+
+enum class cost_kind {
+    minimum_time, ///< running cost F = 1
+    mayer         ///< F = 0
+};
+
+struct solution {
+    std::string source;                    ///< file it was read from (for messages)
+    int format_version = 1;
+    std::string model;                     ///< model id, e.g. "sail2d-polar"
+    cost_kind cost = cost_kind::minimum_time;
+    std::string producer;
+    std::map<std::string, double> parameters;
+    std::vector<phase> phases;
+    std::vector<knot> knots;               ///< phases.size() - 1 entries
+};
+
+/// F of H = F + lambda . f for the cost kind.
+[[nodiscard]] double running_cost(cost_kind cost);
+
+[[nodiscard]] const char* to_string(cost_kind cost);
+[[nodiscard]] const char* to_string(knot_kind kind);
+/// @return std::nullopt when @p text names no cost kind.
+[[nodiscard]] std::optional<cost_kind> cost_kind_from_string(const std::string& text);
+[[nodiscard]] std::optional<knot_kind> knot_kind_from_string(const std::string& text);
+
+} // namespace ocpaudit

@@ -1,0 +1,128 @@
+#include "ocpaudit/core/sail2d_polar.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace ocpaudit {
+
+namespace {
+constexpr double half_pi = 1.57079632679489661923;
+
+/// The alpha-dependent part of H divided by beta mu / r^2:
+/// g(alpha) = lambda_u cos^3(alpha) + lambda_v cos^2(alpha) sin(alpha).
+double sail_part(double alpha, double lu, double lv)
+{
+    const double c = std::cos(alpha), s = std::sin(alpha);
+    return c * c * (lu * c + lv * s);
+}
+} // namespace
+
+sail2d_polar::sail2d_polar(double beta, double mu) : m_beta(beta), m_mu(mu) {}
+
+const std::vector<std::string>& sail2d_polar::state_names() const
+{
+    static const std::vector<std::string> names{"r", "theta", "u", "v"};
+    return names;
+}
+const std::vector<std::string>& sail2d_polar::control_names() const
+{
+    static const std::vector<std::string> names{"alpha"};
+    return names;
+}
+const std::vector<std::string>& sail2d_polar::costate_names() const
+{
+    static const std::vector<std::string> names{"lambda_r", "lambda_theta", "lambda_u", "lambda_v"};
+    return names;
+}
+
+void sail2d_polar::dynamics(std::span<const double> x, std::span<const double> u, std::span<double> dxdt) const
+{
+    const double r = x[0], vr = x[2], vt = x[3];
+    const double c = std::cos(u[0]), s = std::sin(u[0]);
+    const double inv_r = 1.0 / r, a_sail = m_beta * m_mu * inv_r * inv_r * c * c;
+    dxdt[0] = vr;
+    dxdt[1] = vt * inv_r;
+    dxdt[2] = vt * vt * inv_r - m_mu * inv_r * inv_r + a_sail * c;
+    dxdt[3] = -vr * vt * inv_r + a_sail * s;
+}
+
+double sail2d_polar::hamiltonian(std::span<const double> x, std::span<const double> u,
+                                 std::span<const double> lambda, double running_cost) const
+{
+    std::array<double, 4> f{};
+    dynamics(x, u, f);
+    return running_cost + lambda[0] * f[0] + lambda[1] * f[1] + lambda[2] * f[2] + lambda[3] * f[3];
+}
+
+void sail2d_polar::costate_dynamics(std::span<const double> x, std::span<const double> u,
+                                    std::span<const double> lambda, std::span<double> dlambda) const
+{
+    const double r = x[0], vr = x[2], vt = x[3];
+    const double lt = lambda[1], lu = lambda[2], lv = lambda[3];
+    const double c = std::cos(u[0]), s = std::sin(u[0]);
+    const double r2 = r * r, r3 = r2 * r, bm = m_beta * m_mu;
+    const double dH_dr = -lt * vt / r2 + lu * (-vt * vt / r2 + 2.0 * m_mu / r3 - 2.0 * bm * c * c * c / r3)
+                         + lv * (vr * vt / r2 - 2.0 * bm * c * c * s / r3);
+    const double dH_du = lambda[0] - lv * vt / r;
+    const double dH_dv = lt / r + 2.0 * lu * vt / r - lv * vr / r;
+    dlambda[0] = -dH_dr;
+    dlambda[1] = 0.0; // theta is cyclic: H does not depend on it
+    dlambda[2] = -dH_du;
+    dlambda[3] = -dH_dv;
+}
+
+void sail2d_polar::hamiltonian_gradient_u(std::span<const double> x, std::span<const double> u,
+                                          std::span<const double> lambda, std::span<double> grad) const
+{
+    const double c = std::cos(u[0]), s = std::sin(u[0]);
+    const double lu = lambda[2], lv = lambda[3];
+    // d/dalpha [lu c^3 + lv c^2 s] = -3 lu c^2 s + lv (c^3 - 2 c s^2)
+    grad[0] = m_beta * m_mu / (x[0] * x[0]) * (-3.0 * lu * c * c * s + lv * (c * c * c - 2.0 * c * s * s));
+}
+
+void sail2d_polar::hamiltonian_hessian_u(std::span<const double> x, std::span<const double> u,
+                                         std::span<const double> lambda, std::span<double> hess) const
+{
+    const double c = std::cos(u[0]), s = std::sin(u[0]);
+    const double lu = lambda[2], lv = lambda[3];
+    // d2/dalpha2 [lu c^3 + lv c^2 s] = lu (6 c s^2 - 3 c^3) + lv (2 s^3 - 7 s c^2)
+    hess[0] = m_beta * m_mu / (x[0] * x[0])
+              * (lu * (6.0 * c * s * s - 3.0 * c * c * c) + lv * (2.0 * s * s * s - 7.0 * s * c * c));
+}
+
+void sail2d_polar::optimal_control(std::span<const double> /*x*/, std::span<const double> lambda,
+                                   std::span<double> u) const
+{
+    const double lu = lambda[2], lv = lambda[3];
+    // Candidates: the edge-on bounds (g = 0) and the stationary points.
+    std::array<double, 4> candidates{-half_pi, half_pi, 0.0, 0.0};
+    int count = 2;
+    if (lv == 0.0) {
+        candidates[count++] = 0.0; // -3 lu tan(alpha) = 0
+    } else {
+        // NOTE: 2 lv T^2 + 3 lu T - lv = 0 has discriminant 9 lu^2 + 8 lv^2 > 0,
+        // so two real roots; the product form avoids cancellation.
+        const double disc = std::sqrt(9.0 * lu * lu + 8.0 * lv * lv);
+        const double q = -0.5 * (3.0 * lu + std::copysign(disc, lu == 0.0 ? 1.0 : lu));
+        candidates[count++] = std::atan(q / (2.0 * lv));
+        candidates[count++] = std::atan(-lv / q);
+    }
+    double best = candidates[0], best_g = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < count; ++i) {
+        const double g = sail_part(candidates[i], lu, lv);
+        if (g < best_g) {
+            best_g = g;
+            best = candidates[i];
+        }
+    }
+    u[0] = best;
+}
+
+void sail2d_polar::control_bounds(std::span<double> lower, std::span<double> upper) const
+{
+    lower[0] = -half_pi;
+    upper[0] = half_pi;
+}
+
+} // namespace ocpaudit

@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// Control reconstruction between the nodes of one phase. Chosen at run time by
+/// interpolant_kind and built by make_control_interpolant.
+
+#include "ocpaudit/core/model.hpp"
+#include "ocpaudit/core/solution.hpp"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace ocpaudit {
+
+enum class interpolant_kind {
+    lagrange,     ///< barycentric Lagrange over all the phase's nodes (the pseudospectral representation)
+    linear,       ///< piecewise linear
+    pchip,        ///< Boost.Math pchip (monotone piecewise cubic Hermite)
+    cubic_spline, ///< C2 cubic spline: slopes from the continuity system, evaluated by Boost.Math cubic_hermite
+    steering      ///< Lagrange-interpolated costates fed to the model's optimal_control(x, lambda)
+};
+
+[[nodiscard]] const char* to_string(interpolant_kind kind);
+[[nodiscard]] std::optional<interpolant_kind> interpolant_kind_from_string(const std::string& text);
+[[nodiscard]] std::vector<interpolant_kind> all_interpolant_kinds();
+
+/// u(t, x): controls at time t, given the (propagated) state x. Only the
+/// steering interpolant uses x.
+class control_interpolant {
+public:
+    virtual ~control_interpolant() = default;
+    [[nodiscard]] virtual interpolant_kind kind() const = 0;
+    /// Hot path: must not allocate.
+    virtual void evaluate(double t, std::span<const double> x, std::span<double> u) const = 0;
+};
+
+/// @throws input_error when @p kind is steering and the phase has no costates.
+[[nodiscard]] std::unique_ptr<control_interpolant>
+make_control_interpolant(interpolant_kind kind, const phase& ph, const model& m);
+
+/// Barycentric Lagrange interpolation (second form) of node values over nodes t_j.
+class barycentric_lagrange {
+public:
+    barycentric_lagrange(Eigen::VectorXd nodes, Eigen::MatrixXd values); ///< values: N x m
+    /// Row vector of the m interpolated components at t; exact at nodes.
+    void evaluate(double t, std::span<double> out) const;
+    /// Vectorised: one row per entry of @p times (an M x N weight matrix times the values).
+    [[nodiscard]] Eigen::MatrixXd evaluate_many(const Eigen::VectorXd& times) const;
+    [[nodiscard]] const Eigen::VectorXd& nodes() const { return m_nodes; }
+
+private:
+    Eigen::VectorXd m_nodes;
+    Eigen::MatrixXd m_values;
+    Eigen::VectorXd m_weights;
+};
+
+} // namespace ocpaudit

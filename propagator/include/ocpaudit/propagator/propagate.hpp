@@ -1,0 +1,29 @@
+#pragma once
+/// @file
+/// Re-propagation of one phase from its first node with reconstructed controls.
+
+#include "ocpaudit/core/model.hpp"
+#include "ocpaudit/core/solution.hpp"
+#include "ocpaudit/propagator/integrator.hpp"
+#include "ocpaudit/propagator/interpolant.hpp"
+
+namespace ocpaudit {
+
+struct phase_propagation {
+    bool success = false;
+    std::string message;
+    Eigen::MatrixXd states;   ///< N x nx, propagated states at the node times
+    integration_stats stats;
+};
+
+/// x' = f(x, u(t, x)) from the first node's state to every node time.
+[[nodiscard]] phase_propagation propagate_states(const model& m, const phase& ph, const control_interpolant& u,
+                                                 const integrator& integ);
+
+/// [x; lambda]' = [f; -dH/dx] from the first node's state and costates, to every
+/// node time. Result states are N x 2 nx (states then costates).
+/// @pre ph.costates
+[[nodiscard]] phase_propagation propagate_with_adjoint(const model& m, const phase& ph,
+                                                       const control_interpolant& u, const integrator& integ);
+
+} // namespace ocpaudit
