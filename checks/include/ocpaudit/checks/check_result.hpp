@@ -21,6 +21,9 @@ struct check_result {
     std::string detail;        ///< reason for skipped / inconclusive, or extra context
 };
 
+/// Orders statuses for combining: skipped < pass < inconclusive < fail.
+[[nodiscard]] int severity(check_status status);
+
 /// pass when every check passed or was skipped; fail when any failed; otherwise
 /// inconclusive. (An input error is the verdict "error" and never reaches here.)
 [[nodiscard]] check_status overall_verdict(const std::vector<check_result>& checks);

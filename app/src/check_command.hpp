@@ -1,0 +1,37 @@
+#pragma once
+// `ocpaudit check`: options as plain data, and the run that turns them into an exit status.
+
+#include "ocpaudit/checks/audit_settings.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ocpaudit::app {
+
+struct check_options {
+    std::string file;
+    std::string json_out;
+    std::string case_file;
+    std::string interpolant = "auto";
+    std::vector<std::string> integrators;
+    std::vector<std::string> compared_interpolants;
+    std::vector<std::string> thresholds; ///< NAME=VALUE
+    double rel_tol = 1e-11;
+    double abs_tol = 1e-12;
+    double max_step = 0.0;
+    bool step_over_nodes = false;
+    bool full_matrix = false;
+    int samples_per_interval = 16;
+    double read_timeout = 20.0;
+};
+
+/// Adds the `check` subcommand and its options to @p app.
+CLI::App* add_check_command(CLI::App& app, check_options& options);
+
+/// Runs the audit: 0 every check passed, 1 a check failed or was inconclusive,
+/// 2 bad input (message on stderr, and the JSON error report when asked for).
+int run_check(const check_options& options);
+
+} // namespace ocpaudit::app

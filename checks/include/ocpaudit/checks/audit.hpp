@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// The audit of a solution: propagations and the named checks. Never throws for
+/// numerical trouble; the report says what failed and where.
+
+#include "ocpaudit/checks/audit_settings.hpp"
+#include "ocpaudit/checks/check_result.hpp"
+#include "ocpaudit/core/model.hpp"
+#include "ocpaudit/core/solution.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace ocpaudit {
+
+/// One re-propagation of one phase: errors of propagated versus node states.
+struct propagation_record {
+    int phase = 0;
+    integrator_settings integrator;
+    interpolant_kind interpolant = interpolant_kind::lagrange;
+    bool success = false;
+    std::string message;
+    Eigen::VectorXd mean_square_error;   ///< per state, over the nodes (thesis Table 8)
+    Eigen::VectorXd max_error;           ///< per state
+    Eigen::VectorXi max_error_node;      ///< node index of max_error, per state
+    Eigen::MatrixXd states;              ///< N x nx propagated states
+    integration_stats stats;
+};
+
+struct audit_report {
+    std::vector<std::string> state_names;
+    interpolant_kind interpolant = interpolant_kind::lagrange; ///< the primary one used
+    std::vector<propagation_record> propagations;
+    std::vector<check_result> checks;
+    check_status verdict = check_status::pass;
+
+    /// The reference integrator's propagated state at the last node of the last
+    /// phase, with the primary interpolant (NaN when that propagation failed).
+    [[nodiscard]] Eigen::VectorXd propagated_final_state() const;
+};
+
+[[nodiscard]] audit_report run_audit(const solution& sol, const model& m, const audit_settings& settings);
+
+} // namespace ocpaudit

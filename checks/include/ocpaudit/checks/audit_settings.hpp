@@ -1,0 +1,73 @@
+#pragma once
+/// @file
+/// What an audit runs and the thresholds it judges by: plain data, so a report
+/// can print exactly what ran.
+
+#include "ocpaudit/propagator/integrator.hpp"
+#include "ocpaudit/propagator/interpolant.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ocpaudit {
+
+/// Defaults and the reasons for them are in README.md ("Checks and thresholds").
+struct audit_thresholds {
+    /// Largest |propagated - node| of any state at any node, canonical units
+    /// (DU, rad, DU/TU). NOTE: 1e-6 DU is 150 km; a 40-node LGL solution of the
+    /// thesis cases re-propagated through the steering law lands within 1e-9,
+    /// through global Lagrange controls within ~1e-6 (cases/README.md).
+    double feasibility = 1e-6;
+    /// Largest difference between any two integrators' propagated states. NOTE:
+    /// 100x below the feasibility threshold, so the spread of the integrators
+    /// cannot decide a pass; above it the verdict is inconclusive.
+    double integrator_agreement = 1e-8;
+    /// Allowed excess of a control over its bounds, rad. NOTE: NLP solvers meet
+    /// bounds to their constraint tolerance (IPOPT: 1e-8); 1e-6 rad leaves room.
+    double control_bounds = 1e-6;
+    /// (max H - min H) / max(|F|, max |lambda . f|) over the nodes. NOTE: relative,
+    /// because the costates of a Mayer problem have an arbitrary scale.
+    double hamiltonian_spread = 1e-6;
+    /// max |H| for minimum time (free final time, F = 1), same scale as above.
+    double hamiltonian_zero = 1e-6;
+    /// max |H_file - H| over the nodes, same scale.
+    double hamiltonian_file = 1e-6;
+    /// Smallest d2H/du2 allowed at nodes with the control off its bounds. NOTE:
+    /// Legendre-Clebsch requires >= 0; -1e-8 absorbs rounding of an O(1) curvature.
+    double second_order = -1e-8;
+    /// Largest angle between file controls and the steering law at interior
+    /// nodes, deg. NOTE: a direct method's controls miss the law by its
+    /// discretisation error; 0.5 deg accepts that and still catches a few degrees.
+    double steering_law_deg = 0.5;
+    /// max_i |lambda_prop,i - lambda_file,i|_inf / max_i |lambda_file,i|_inf.
+    double adjoint = 1e-4;
+};
+
+/// Names used on the command line (`--threshold NAME=VALUE`) and in case files.
+[[nodiscard]] std::vector<std::string> threshold_names();
+/// Sets the named threshold. @throws input_error for an unknown name.
+void set_threshold(audit_thresholds& thresholds, const std::string& name, double value);
+[[nodiscard]] double get_threshold(const audit_thresholds& thresholds, const std::string& name);
+
+struct audit_settings {
+    /// Every integrator propagates with the primary interpolant; the first is the
+    /// reference for the adjoint and for the other interpolants' errors.
+    std::vector<integrator_settings> integrators;
+    /// std::nullopt: steering when the file has costates, otherwise lagrange.
+    std::optional<interpolant_kind> interpolant;
+    /// Interpolants whose mean-square errors are tabulated with the reference
+    /// integrator (all of them by default; steering is skipped without costates).
+    std::vector<interpolant_kind> compared_interpolants;
+    /// Every integrator with every compared interpolant, rather than only with the primary.
+    bool full_matrix = false;
+    /// Samples inside each node interval where control bounds are checked.
+    int samples_per_interval = 16;
+    audit_thresholds thresholds;
+};
+
+/// All six integrators at the default tolerances, all interpolants.
+[[nodiscard]] audit_settings default_audit_settings();
+
+} // namespace ocpaudit

@@ -1,0 +1,47 @@
+#pragma once
+/// @file
+/// The individual checks run_audit() runs, public so tests can aim a corrupted
+/// solution at one of them. Each returns a check_result, worst over the phases.
+
+#include "ocpaudit/checks/audit.hpp"
+#include "ocpaudit/propagator/integrator.hpp"
+
+namespace ocpaudit {
+
+/// Re-propagates phase @p index with @p kind controls and measures the errors.
+[[nodiscard]] propagation_record propagate_record(const model& m, const phase& ph, int index,
+                                                  const control_interpolant& controls, const integrator& integ);
+
+/// "feasibility": propagated versus node states, over the records made with the
+/// primary interpolant (one per integrator and phase). Inconclusive when the
+/// integrators disagree by more than thresholds.integrator_agreement or some failed.
+[[nodiscard]] check_result check_feasibility(const std::vector<propagation_record>& records,
+                                             const std::vector<std::string>& state_names,
+                                             const audit_thresholds& thresholds);
+
+/// "control_bounds": controls within the model's bounds at the nodes and at
+/// @p samples points inside every node interval, as @p kind reconstructs them.
+[[nodiscard]] check_result check_control_bounds(const solution& sol, const model& m, interpolant_kind kind,
+                                                int samples, double threshold);
+
+/// "hamiltonian_spread": (max H - min H) / scale at the nodes, from the file's costates.
+[[nodiscard]] check_result check_hamiltonian_spread(const solution& sol, const model& m, double threshold);
+/// "hamiltonian_zero": max |H| / scale, for minimum time (free final time, F = 1).
+[[nodiscard]] check_result check_hamiltonian_zero(const solution& sol, const model& m, double threshold);
+/// "hamiltonian_file": max |H_file - H| / scale, where the file has `hamiltonian`.
+/// A producer reporting lambda . f alone (H - F) is accepted and named in the detail.
+[[nodiscard]] check_result check_hamiltonian_file(const solution& sol, const model& m, double threshold);
+/// "second_order": min d2H/du2 (smallest eigenvalue) at nodes with every control off its bounds.
+[[nodiscard]] check_result check_second_order(const solution& sol, const model& m, double threshold);
+/// "steering_law": file controls versus the model's optimal control from the
+/// file's states and costates at interior nodes; value the max, in degrees.
+[[nodiscard]] check_result check_steering_law(const solution& sol, const model& m, double threshold_deg);
+/// "adjoint": costates propagated from the first node (lambda' = -dH/dx along the
+/// propagated trajectory) versus the file's, relative to the largest file costate.
+[[nodiscard]] check_result check_adjoint(const solution& sol, const model& m, interpolant_kind kind,
+                                         const integrator& integ, double threshold);
+
+/// The Hamiltonian scale max(|F|, max_i |lambda_i . f_i|) of one phase.
+[[nodiscard]] double hamiltonian_scale(const phase& ph, const model& m, double running_cost);
+
+} // namespace ocpaudit

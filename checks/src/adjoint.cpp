@@ -1,0 +1,43 @@
+#include "check_helpers.hpp"
+#include "ocpaudit/checks/checks.hpp"
+#include "ocpaudit/propagator/propagate.hpp"
+
+#include <fmt/format.h>
+
+namespace ocpaudit {
+
+using namespace detail;
+
+check_result check_adjoint(const solution& sol, const model& m, interpolant_kind kind, const integrator& integ,
+                           double threshold)
+{
+    const char* name = "adjoint";
+    const char* unit = "relative to max |lambda_file|";
+    if (int p = phase_without_costates(sol); p >= 0)
+        return skipped(name, threshold, unit, fmt::format("phase {} has no costates", p));
+    const int nx = m.nx();
+    extreme worst(true);
+    int worst_component = 0;
+    for (std::size_t p = 0; p < sol.phases.size(); ++p) {
+        const auto& ph = sol.phases[p];
+        const auto controls = make_control_interpolant(kind, ph, m);
+        const phase_propagation prop = propagate_with_adjoint(m, ph, *controls, integ);
+        if (!prop.success)
+            return {name, check_status::inconclusive, nan, threshold, unit, fmt::format("phase {}", p),
+                    fmt::format("the adjoint propagation failed ({}): {}", to_string(integ.settings().kind),
+                                prop.message)};
+        const Eigen::MatrixXd& lam = *ph.costates;
+        const double scale = std::max(lam.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
+        const Eigen::MatrixXd err = (prop.states.rightCols(nx) - lam).cwiseAbs() / scale;
+        for (Eigen::Index i = 0; i < err.rows(); ++i)
+            for (int k = 0; k < nx; ++k)
+                if (worst.take(err(i, k), static_cast<int>(p), static_cast<int>(i))) worst_component = k;
+    }
+    return {name, judge_at_most(worst.value, threshold), worst.value, threshold, unit,
+            fmt::format("phase {}, node {}, {}", worst.phase, worst.node,
+                        m.costate_names().at(static_cast<std::size_t>(worst_component))),
+            fmt::format("lambda' = -dH/dx from the first node's costates, {}/{}", to_string(integ.settings().kind),
+                        to_string(kind))};
+}
+
+} // namespace ocpaudit

@@ -1,0 +1,67 @@
+#include "ocpaudit/checks/audit.hpp"
+
+#include "ocpaudit/checks/checks.hpp"
+#include "ocpaudit/core/input_error.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <memory>
+
+namespace ocpaudit {
+
+Eigen::VectorXd audit_report::propagated_final_state() const
+{
+    const propagation_record* last = nullptr;
+    for (const auto& r : propagations)
+        if (r.interpolant == interpolant && (!last || r.phase > last->phase)) last = &r;
+    if (!last || !last->success)
+        return Eigen::VectorXd::Constant(static_cast<Eigen::Index>(state_names.size()),
+                                         std::numeric_limits<double>::quiet_NaN());
+    return last->states.row(last->states.rows() - 1).transpose();
+}
+
+audit_report run_audit(const solution& sol, const model& m, const audit_settings& settings)
+{
+    if (settings.integrators.empty()) throw input_error("audit settings: found no integrator, expected at least one");
+    const bool costates = std::all_of(sol.phases.begin(), sol.phases.end(), [](const phase& p) { return p.costates; });
+    audit_report report;
+    report.state_names = m.state_names();
+    report.interpolant = settings.interpolant.value_or(costates ? interpolant_kind::steering : interpolant_kind::lagrange);
+    if (report.interpolant == interpolant_kind::steering && !costates)
+        throw input_error(sol.source + ": found no costates, expected costates for the steering interpolant");
+
+    std::vector<std::unique_ptr<integrator>> integrators;
+    for (const auto& s : settings.integrators) integrators.push_back(make_integrator(s));
+
+    std::vector<interpolant_kind> kinds{report.interpolant};
+    for (auto k : settings.compared_interpolants)
+        if (k != report.interpolant && (k != interpolant_kind::steering || costates)) kinds.push_back(k);
+
+    std::vector<propagation_record> primary;
+    for (std::size_t p = 0; p < sol.phases.size(); ++p) {
+        const phase& ph = sol.phases[p];
+        for (auto kind : kinds) {
+            const auto controls = make_control_interpolant(kind, ph, m);
+            const bool all = kind == report.interpolant || settings.full_matrix;
+            for (std::size_t i = 0; i < (all ? integrators.size() : 1); ++i) {
+                report.propagations.push_back(propagate_record(m, ph, static_cast<int>(p), *controls, *integrators[i]));
+                if (kind == report.interpolant) primary.push_back(report.propagations.back());
+            }
+        }
+    }
+
+    const audit_thresholds& thr = settings.thresholds;
+    report.checks.push_back(check_feasibility(primary, report.state_names, thr));
+    report.checks.push_back(
+        check_control_bounds(sol, m, report.interpolant, settings.samples_per_interval, thr.control_bounds));
+    report.checks.push_back(check_hamiltonian_spread(sol, m, thr.hamiltonian_spread));
+    report.checks.push_back(check_hamiltonian_zero(sol, m, thr.hamiltonian_zero));
+    report.checks.push_back(check_hamiltonian_file(sol, m, thr.hamiltonian_file));
+    report.checks.push_back(check_second_order(sol, m, thr.second_order));
+    report.checks.push_back(check_steering_law(sol, m, thr.steering_law_deg));
+    report.checks.push_back(check_adjoint(sol, m, report.interpolant, *integrators.front(), thr.adjoint));
+    report.verdict = overall_verdict(report.checks);
+    return report;
+}
+
+} // namespace ocpaudit

@@ -1,0 +1,65 @@
+#include "check_helpers.hpp"
+#include "ocpaudit/checks/checks.hpp"
+#include "ocpaudit/propagator/interpolant.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace ocpaudit {
+
+using namespace detail;
+
+check_result check_control_bounds(const solution& sol, const model& m, interpolant_kind kind, int samples,
+                                  double threshold)
+{
+    const char* name = "control_bounds";
+    const char* unit = "rad beyond bound";
+    const int nx = m.nx(), nu = m.nu();
+    std::vector<double> lower(nu), upper(nu), uu(nu), xx(nx);
+    m.control_bounds(lower, upper);
+    auto excess = [&](std::span<const double> c) {
+        double e = -std::numeric_limits<double>::infinity();
+        for (int k = 0; k < nu; ++k) e = std::max({e, c[k] - upper[k], lower[k] - c[k]});
+        return e;
+    };
+    double worst = -std::numeric_limits<double>::infinity();
+    std::string where;
+    row_buffer ub;
+    for (std::size_t p = 0; p < sol.phases.size(); ++p) {
+        const auto& ph = sol.phases[p];
+        for (Eigen::Index i = 0; i < ph.nodes(); ++i) {
+            const double e = excess(ub.of(ph.controls, i, nu));
+            if (e > worst || std::isnan(e)) {
+                worst = e;
+                where = fmt::format("phase {}, node {} (file control)", p, i);
+            }
+        }
+        // Between nodes: the reconstruction the propagation uses; the steering
+        // law needs a state there, taken from the Lagrange interpolant of the node states.
+        const auto controls = make_control_interpolant(kind, ph, m);
+        const barycentric_lagrange states(ph.time, ph.states);
+        const Eigen::Index n = ph.nodes();
+        Eigen::VectorXd t(samples * (n - 1));
+        for (Eigen::Index i = 0; i + 1 < n; ++i)
+            for (int s = 0; s < samples; ++s)
+                t(i * samples + s) = ph.time(i) + (ph.time(i + 1) - ph.time(i)) * (s + 1.0) / (samples + 1.0);
+        const Eigen::MatrixXd x = states.evaluate_many(t);
+        for (Eigen::Index j = 0; j < t.size(); ++j) {
+            for (int k = 0; k < nx; ++k) xx[k] = x(j, k);
+            controls->evaluate(t(j), xx, uu);
+            const double e = excess(uu);
+            if (e > worst || std::isnan(e)) {
+                worst = e;
+                where = fmt::format("phase {}, between nodes {} and {} at t = {:.6g} ({})", p, j / samples,
+                                    j / samples + 1, t(j), to_string(kind));
+            }
+        }
+    }
+    const double value = std::max(worst, 0.0);
+    return {name, judge_at_most(value, threshold), value, threshold, unit, where,
+            fmt::format("at every node and {} points inside each node interval", samples)};
+}
+
+} // namespace ocpaudit

@@ -1,0 +1,131 @@
+#include "ocpaudit/checks/checks.hpp"
+#include "ocpaudit/propagator/propagate.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace ocpaudit {
+
+propagation_record propagate_record(const model& m, const phase& ph, int index, const control_interpolant& controls,
+                                    const integrator& integ)
+{
+    propagation_record rec;
+    rec.phase = index;
+    rec.integrator = integ.settings();
+    rec.interpolant = controls.kind();
+    const phase_propagation prop = propagate_states(m, ph, controls, integ);
+    rec.success = prop.success;
+    rec.message = prop.message;
+    rec.states = prop.states;
+    rec.stats = prop.stats;
+    const Eigen::Index nx = ph.states.cols();
+    rec.mean_square_error = Eigen::VectorXd::Constant(nx, std::numeric_limits<double>::quiet_NaN());
+    rec.max_error = rec.mean_square_error;
+    rec.max_error_node = Eigen::VectorXi::Constant(nx, -1);
+    if (!prop.success) return rec;
+    const Eigen::ArrayXXd err = (prop.states - ph.states).array().abs();
+    rec.mean_square_error = err.square().colwise().mean().transpose();
+    for (Eigen::Index j = 0; j < nx; ++j) {
+        Eigen::Index node = 0;
+        rec.max_error(j) = err.col(j).maxCoeff(&node);
+        rec.max_error_node(j) = static_cast<int>(node);
+    }
+    return rec;
+}
+
+namespace {
+
+std::string label(const propagation_record& r)
+{
+    return fmt::format("{}/{}", to_string(r.integrator.kind), to_string(r.interpolant));
+}
+
+/// Largest error of one record over its states, with the state index.
+double worst(const propagation_record& r, Eigen::Index& state)
+{
+    return r.max_error.maxCoeff(&state);
+}
+
+check_result phase_feasibility(const std::vector<const propagation_record*>& recs,
+                               const std::vector<std::string>& names, const audit_thresholds& thr)
+{
+    check_result res;
+    res.name = "feasibility";
+    res.threshold = thr.feasibility;
+    res.unit = "canonical (DU, rad, DU/TU)";
+    std::vector<const propagation_record*> done;
+    std::string failed;
+    for (const auto* r : recs) {
+        if (r->success)
+            done.push_back(r);
+        else
+            failed += fmt::format("{}{}: {}", failed.empty() ? "" : "; ", label(*r), r->message);
+    }
+    if (done.empty()) {
+        res.status = check_status::inconclusive;
+        res.value = std::numeric_limits<double>::quiet_NaN();
+        res.where = fmt::format("phase {}", recs.empty() ? 0 : recs.front()->phase);
+        res.detail = "no integrator completed the propagation: " + failed;
+        return res;
+    }
+    // Reference: the first record that completed. Spread: the largest difference
+    // between any two completed propagations, at any node and state.
+    const propagation_record& ref = *done.front();
+    double spread = 0.0;
+    for (std::size_t a = 0; a < done.size(); ++a)
+        for (std::size_t b = a + 1; b < done.size(); ++b)
+            spread = std::max(spread, (done[a]->states - done[b]->states).cwiseAbs().maxCoeff());
+    double min_err = std::numeric_limits<double>::infinity();
+    for (const auto* r : done) {
+        Eigen::Index s = 0;
+        min_err = std::min(min_err, worst(*r, s));
+    }
+    Eigen::Index state = 0;
+    res.value = worst(ref, state);
+    res.where = fmt::format("phase {}, node {}, state {}, {}", ref.phase, ref.max_error_node(state),
+                            names.at(static_cast<std::size_t>(state)), label(ref));
+    res.detail = fmt::format("integrator spread {:.3g} (agreement threshold {:.3g})", spread, thr.integrator_agreement);
+    if (min_err > thr.feasibility) {
+        // NOTE: every integrator that completed misses by more than the
+        // threshold, so their disagreement cannot rescue the solution.
+        res.status = check_status::fail;
+    } else if (spread > thr.integrator_agreement) {
+        res.status = check_status::inconclusive;
+        res.detail += "; the integrators disagree by more than the agreement threshold";
+    } else if (!failed.empty()) {
+        res.status = check_status::inconclusive;
+        res.detail += "; failed: " + failed;
+    } else {
+        res.status = res.value <= thr.feasibility ? check_status::pass : check_status::fail;
+    }
+    return res;
+}
+
+} // namespace
+
+check_result check_feasibility(const std::vector<propagation_record>& records,
+                               const std::vector<std::string>& state_names, const audit_thresholds& thresholds)
+{
+    std::map<int, std::vector<const propagation_record*>> by_phase;
+    for (const auto& r : records) by_phase[r.phase].push_back(&r);
+    check_result total;
+    total.name = "feasibility";
+    total.threshold = thresholds.feasibility;
+    total.value = std::numeric_limits<double>::quiet_NaN();
+    total.detail = "no propagation ran";
+    bool have = false;
+    for (const auto& [index, recs] : by_phase) {
+        check_result r = phase_feasibility(recs, state_names, thresholds);
+        // The phase with the worst status, among equals the largest error, is reported.
+        if (!have || severity(r.status) > severity(total.status)
+            || (r.status == total.status && r.value > total.value))
+            total = std::move(r);
+        have = true;
+    }
+    return total;
+}
+
+} // namespace ocpaudit

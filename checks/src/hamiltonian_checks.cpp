@@ -1,0 +1,109 @@
+#include "check_helpers.hpp"
+#include "ocpaudit/checks/checks.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ocpaudit {
+
+using namespace detail;
+
+namespace {
+constexpr const char* scale_unit = "relative to max(|F|, max |lambda.f|)";
+
+/// H at every node of a phase from the file's states, controls and costates.
+Eigen::VectorXd node_hamiltonians(const phase& ph, const model& m, double F)
+{
+    const Eigen::Index n = ph.nodes(), nx = ph.states.cols(), nu = ph.controls.cols();
+    Eigen::VectorXd h(n);
+    row_buffer x, u, l;
+    for (Eigen::Index i = 0; i < n; ++i)
+        h(i) = m.hamiltonian(x.of(ph.states, i, nx), u.of(ph.controls, i, nu), l.of(*ph.costates, i, nx), F);
+    return h;
+}
+} // namespace
+
+double hamiltonian_scale(const phase& ph, const model& m, double running_cost)
+{
+    const Eigen::VectorXd h = node_hamiltonians(ph, m, running_cost);
+    const double lf = (h.array() - running_cost).abs().maxCoeff();
+    return std::max({std::abs(running_cost), lf, std::numeric_limits<double>::min()});
+}
+
+check_result check_hamiltonian_spread(const solution& sol, const model& m, double threshold)
+{
+    const char* name = "hamiltonian_spread";
+    if (int p = phase_without_costates(sol); p >= 0)
+        return skipped(name, threshold, scale_unit, fmt::format("phase {} has no costates", p));
+    const double F = running_cost(sol.cost);
+    extreme worst(true);
+    std::string where;
+    for (std::size_t p = 0; p < sol.phases.size(); ++p) {
+        const auto& ph = sol.phases[p];
+        const Eigen::VectorXd h = node_hamiltonians(ph, m, F);
+        Eigen::Index lo = 0, hi = 0;
+        const double spread = (h.maxCoeff(&hi) - h.minCoeff(&lo)) / hamiltonian_scale(ph, m, F);
+        if (worst.take(spread, static_cast<int>(p), static_cast<int>(hi)))
+            where = fmt::format("phase {}, max H {:.6g} at node {}, min H {:.6g} at node {}", p, h(hi), hi, h(lo), lo);
+    }
+    return {name, judge_at_most(worst.value, threshold), worst.value, threshold, scale_unit, where, ""};
+}
+
+check_result check_hamiltonian_zero(const solution& sol, const model& m, double threshold)
+{
+    const char* name = "hamiltonian_zero";
+    if (sol.cost != cost_kind::minimum_time)
+        return skipped(name, threshold, scale_unit, "applies to minimum time (free final time, F = 1) only");
+    if (int p = phase_without_costates(sol); p >= 0)
+        return skipped(name, threshold, scale_unit, fmt::format("phase {} has no costates", p));
+    const double F = running_cost(sol.cost);
+    extreme worst(true);
+    double h_at = nan;
+    for (std::size_t p = 0; p < sol.phases.size(); ++p) {
+        const auto& ph = sol.phases[p];
+        const Eigen::VectorXd h = node_hamiltonians(ph, m, F);
+        const double scale = hamiltonian_scale(ph, m, F);
+        for (Eigen::Index i = 0; i < h.size(); ++i) {
+            if (worst.take(std::abs(h(i)) / scale, static_cast<int>(p), static_cast<int>(i))) h_at = h(i);
+        }
+    }
+    return {name, judge_at_most(worst.value, threshold), worst.value, threshold, scale_unit,
+            fmt::format("phase {}, node {} (H = {:.6g})", worst.phase, worst.node, h_at),
+            "free final time with F = 1 requires H = 0 along the extremal"};
+}
+
+check_result check_hamiltonian_file(const solution& sol, const model& m, double threshold)
+{
+    const char* name = "hamiltonian_file";
+    if (int p = phase_without_costates(sol); p >= 0)
+        return skipped(name, threshold, scale_unit, fmt::format("phase {} has no costates", p));
+    for (std::size_t p = 0; p < sol.phases.size(); ++p)
+        if (!sol.phases[p].hamiltonian)
+            return skipped(name, threshold, scale_unit, fmt::format("phase {} has no 'hamiltonian' dataset", p));
+    const double F = running_cost(sol.cost);
+    // NOTE: the format allows a producer to report lambda . f alone (H - F);
+    // the convention closer to the file's values over all phases is the one judged.
+    double err_full = 0.0, err_lf = 0.0;
+    for (const auto& ph : sol.phases) {
+        const Eigen::VectorXd h = node_hamiltonians(ph, m, F);
+        const double scale = hamiltonian_scale(ph, m, F);
+        err_full = std::max(err_full, (*ph.hamiltonian - h).cwiseAbs().maxCoeff() / scale);
+        err_lf = std::max(err_lf, (ph.hamiltonian->array() - (h.array() - F)).abs().maxCoeff() / scale);
+    }
+    const bool lf = F != 0.0 && err_lf < err_full;
+    extreme worst(true);
+    for (std::size_t p = 0; p < sol.phases.size(); ++p) {
+        const auto& ph = sol.phases[p];
+        const Eigen::VectorXd h = node_hamiltonians(ph, m, F).array() - (lf ? F : 0.0);
+        const double scale = hamiltonian_scale(ph, m, F);
+        for (Eigen::Index i = 0; i < h.size(); ++i)
+            worst.take(std::abs((*ph.hamiltonian)(i) - h(i)) / scale, static_cast<int>(p), static_cast<int>(i));
+    }
+    return {name, judge_at_most(worst.value, threshold), worst.value, threshold, scale_unit,
+            fmt::format("phase {}, node {}", worst.phase, worst.node),
+            lf ? "the file reports lambda . f (H - F); compared as such" : "the file reports H = F + lambda . f"};
+}
+
+} // namespace ocpaudit

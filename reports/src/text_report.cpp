@@ -1,0 +1,93 @@
+#include "ocpaudit/reports/text_report.hpp"
+
+#include "ocpaudit/core/units.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+namespace ocpaudit {
+
+namespace {
+
+std::string figure(double v) { return std::isnan(v) ? "-" : fmt::format("{:.3e}", v); }
+
+std::string upper(std::string s)
+{
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::toupper(c); });
+    return s;
+}
+
+void write_header(std::ostream& out, const report_context& ctx)
+{
+    fmt::print(out, "ocpaudit {}: {}\n", ctx.version, ctx.input_file);
+    if (!ctx.case_file.empty()) fmt::print(out, "case {}\n", ctx.case_file);
+    if (!ctx.sol) return;
+    const solution& sol = *ctx.sol;
+    std::string params;
+    for (const auto& [k, v] : sol.parameters) params += fmt::format("{}{} = {}", params.empty() ? "" : ", ", k, v);
+    fmt::print(out, "model {} ({}), cost {}, {} phase(s)", sol.model, params, to_string(sol.cost), sol.phases.size());
+    if (!sol.producer.empty()) fmt::print(out, ", producer \"{}\"", sol.producer);
+    fmt::print(out, "\n");
+    for (std::size_t p = 0; p < sol.phases.size(); ++p) {
+        const auto& ph = sol.phases[p];
+        fmt::print(out, "phase {}{}: {} nodes, t = {:.6g} .. {:.6g} TU ({:.4f} years, {:.2f} days), costates: {}\n", p,
+                   ph.name.empty() ? "" : " (" + ph.name + ")", ph.nodes(), ph.t0(), ph.tf(),
+                   units::tu_to_years(ph.tf() - ph.t0()), (ph.tf() - ph.t0()) * units::tu_days(),
+                   ph.costates ? "yes" : "no");
+    }
+}
+
+void write_checks(std::ostream& out, const audit_report& report)
+{
+    fmt::print(out, "\nChecks\n  {:<28} {:<13} {:>11} {:>11}  {}\n", "check", "status", "value", "threshold", "where");
+    for (const auto& c : report.checks) {
+        fmt::print(out, "  {:<28} {:<13} {:>11} {:>11}  {}\n", c.name, to_string(c.status), figure(c.value),
+                   figure(c.threshold), c.where);
+        std::string note = c.unit.empty() ? "" : "[" + c.unit + "]";
+        if (!c.detail.empty()) note += (note.empty() ? "" : " ") + c.detail;
+        if (!note.empty()) fmt::print(out, "  {:<28} {}\n", "", note);
+    }
+}
+
+void write_mse_table(std::ostream& out, const audit_report& report)
+{
+    int last_phase = -1;
+    for (const auto& r : report.propagations) {
+        if (r.phase != last_phase) {
+            last_phase = r.phase;
+            fmt::print(out, "\nMean-square error, propagated versus node states (thesis Table 8 form), phase {}\n",
+                       r.phase);
+            fmt::print(out, "  {:<34}", "integrator/interpolant");
+            for (const auto& n : report.state_names) fmt::print(out, " {:>11}", n);
+            fmt::print(out, " {:>8} {:>9}  {}\n", "steps", "rhs", "max error (node)");
+        }
+        fmt::print(out, "  {:<34}", fmt::format("{}/{}", to_string(r.integrator.kind), to_string(r.interpolant)));
+        for (Eigen::Index j = 0; j < r.mean_square_error.size(); ++j) fmt::print(out, " {:>11}", figure(r.mean_square_error(j)));
+        fmt::print(out, " {:>8} {:>9}  ", r.stats.steps, r.stats.rhs_calls);
+        if (!r.success) {
+            fmt::print(out, "failed: {}\n", r.message);
+            continue;
+        }
+        Eigen::Index s = 0;
+        const double e = r.max_error.maxCoeff(&s);
+        fmt::print(out, "{} {} ({})\n", figure(e), report.state_names.at(static_cast<std::size_t>(s)), r.max_error_node(s));
+    }
+    const double km = units::du_km;
+    fmt::print(out, "  (units: DU, rad, DU/TU; 1 DU = {:.6g} km, 1 DU/TU = {:.4f} km/s)\n", km, units::vu_km_s());
+}
+
+} // namespace
+
+void write_text_report(std::ostream& out, const audit_report& report, const report_context& context)
+{
+    write_header(out, context);
+    write_checks(out, report);
+    write_mse_table(out, report);
+    fmt::print(out, "\nVerdict: {}\n", upper(to_string(report.verdict)));
+}
+
+} // namespace ocpaudit
