@@ -38,6 +38,9 @@ add_subdirectory(app)
 # hostile-hdf5/). Tests that need it skip with a message when it is absent.
 set(OCPAUDIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Optional shared test material")
 
+if(OCPAUDIT_BUILD_TESTS OR OCPAUDIT_BUILD_BENCHMARKS)
+  add_subdirectory(tests/support)
+endif()
 if(OCPAUDIT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

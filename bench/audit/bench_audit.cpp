@@ -1,0 +1,47 @@
+// Whole audit of a single-phase file: every integrator, every check, as
+// `ocpaudit check` runs it, minus the file read. Goal (issue 2): under 1 ms of
+// compute for a 40-node planar sail solution. The baseline in the same run is
+// the same audit restricted to the reference integrator.
+
+#include "ocpaudit/testing/extremal.hpp"
+
+#include "ocpaudit/checks/audit.hpp"
+#include "ocpaudit/core/model_registry.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace ocpaudit;
+
+void run(benchmark::State& state, audit_settings settings)
+{
+    const solution sol = testing::flyby_extremal(static_cast<int>(state.range(0)));
+    const auto m = make_model(sol.model, sol.parameters);
+    long rhs = 0;
+    for (auto _ : state) {
+        const audit_report r = run_audit(sol, *m, settings);
+        benchmark::DoNotOptimize(r.verdict);
+        rhs = 0;
+        for (const auto& p : r.propagations) rhs += p.stats.rhs_calls;
+    }
+    state.counters["rhs_calls"] = static_cast<double>(rhs);
+    state.counters["propagations"] = static_cast<double>(settings.integrators.size() + settings.compared_interpolants.size() - 1);
+}
+
+void whole_audit(benchmark::State& state) { run(state, default_audit_settings()); }
+
+void reference_integrator_only(benchmark::State& state)
+{
+    audit_settings s = default_audit_settings();
+    s.integrators.resize(1);
+    s.compared_interpolants = {};
+    run(state, s);
+}
+
+BENCHMARK(whole_audit)->Arg(16)->Arg(40)->Unit(benchmark::kMicrosecond);
+BENCHMARK(reference_integrator_only)->Arg(16)->Arg(40)->Unit(benchmark::kMicrosecond);
+
+} // namespace
+
+BENCHMARK_MAIN();

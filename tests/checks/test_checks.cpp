@@ -1,0 +1,215 @@
+// Checks against solutions whose properties are known exactly: an indirect
+// extremal (every check passes), a Keplerian arc (the sail off, no costates),
+// and corrupted copies that must be caught by the check aimed at them.
+
+#include "ocpaudit/testing/extremal.hpp"
+
+#include "ocpaudit/checks/audit.hpp"
+#include "ocpaudit/checks/checks.hpp"
+#include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/core/units.hpp"
+#include "ocpaudit/reports/json_report.hpp"
+#include "ocpaudit/reports/text_report.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+namespace ocpaudit {
+namespace {
+
+using testing::flyby_extremal;
+
+const check_result& find(const audit_report& r, const std::string& name)
+{
+    for (const auto& c : r.checks)
+        if (c.name == name) return c;
+    throw std::runtime_error("no check " + name);
+}
+
+audit_report audit(const solution& sol, audit_settings settings = default_audit_settings())
+{
+    const auto m = make_model(sol.model, sol.parameters);
+    return run_audit(sol, *m, settings);
+}
+
+class extremal_audit : public ::testing::TestWithParam<int> {};
+
+TEST_P(extremal_audit, every_check_passes_on_an_exact_extremal)
+{
+    const solution sol = flyby_extremal(GetParam());
+    const audit_report r = audit(sol);
+    for (const auto& c : r.checks) EXPECT_EQ(c.status, check_status::pass) << c.name << " " << c.value << " " << c.detail;
+    EXPECT_EQ(r.verdict, check_status::pass);
+    EXPECT_EQ(r.interpolant, interpolant_kind::steering) << "costates present: the steering law reconstructs the controls";
+    // NOTE: the extremal is sampled from an integration at rtol 1e-13, and the
+    // steering interpolant recomputes its controls from Lagrange costates, so
+    // the re-propagation lands within the integrators' own error (rtol 1e-11).
+    EXPECT_LT(find(r, "feasibility").value, 1e-8);
+    EXPECT_LT(find(r, "steering_law").value, 1e-8) << "controls are the law's own, to rounding";
+    EXPECT_LT(find(r, "hamiltonian_zero").value, 1e-7) << "lambda0 is given to 9 digits";
+    EXPECT_GT(find(r, "second_order").value, 0.0) << "the steering law picks the minimum of H";
+}
+
+INSTANTIATE_TEST_SUITE_P(nodes, extremal_audit, ::testing::Values(16, 40));
+
+TEST(kepler_audit, sail_off_orbit_is_feasible_and_costate_checks_skip)
+{
+    // One circular period of radius 1.524 (Mars' orbit): the nodes are exact.
+    const double a = 1.524, period = 2.0 * units::pi * std::pow(a, 1.5);
+    const audit_report r = audit(testing::kepler_circular(20, a, period));
+    EXPECT_EQ(find(r, "feasibility").status, check_status::pass);
+    EXPECT_LT(find(r, "feasibility").value, 1e-8);
+    for (const char* name : {"hamiltonian_spread", "hamiltonian_zero", "hamiltonian_file", "second_order",
+                             "steering_law", "adjoint"}) {
+        EXPECT_EQ(find(r, name).status, check_status::skipped) << name;
+        EXPECT_NE(find(r, name).detail.find("no costates"), std::string::npos) << name;
+    }
+    EXPECT_EQ(r.interpolant, interpolant_kind::lagrange);
+    EXPECT_EQ(r.verdict, check_status::pass);
+}
+
+TEST(corrupted, state_node_off_by_1e3_fails_feasibility_at_that_node)
+{
+    solution sol = flyby_extremal(16);
+    sol.phases[0].states(5, 0) += 1e-3;
+    const audit_report r = audit(sol);
+    const auto& f = find(r, "feasibility");
+    EXPECT_EQ(f.status, check_status::fail);
+    EXPECT_NEAR(f.value, 1e-3, 1e-6);
+    EXPECT_NE(f.where.find("node 5, state r"), std::string::npos) << f.where;
+    EXPECT_EQ(find(r, "steering_law").status, check_status::pass) << "this model's law depends on the costates only";
+    EXPECT_EQ(find(r, "adjoint").status, check_status::pass);
+    EXPECT_EQ(r.verdict, check_status::fail);
+}
+
+TEST(corrupted, control_node_off_by_5_degrees_fails_the_steering_law)
+{
+    solution sol = flyby_extremal(16);
+    sol.phases[0].controls(4, 0) += 5.0 * units::pi / 180.0;
+    const audit_report r = audit(sol);
+    const auto& s = find(r, "steering_law");
+    EXPECT_EQ(s.status, check_status::fail);
+    EXPECT_NEAR(s.value, 5.0, 1e-6);
+    EXPECT_NE(s.where.find("node 4"), std::string::npos) << s.where;
+    EXPECT_EQ(find(r, "hamiltonian_spread").status, check_status::fail) << "H is off its constant at that node";
+    EXPECT_EQ(find(r, "feasibility").status, check_status::pass)
+        << "the steering interpolant does not use the file's controls";
+
+    audit_settings lagrange = default_audit_settings();
+    lagrange.interpolant = interpolant_kind::lagrange;
+    EXPECT_EQ(find(audit(sol, lagrange), "feasibility").status, check_status::fail)
+        << "interpolating the corrupted controls moves the trajectory";
+}
+
+TEST(corrupted, flipped_costates_fail_hamiltonian_and_second_order)
+{
+    solution sol = flyby_extremal(16);
+    *sol.phases[0].costates *= -1.0;
+    const audit_report r = audit(sol);
+    EXPECT_EQ(find(r, "hamiltonian_zero").status, check_status::fail);
+    EXPECT_NEAR(find(r, "hamiltonian_zero").value, 2.0, 1e-6) << "H = 1 - lambda.f = 2 with lambda.f = -1";
+    EXPECT_EQ(find(r, "second_order").status, check_status::fail) << "-lambda maximises H";
+    EXPECT_LT(find(r, "second_order").value, 0.0);
+    EXPECT_EQ(find(r, "steering_law").status, check_status::fail);
+    EXPECT_EQ(find(r, "hamiltonian_spread").status, check_status::pass) << "H is still constant (= 2)";
+}
+
+TEST(corrupted, control_beyond_its_bound_fails_control_bounds_at_that_node)
+{
+    solution sol = flyby_extremal(16);
+    sol.phases[0].controls(7, 0) = units::pi / 2.0 + 0.01;
+    audit_settings settings = default_audit_settings();
+    settings.interpolant = interpolant_kind::linear;
+    const audit_report r = audit(sol, settings);
+    const auto& c = find(r, "control_bounds");
+    EXPECT_EQ(c.status, check_status::fail);
+    EXPECT_NEAR(c.value, 0.01, 1e-12);
+    EXPECT_NE(c.where.find("node 7"), std::string::npos) << c.where;
+}
+
+TEST(corrupted, lagrange_overshoot_between_nodes_fails_control_bounds)
+{
+    // A control pressed against +pi/2 at the nodes of one half and -pi/2 at the
+    // other: the global polynomial through them rings past the bounds in between.
+    solution sol = testing::kepler_circular(16, 1.0, 1.0);
+    for (Eigen::Index i = 0; i < 16; ++i) sol.phases[0].controls(i, 0) = (i < 8 ? 1.0 : -1.0) * units::pi / 2.0;
+    const auto m = make_model(sol.model, sol.parameters);
+    const check_result lag = check_control_bounds(sol, *m, interpolant_kind::lagrange, 16, 1e-6);
+    EXPECT_EQ(lag.status, check_status::fail);
+    EXPECT_NE(lag.where.find("between nodes"), std::string::npos) << lag.where;
+    EXPECT_EQ(check_control_bounds(sol, *m, interpolant_kind::pchip, 16, 1e-6).status, check_status::pass)
+        << "pchip is monotone between nodes: it cannot overshoot";
+}
+
+TEST(corrupted, wrong_lightness_number_and_stretched_time_fail_feasibility)
+{
+    solution beta = flyby_extremal(16);
+    beta.parameters["beta"] = 0.18;
+    EXPECT_EQ(find(audit(beta), "feasibility").status, check_status::fail);
+
+    solution stretched = flyby_extremal(16);
+    stretched.phases[0].time *= 1.01;
+    EXPECT_EQ(find(audit(stretched), "feasibility").status, check_status::fail);
+}
+
+TEST(feasibility, disagreeing_integrators_make_it_inconclusive_not_pass)
+{
+    const solution sol = flyby_extremal(16);
+    audit_settings settings = default_audit_settings();
+    settings.integrators = {{.kind = integrator_kind::odeint_rkf78},
+                            {.kind = integrator_kind::odeint_dopri5, .rel_tol = 1e-6, .abs_tol = 1e-6}};
+    const audit_report r = audit(sol, settings);
+    const auto& f = find(r, "feasibility");
+    EXPECT_EQ(f.status, check_status::inconclusive) << f.detail;
+    EXPECT_LT(f.value, settings.thresholds.feasibility) << "the reference alone would pass";
+    EXPECT_EQ(r.verdict, check_status::inconclusive);
+}
+
+TEST(hamiltonian_file, producer_values_are_compared_in_either_convention)
+{
+    solution sol = flyby_extremal(16);
+    const auto m = make_model(sol.model, sol.parameters);
+    EXPECT_EQ(check_hamiltonian_file(sol, *m, 1e-6).status, check_status::pass);
+    *sol.phases[0].hamiltonian = sol.phases[0].hamiltonian->array() - 1.0; // lambda . f alone: -1
+    const check_result lf = check_hamiltonian_file(sol, *m, 1e-6);
+    EXPECT_EQ(lf.status, check_status::pass);
+    EXPECT_NE(lf.detail.find("H - F"), std::string::npos);
+    (*sol.phases[0].hamiltonian)(9) += 1e-3;
+    EXPECT_EQ(check_hamiltonian_file(sol, *m, 1e-6).status, check_status::fail);
+}
+
+TEST(hamiltonian_zero, applies_to_minimum_time_only)
+{
+    solution sol = flyby_extremal(16);
+    sol.cost = cost_kind::mayer;
+    const auto m = make_model(sol.model, sol.parameters);
+    EXPECT_EQ(check_hamiltonian_zero(sol, *m, 1e-6).status, check_status::skipped);
+}
+
+TEST(reports, json_report_has_verdict_checks_errors_and_provenance)
+{
+    const solution sol = flyby_extremal(16);
+    const audit_settings settings = default_audit_settings();
+    const audit_report r = audit(sol, settings);
+    report_context ctx{"test", "flyby.h5", "00", "", &sol, &settings};
+    const auto j = nlohmann::json::parse(json_report(r, ctx));
+    EXPECT_EQ(j.at("verdict"), "pass");
+    ASSERT_EQ(j.at("checks").size(), r.checks.size());
+    for (const auto& c : j.at("checks"))
+        for (const char* key : {"name", "status", "value", "threshold"}) EXPECT_TRUE(c.contains(key)) << key;
+    // primary interpolant with each of the 6 integrators, then the other 4 with the reference
+    EXPECT_EQ(j.at("propagations").size(), 10u);
+    EXPECT_TRUE(j.at("propagations")[0].at("mean_square_error").contains("theta"));
+    EXPECT_EQ(j.at("provenance").at("settings").at("thresholds").at("steering_law"), 0.5);
+    EXPECT_EQ(j.at("provenance").at("settings").at("integrators").size(), 6u);
+
+    std::ostringstream text;
+    write_text_report(text, r, ctx);
+    EXPECT_NE(text.str().find("Mean-square error"), std::string::npos);
+    EXPECT_NE(text.str().find("Verdict: PASS"), std::string::npos);
+}
+
+} // namespace
+} // namespace ocpaudit

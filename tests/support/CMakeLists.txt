@@ -1,0 +1,5 @@
+# Test solutions with exactly known properties, shared by tests and benchmarks.
+add_library(ocpaudit_test_support INTERFACE)
+add_library(ocpaudit::test_support ALIAS ocpaudit_test_support)
+target_include_directories(ocpaudit_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ocpaudit_test_support INTERFACE ocpaudit::core ocpaudit::propagator)
