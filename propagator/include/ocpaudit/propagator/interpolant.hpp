@@ -38,7 +38,10 @@ public:
     virtual void evaluate(double t, std::span<const double> x, std::span<double> u) const = 0;
 };
 
-/// @throws input_error when @p kind is steering and the phase has no costates.
+/// The result keeps a reference to @p m (steering): @p m must outlive it.
+/// @throws input_error when @p kind is steering and the phase has no costates,
+///         when the phase's shape does not fit the model, or when pchip is asked
+///         for fewer than 4 nodes.
 [[nodiscard]] std::unique_ptr<control_interpolant>
 make_control_interpolant(interpolant_kind kind, const phase& ph, const model& m);
 
@@ -56,6 +59,7 @@ private:
     Eigen::VectorXd m_nodes;
     Eigen::MatrixXd m_values;
     Eigen::VectorXd m_weights;
+    Eigen::MatrixXd m_values_by_node; ///< m x N, column j = node j's values (contiguous in the hot loop)
 };
 
 } // namespace ocpaudit

@@ -1,0 +1,95 @@
+#include "arkode_integrator.hpp"
+
+#include "sundials_support.hpp"
+
+#include <arkode/arkode_erkstep.h>
+
+namespace ocpaudit::detail {
+
+namespace {
+
+struct erkstep_deleter {
+    void operator()(void* mem) const { ERKStepFree(&mem); }
+};
+using erkstep_ptr = std::unique_ptr<void, erkstep_deleter>;
+
+} // namespace
+
+integration_result arkode_integrator::integrate(const rhs_function& rhs, std::span<const double> y0,
+                                                std::span<const double> times) const
+{
+    integration_result result = start_result(y0, times.size());
+    if (std::string problem = check_request(y0, times); !problem.empty()) {
+        fail(result, 0, fmt::format("ARKODE: {}", problem));
+        return result;
+    }
+    if (times.size() == 1) {
+        result.success = true;
+        return result;
+    }
+    if (m_settings.kind != integrator_kind::arkode_erk8) {
+        fail(result, 1, fmt::format("ARKODE: {} is not an ARKODE integrator", to_string(m_settings.kind)));
+        return result;
+    }
+
+    counting_rhs counter(rhs);
+    callback_data data;
+    data.rhs = &counter;
+    data.n = static_cast<sunindextype>(y0.size());
+
+    const sundials::Context context;
+    const nvector_ptr y(N_VNew_Serial(data.n, context));
+    if (!y) {
+        fail(result, 1, "ARKODE: could not allocate the state vector");
+        return result;
+    }
+    std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y.get()));
+    const erkstep_ptr mem(ERKStepCreate(rhs_trampoline, times[0], y.get(), context));
+    if (!mem) {
+        fail(result, 1, "ARKODE: ERKStepCreate failed");
+        return result;
+    }
+
+    auto setup_failed = [&](int flag, const char* what, std::size_t first_bad_row = 1) {
+        if (flag >= 0) return false;
+        fail(result, first_bad_row, fmt::format("ARKODE: {} failed with flag {} ({})", what, flag, data.last_error));
+        return true;
+    };
+    if (setup_failed(ERKStepSetErrHandlerFn(mem.get(), error_handler, &data), "ERKStepSetErrHandlerFn"))
+        return result;
+    if (setup_failed(ERKStepSetUserData(mem.get(), &data), "ERKStepSetUserData")) return result;
+    if (setup_failed(ERKStepSetTableNum(mem.get(), ARKODE_VERNER_8_5_6), "ERKStepSetTableNum")) return result;
+    if (setup_failed(ERKStepSStolerances(mem.get(), m_settings.rel_tol, m_settings.abs_tol), "ERKStepSStolerances"))
+        return result;
+    if (setup_failed(ERKStepSetMaxNumSteps(mem.get(), max_steps_per_interval), "ERKStepSetMaxNumSteps"))
+        return result;
+    if (m_settings.max_step > 0.0
+        && setup_failed(ERKStepSetMaxStep(mem.get(), m_settings.max_step), "ERKStepSetMaxStep"))
+        return result;
+
+    const std::span<const double> y_view(N_VGetArrayPointer(y.get()), y0.size());
+    realtype t = times[0];
+    for (std::size_t i = 1; i < times.size(); ++i) {
+        if (m_settings.node_to_node
+            && setup_failed(ERKStepSetStopTime(mem.get(), times[i]), "ERKStepSetStopTime", i))
+            break;
+        const int flag = ERKStepEvolve(mem.get(), times[i], y.get(), &t, ARK_NORMAL);
+        if (flag < 0) {
+            fail(result, i, "ARKODE: " + describe_flag(ERKStepGetReturnFlagName, flag, t, data));
+            break;
+        }
+        if (!all_finite(y_view)) {
+            fail(result, i, fmt::format("ARKODE: non-finite state at t = {:.17g}", t));
+            break;
+        }
+        store_row(result, i, y_view);
+        if (i + 1 == times.size()) result.success = true;
+    }
+    long steps = 0;
+    ERKStepGetNumSteps(mem.get(), &steps);
+    result.stats.steps = steps;
+    result.stats.rhs_calls = counter.calls();
+    return result;
+}
+
+} // namespace ocpaudit::detail

@@ -1,0 +1,122 @@
+#include "cvode_integrator.hpp"
+
+#include "sundials_support.hpp"
+
+#include <cvode/cvode.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+namespace ocpaudit::detail {
+
+namespace {
+
+struct cvode_deleter {
+    void operator()(void* mem) const { CVodeFree(&mem); }
+};
+using cvode_ptr = std::unique_ptr<void, cvode_deleter>;
+
+// NOTE: plain fixed-point iteration (no Anderson acceleration), the classical
+// functional iteration of Adams methods on non-stiff problems.
+constexpr int fixed_point_acceleration_vectors = 0;
+
+} // namespace
+
+integration_result cvode_integrator::integrate(const rhs_function& rhs, std::span<const double> y0,
+                                               std::span<const double> times) const
+{
+    integration_result result = start_result(y0, times.size());
+    const char* name = to_string(m_settings.kind);
+    if (std::string problem = check_request(y0, times); !problem.empty()) {
+        fail(result, 0, fmt::format("CVODE: {}", problem));
+        return result;
+    }
+    if (times.size() == 1) {
+        result.success = true;
+        return result;
+    }
+    const bool adams = m_settings.kind == integrator_kind::cvode_adams;
+    if (!adams && m_settings.kind != integrator_kind::cvode_bdf) {
+        fail(result, 1, fmt::format("CVODE: {} is not a CVODE integrator", name));
+        return result;
+    }
+
+    counting_rhs counter(rhs);
+    callback_data data;
+    data.rhs = &counter;
+    data.n = static_cast<sunindextype>(y0.size());
+
+    // Declaration order is destruction order reversed: the solver memory goes
+    // first, the context last.
+    const sundials::Context context;
+    const nvector_ptr y(N_VNew_Serial(data.n, context));
+    matrix_ptr jacobian;
+    linear_solver_ptr linear_solver;
+    nonlinear_solver_ptr nonlinear_solver;
+    const cvode_ptr mem(CVodeCreate(adams ? CV_ADAMS : CV_BDF, context));
+    if (!y || !mem) {
+        fail(result, 1, "CVODE: could not allocate the solver");
+        return result;
+    }
+    std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y.get()));
+
+    auto setup_failed = [&](int flag, const char* what, std::size_t first_bad_row = 1) {
+        if (flag >= 0) return false;
+        fail(result, first_bad_row, fmt::format("CVODE: {} failed with flag {} ({})", what, flag, data.last_error));
+        return true;
+    };
+    if (setup_failed(CVodeSetErrHandlerFn(mem.get(), error_handler, &data), "CVodeSetErrHandlerFn")) return result;
+    if (setup_failed(CVodeInit(mem.get(), rhs_trampoline, times[0], y.get()), "CVodeInit")) return result;
+    if (setup_failed(CVodeSetUserData(mem.get(), &data), "CVodeSetUserData")) return result;
+    if (setup_failed(CVodeSStolerances(mem.get(), m_settings.rel_tol, m_settings.abs_tol), "CVodeSStolerances"))
+        return result;
+    if (setup_failed(CVodeSetMaxNumSteps(mem.get(), max_steps_per_interval), "CVodeSetMaxNumSteps")) return result;
+    if (m_settings.max_step > 0.0
+        && setup_failed(CVodeSetMaxStep(mem.get(), m_settings.max_step), "CVodeSetMaxStep"))
+        return result;
+    if (adams) {
+        nonlinear_solver.reset(SUNNonlinSol_FixedPoint(y.get(), fixed_point_acceleration_vectors, context));
+        if (!nonlinear_solver) {
+            fail(result, 1, "CVODE: could not allocate the fixed-point solver");
+            return result;
+        }
+        if (setup_failed(CVodeSetNonlinearSolver(mem.get(), nonlinear_solver.get()), "CVodeSetNonlinearSolver"))
+            return result;
+    } else {
+        jacobian.reset(SUNDenseMatrix(data.n, data.n, context));
+        if (jacobian) linear_solver.reset(SUNLinSol_Dense(y.get(), jacobian.get(), context));
+        if (!linear_solver) {
+            fail(result, 1, "CVODE: could not allocate the dense linear solver");
+            return result;
+        }
+        if (setup_failed(CVodeSetLinearSolver(mem.get(), linear_solver.get(), jacobian.get()),
+                         "CVodeSetLinearSolver"))
+            return result;
+    }
+
+    const std::span<const double> y_view(N_VGetArrayPointer(y.get()), y0.size());
+    realtype t = times[0];
+    for (std::size_t i = 1; i < times.size(); ++i) {
+        if (m_settings.node_to_node
+            && setup_failed(CVodeSetStopTime(mem.get(), times[i]), "CVodeSetStopTime", i))
+            break;
+        const int flag = CVode(mem.get(), times[i], y.get(), &t, CV_NORMAL);
+        if (flag < 0) {
+            fail(result, i, "CVODE: " + describe_flag(CVodeGetReturnFlagName, flag, t, data));
+            break;
+        }
+        if (!all_finite(y_view)) {
+            fail(result, i, fmt::format("CVODE: non-finite state at t = {:.17g}", t));
+            break;
+        }
+        store_row(result, i, y_view);
+        if (i + 1 == times.size()) result.success = true;
+    }
+    long steps = 0;
+    CVodeGetNumSteps(mem.get(), &steps);
+    result.stats.steps = steps;
+    result.stats.rhs_calls = counter.calls();
+    return result;
+}
+
+} // namespace ocpaudit::detail

@@ -1,0 +1,206 @@
+#include "odeint_integrator.hpp"
+
+#include "integration_support.hpp"
+
+#include <boost/numeric/odeint.hpp>
+
+#include <algorithm>
+#include <exception>
+#include <vector>
+
+namespace ocpaudit::detail {
+
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using state_type = std::vector<double>;
+
+// NOTE: a_x = 1, a_dxdt = 0 gives odeint's error weight eps_abs + eps_rel |x|,
+// the same weight SUNDIALS uses, so one rel_tol means the same in both families
+// (odeint's default a_dxdt = 1 also loosens the test by dt |dx/dt|).
+constexpr double error_weight_x = 1.0;
+constexpr double error_weight_dxdt = 0.0;
+// NOTE: first trial step as a fraction of the first output interval; the
+// controllers shrink it on the first rejected step, so it only needs to be sane.
+constexpr double initial_step_fraction = 1e-3;
+
+using dopri5_stepper = odeint::runge_kutta_dopri5<state_type>;
+using dopri5_controlled = odeint::controlled_runge_kutta<dopri5_stepper>;
+using dopri5_dense = odeint::dense_output_runge_kutta<dopri5_controlled>;
+using rkf78_stepper = odeint::runge_kutta_fehlberg78<state_type>;
+using rkf78_controlled = odeint::controlled_runge_kutta<rkf78_stepper>;
+using bs_controlled = odeint::bulirsch_stoer<state_type>;
+using bs_dense = odeint::bulirsch_stoer_dense_out<state_type>;
+
+/// The odeint system: forwards to the counting rhs.
+struct system_adapter {
+    counting_rhs* rhs;
+    void operator()(const state_type& x, state_type& dxdt, double t) const { (*rhs)(t, x, dxdt); }
+};
+
+template <class Controlled>
+Controlled make_rk_controlled(const integrator_settings& s)
+{
+    using checker = typename Controlled::error_checker_type;
+    using adjuster = typename Controlled::step_adjuster_type;
+    return Controlled(checker(s.abs_tol, s.rel_tol, error_weight_x, error_weight_dxdt), adjuster(s.max_step));
+}
+
+double first_step(const integrator_settings& s, std::span<const double> times)
+{
+    double dt = initial_step_fraction * (times[1] - times[0]);
+    if (s.max_step > 0.0) dt = std::min(dt, s.max_step);
+    return dt;
+}
+
+/// Steps a controlled stepper to every output time, never over one: the step
+/// before an output is shortened to land on it exactly.
+template <class Controlled>
+void run_node_to_node(Controlled& stepper, system_adapter sys, const integrator_settings& s,
+                      std::span<const double> times, state_type& x, integration_result& result, const char* name)
+{
+    double t = times[0];
+    double dt = first_step(s, times);
+    for (std::size_t i = 1; i < times.size(); ++i) {
+        const double t_end = times[i];
+        long steps_here = 0;
+        while (t < t_end) {
+            if (steps_here >= max_steps_per_interval) {
+                fail(result, i, fmt::format("odeint {}: more than {} steps before output {} at t = {:.17g}", name,
+                                            max_steps_per_interval, i, t));
+                return;
+            }
+            double dt_try = dt;
+            if (s.max_step > 0.0) dt_try = std::min(dt_try, s.max_step);
+            const bool shortened = t + dt_try >= t_end;
+            if (shortened) dt_try = t_end - t;
+            const double t_before = t;
+            if (stepper.try_step(sys, x, t, dt_try) == odeint::success) {
+                ++result.stats.steps;
+                ++steps_here;
+                if (shortened) {
+                    // NOTE: t_before + (t_end - t_before) can miss t_end by an ulp;
+                    // the output time is the node time itself. The suggested step
+                    // after a shortened step is no better than the one before it.
+                    t = t_end;
+                    dt = std::max(dt, dt_try);
+                } else {
+                    dt = dt_try;
+                }
+                if (!all_finite(x)) {
+                    fail(result, i, fmt::format("odeint {}: non-finite state at t = {:.17g}", name, t));
+                    return;
+                }
+            } else {
+                dt = dt_try;
+                if (!(t_before + dt > t_before)) {
+                    fail(result, i, fmt::format("odeint {}: step size underflow at t = {:.17g}", name, t));
+                    return;
+                }
+            }
+        }
+        store_row(result, i, x);
+    }
+    result.success = true;
+}
+
+/// Lets a dense-output stepper take its own steps and interpolates the outputs.
+template <class Dense>
+void run_dense(Dense& stepper, system_adapter sys, const integrator_settings& s, std::span<const double> times,
+               state_type& x, integration_result& result, const char* name)
+{
+    stepper.initialize(x, times[0], first_step(s, times));
+    std::size_t i = 1;
+    long steps_here = 0;
+    while (i < times.size()) {
+        while (i < times.size() && times[i] <= stepper.current_time()) {
+            stepper.calc_state(times[i], x);
+            store_row(result, i, x);
+            ++i;
+            steps_here = 0;
+        }
+        if (i == times.size()) break;
+        if (steps_here >= max_steps_per_interval) {
+            fail(result, i, fmt::format("odeint {}: more than {} steps before output {} at t = {:.17g}", name,
+                                        max_steps_per_interval, i, stepper.current_time()));
+            return;
+        }
+        const double t_before = stepper.current_time();
+        stepper.do_step(sys);
+        ++result.stats.steps;
+        ++steps_here;
+        if (!all_finite(stepper.current_state())) {
+            fail(result, i, fmt::format("odeint {}: non-finite state at t = {:.17g}", name, stepper.current_time()));
+            return;
+        }
+        if (!(stepper.current_time() > t_before)) {
+            fail(result, i, fmt::format("odeint {}: step size underflow at t = {:.17g}", name, t_before));
+            return;
+        }
+    }
+    result.success = true;
+}
+
+} // namespace
+
+integration_result odeint_integrator::integrate(const rhs_function& rhs, std::span<const double> y0,
+                                                std::span<const double> times) const
+{
+    integration_result result = start_result(y0, times.size());
+    const char* name = to_string(m_settings.kind);
+    if (std::string problem = check_request(y0, times); !problem.empty()) {
+        fail(result, 0, fmt::format("odeint {}: {}", name, problem));
+        return result;
+    }
+    if (times.size() == 1) {
+        result.success = true;
+        return result;
+    }
+    counting_rhs counter(rhs);
+    const system_adapter sys{&counter};
+    state_type x(y0.begin(), y0.end());
+    const integrator_settings& s = m_settings;
+    // NOTE: odeint signals a step-size adjustment that never succeeds (and the
+    // user's rhs may signal anything) by throwing; a failure is a value here.
+    try {
+        switch (s.kind) {
+        case integrator_kind::odeint_dopri5:
+            if (s.node_to_node) {
+                auto stepper = make_rk_controlled<dopri5_controlled>(s);
+                run_node_to_node(stepper, sys, s, times, x, result, name);
+            } else {
+                dopri5_dense stepper(make_rk_controlled<dopri5_controlled>(s));
+                run_dense(stepper, sys, s, times, x, result, name);
+            }
+            break;
+        case integrator_kind::odeint_rkf78: {
+            // NOTE: odeint has no dense output for Fehlberg 7(8), so it stops at
+            // every output whatever node_to_node says.
+            auto stepper = make_rk_controlled<rkf78_controlled>(s);
+            run_node_to_node(stepper, sys, s, times, x, result, name);
+            break;
+        }
+        case integrator_kind::odeint_bulirsch_stoer:
+            if (s.node_to_node) {
+                bs_controlled stepper(s.abs_tol, s.rel_tol, error_weight_x, error_weight_dxdt, s.max_step);
+                run_node_to_node(stepper, sys, s, times, x, result, name);
+            } else {
+                bs_dense stepper(s.abs_tol, s.rel_tol, error_weight_x, error_weight_dxdt, s.max_step);
+                run_dense(stepper, sys, s, times, x, result, name);
+            }
+            break;
+        default:
+            fail(result, 1, fmt::format("odeint: {} is not an odeint integrator", name));
+            break;
+        }
+    } catch (const std::exception& e) {
+        // Rows integrated before the exception stay valid.
+        Eigen::Index first_unset = 1;
+        while (first_unset < result.y.rows() && !std::isnan(result.y(first_unset, 0))) ++first_unset;
+        fail(result, static_cast<std::size_t>(first_unset), fmt::format("odeint {}: {}", name, e.what()));
+    }
+    result.stats.rhs_calls = counter.calls();
+    return result;
+}
+
+} // namespace ocpaudit::detail

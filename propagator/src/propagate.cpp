@@ -1,0 +1,91 @@
+#include "ocpaudit/propagator/propagate.hpp"
+
+#include "control_interpolants.hpp"
+
+#include "ocpaudit/core/input_error.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <vector>
+
+namespace ocpaudit {
+
+namespace {
+
+std::string where(const phase& ph)
+{
+    return ph.name.empty() ? std::string("phase") : fmt::format("phase '{}'", ph.name);
+}
+
+void check_shape(const model& m, const phase& ph, bool with_costates)
+{
+    const auto nx = static_cast<std::size_t>(m.nx());
+    if (nx < 1 || nx * (with_costates ? 2 : 1) > detail::max_stack_components
+        || static_cast<std::size_t>(m.nu()) > detail::max_stack_components)
+        throw_input_error(where(ph) + ": model " + m.id(), fmt::format("nx = {}, nu = {}", m.nx(), m.nu()),
+                          fmt::format("at most {} propagated components", detail::max_stack_components));
+    if (ph.nodes() < 1 || ph.states.rows() != ph.nodes() || ph.states.cols() != m.nx())
+        throw_input_error(where(ph) + ": states", fmt::format("{} x {}", ph.states.rows(), ph.states.cols()),
+                          fmt::format("{} x {} (nodes x nx of {})", ph.nodes(), m.nx(), m.id()));
+    if (with_costates) {
+        if (!ph.costates) throw_input_error(where(ph) + ": costates", "none", "costates for the adjoint propagation");
+        if (ph.costates->rows() != ph.nodes() || ph.costates->cols() != m.nx())
+            throw_input_error(where(ph) + ": costates", fmt::format("{} x {}", ph.costates->rows(), ph.costates->cols()),
+                              fmt::format("{} x {} (nodes x nx of {})", ph.nodes(), m.nx(), m.id()));
+    }
+}
+
+phase_propagation run(const phase& ph, const integrator& integ, const rhs_function& rhs, const std::vector<double>& y0)
+{
+    const std::vector<double> times(ph.time.data(), ph.time.data() + ph.time.size());
+    integration_result r = integ.integrate(rhs, y0, times);
+    phase_propagation out;
+    out.success = r.success;
+    out.message = std::move(r.message);
+    out.states = std::move(r.y);
+    out.stats = r.stats;
+    return out;
+}
+
+} // namespace
+
+phase_propagation propagate_states(const model& m, const phase& ph, const control_interpolant& u,
+                                   const integrator& integ)
+{
+    check_shape(m, ph, false);
+    const auto nu = static_cast<std::size_t>(m.nu());
+    const rhs_function rhs = [&m, &u, nu](double t, std::span<const double> x, std::span<double> dxdt) {
+        std::array<double, detail::max_stack_components> control; // the first nu entries are written
+        const std::span<double> control_view(control.data(), nu);
+        u.evaluate(t, x, control_view);
+        m.dynamics(x, control_view, dxdt);
+    };
+    std::vector<double> y0(static_cast<std::size_t>(m.nx()));
+    for (Eigen::Index j = 0; j < m.nx(); ++j) y0[static_cast<std::size_t>(j)] = ph.states(0, j);
+    return run(ph, integ, rhs, y0);
+}
+
+phase_propagation propagate_with_adjoint(const model& m, const phase& ph, const control_interpolant& u,
+                                         const integrator& integ)
+{
+    check_shape(m, ph, true);
+    const auto nx = static_cast<std::size_t>(m.nx());
+    const auto nu = static_cast<std::size_t>(m.nu());
+    const rhs_function rhs = [&m, &u, nx, nu](double t, std::span<const double> y, std::span<double> dydt) {
+        std::array<double, detail::max_stack_components> control; // the first nu entries are written
+        const std::span<double> control_view(control.data(), nu);
+        const std::span<const double> x = y.first(nx), lambda = y.subspan(nx, nx);
+        u.evaluate(t, x, control_view);
+        m.dynamics(x, control_view, dydt.first(nx));
+        m.costate_dynamics(x, control_view, lambda, dydt.subspan(nx, nx));
+    };
+    std::vector<double> y0(2 * nx);
+    for (std::size_t j = 0; j < nx; ++j) {
+        y0[j] = ph.states(0, static_cast<Eigen::Index>(j));
+        y0[nx + j] = (*ph.costates)(0, static_cast<Eigen::Index>(j));
+    }
+    return run(ph, integ, rhs, y0);
+}
+
+} // namespace ocpaudit
