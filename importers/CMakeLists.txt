@@ -1,1 +1,13 @@
-# filled in by its owner
+add_library(ocpaudit_importers
+  src/hdf5_handle.cpp
+  src/sandbox.cpp
+  src/solution_codec.cpp
+  src/solution_reader.cpp
+  src/solution_writer.cpp)
+add_library(ocpaudit::importers ALIAS ocpaudit_importers)
+target_include_directories(ocpaudit_importers
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ocpaudit_importers
+  PUBLIC ocpaudit::core
+  PRIVATE hdf5::hdf5 fmt::fmt nlohmann_json::nlohmann_json)

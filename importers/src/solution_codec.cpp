@@ -1,0 +1,172 @@
+#include "solution_codec.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+
+namespace ocpaudit::detail {
+
+namespace {
+
+using json = nlohmann::json;
+using bytes = std::vector<std::uint8_t>;
+
+json encode_doubles(const double* data, Eigen::Index count)
+{
+    bytes raw(static_cast<std::size_t>(count) * sizeof(double));
+    if (!raw.empty()) std::memcpy(raw.data(), data, raw.size());
+    return json::binary(std::move(raw));
+}
+
+json encode_vector(const Eigen::VectorXd& v)
+{
+    return encode_doubles(v.data(), v.size());
+}
+
+json encode_matrix(const Eigen::MatrixXd& m)
+{
+    return {{"rows", m.rows()}, {"cols", m.cols()}, {"data", encode_doubles(m.data(), m.size())}};
+}
+
+template <class T, class F>
+json encode_optional(const std::optional<T>& value, F encode)
+{
+    return value ? encode(*value) : json(nullptr);
+}
+
+[[noreturn]] void malformed(const std::string& what)
+{
+    throw std::invalid_argument(what);
+}
+
+Eigen::Index checked_count(const json& j, const char* key, long limit)
+{
+    const auto& value = j.at(key);
+    if (!value.is_number_unsigned()) malformed(fmt::format("'{}' is not a count", key));
+    const auto n = value.get<std::uint64_t>();
+    if (n > static_cast<std::uint64_t>(limit)) malformed(fmt::format("'{}' = {} exceeds the limit {}", key, n, limit));
+    return static_cast<Eigen::Index>(n);
+}
+
+/// The bytes of @p count float64 values, checked before the caller allocates.
+const json::binary_t& checked_doubles(const json& j, Eigen::Index count)
+{
+    if (!j.is_binary()) malformed("node data is not a byte string");
+    const auto& raw = j.get_binary();
+    const auto expected = static_cast<std::size_t>(count) * sizeof(double);
+    if (raw.size() != expected) malformed(fmt::format("node data has {} bytes, expected {}", raw.size(), expected));
+    return raw;
+}
+
+Eigen::VectorXd decode_vector(const json& j, Eigen::Index n)
+{
+    const auto& raw = checked_doubles(j, n);
+    Eigen::VectorXd v(n);
+    if (n != 0) std::memcpy(v.data(), raw.data(), raw.size());
+    return v;
+}
+
+Eigen::MatrixXd decode_matrix(const json& j, Eigen::Index rows, const read_limits& limits)
+{
+    const auto r = checked_count(j, "rows", limits.max_nodes);
+    const auto c = checked_count(j, "cols", limits.max_components);
+    if (r != rows) malformed(fmt::format("a matrix has {} rows, expected {}", r, rows));
+    const auto& raw = checked_doubles(j.at("data"), r * c);
+    Eigen::MatrixXd m(r, c);
+    if (m.size() != 0) std::memcpy(m.data(), raw.data(), raw.size());
+    return m;
+}
+
+template <class T, class F>
+std::optional<T> decode_optional(const json& j, F decode)
+{
+    if (j.is_null()) return std::nullopt;
+    return decode(j);
+}
+
+} // namespace
+
+std::string encode_solution(const solution& sol)
+{
+    json phases = json::array();
+    for (const auto& p : sol.phases) {
+        phases.push_back({{"name", p.name},
+                          {"nodes", p.time.size()},
+                          {"time", encode_vector(p.time)},
+                          {"states", encode_matrix(p.states)},
+                          {"controls", encode_matrix(p.controls)},
+                          {"costates", encode_optional(p.costates, encode_matrix)},
+                          {"hamiltonian", encode_optional(p.hamiltonian, encode_vector)},
+                          {"control_multipliers", encode_optional(p.control_multipliers, encode_matrix)}});
+    }
+    json knots = json::array();
+    for (const auto& k : sol.knots) {
+        knots.push_back({{"kind", to_string(k.kind)},
+                         {"body", k.body},
+                         {"delta_v_size", k.delta_v ? k.delta_v->size() : 0},
+                         {"delta_v", encode_optional(k.delta_v, encode_vector)}});
+    }
+    const json j{{"source", sol.source},   {"format_version", sol.format_version},
+                 {"model", sol.model},     {"cost", to_string(sol.cost)},
+                 {"producer", sol.producer}, {"parameters", sol.parameters},
+                 {"phases", std::move(phases)}, {"knots", std::move(knots)}};
+    const auto raw = json::to_cbor(j);
+    return {raw.begin(), raw.end()};
+}
+
+solution decode_solution(const std::string& data, const read_limits& limits)
+{
+    try {
+        const json j = json::from_cbor(data.begin(), data.end());
+        solution sol;
+        sol.source = j.at("source").get<std::string>();
+        sol.format_version = j.at("format_version").get<int>();
+        sol.model = j.at("model").get<std::string>();
+        const auto cost = cost_kind_from_string(j.at("cost").get<std::string>());
+        if (!cost) malformed("unknown cost kind");
+        sol.cost = *cost;
+        sol.producer = j.at("producer").get<std::string>();
+        sol.parameters = j.at("parameters").get<std::map<std::string, double>>();
+
+        const auto& phases = j.at("phases");
+        if (!phases.is_array() || phases.empty() || phases.size() > static_cast<std::size_t>(limits.max_phases))
+            malformed("the phase list is empty, not a list or longer than the limit");
+        for (const auto& jp : phases) {
+            phase p;
+            p.name = jp.at("name").get<std::string>();
+            const auto n = checked_count(jp, "nodes", limits.max_nodes);
+            p.time = decode_vector(jp.at("time"), n);
+            p.states = decode_matrix(jp.at("states"), n, limits);
+            p.controls = decode_matrix(jp.at("controls"), n, limits);
+            const auto matrix = [&](const json& m) { return decode_matrix(m, n, limits); };
+            const auto vector = [&](const json& v) { return decode_vector(v, n); };
+            p.costates = decode_optional<Eigen::MatrixXd>(jp.at("costates"), matrix);
+            p.hamiltonian = decode_optional<Eigen::VectorXd>(jp.at("hamiltonian"), vector);
+            p.control_multipliers = decode_optional<Eigen::MatrixXd>(jp.at("control_multipliers"), matrix);
+            sol.phases.push_back(std::move(p));
+        }
+
+        const auto& knots = j.at("knots");
+        if (!knots.is_array() || knots.size() != sol.phases.size() - 1)
+            malformed("the knot count is not the phase count minus one");
+        for (const auto& jk : knots) {
+            knot k;
+            const auto kind = knot_kind_from_string(jk.at("kind").get<std::string>());
+            if (!kind) malformed("unknown knot kind");
+            k.kind = *kind;
+            k.body = jk.at("body").get<std::string>();
+            const auto size = checked_count(jk, "delta_v_size", limits.max_components);
+            k.delta_v = decode_optional<Eigen::VectorXd>(jk.at("delta_v"),
+                                                         [&](const json& v) { return decode_vector(v, size); });
+            sol.knots.push_back(std::move(k));
+        }
+        return sol;
+    } catch (const json::exception& e) {
+        malformed(e.what());
+    }
+}
+
+} // namespace ocpaudit::detail

@@ -1,0 +1,577 @@
+#include "ocpaudit/importers/solution_reader.hpp"
+
+#include "hdf5_handle.hpp"
+#include "sandbox.hpp"
+#include "solution_codec.hpp"
+
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/model_registry.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+namespace ocpaudit {
+
+namespace {
+
+using detail::hdf5_handle;
+
+constexpr int supported_format_version = 1;
+constexpr const char* format_tag = "ocpaudit-solution";
+
+// NOTE: bounds for metadata that read_limits does not cover. A real file has
+// a handful of short strings and parameters; a hostile one may declare
+// gigabytes, and these are checked before anything is allocated.
+constexpr std::size_t max_string_bytes = 64 * 1024;
+constexpr hsize_t max_parameters = 1024;
+constexpr std::size_t max_member_name_bytes = 256;
+/// Members listed in a message about a group's names.
+constexpr std::size_t max_listed_members = 10;
+
+/// Shape of a dataset: rank 1 (N) or rank 2 (N, columns). An expected extent
+/// of 0 stands for "any" (the node count of `time`, which sets N).
+struct shape {
+    int rank = 1;
+    std::array<hsize_t, 2> extent{0, 0};
+};
+
+std::string to_string(const shape& s, bool any_as_n = true)
+{
+    const auto one = [&](hsize_t e) { return e == 0 && any_as_n ? std::string("N") : std::to_string(e); };
+    return s.rank == 1 ? fmt::format("({})", one(s.extent[0]))
+                       : fmt::format("({},{})", one(s.extent[0]), one(s.extent[1]));
+}
+
+std::string join_path(const std::string& parent, const std::string& name)
+{
+    return parent == "/" ? "/" + name : parent + "/" + name;
+}
+
+std::string attribute_path(const std::string& object, const std::string& name)
+{
+    return object == "/" ? "/@" + name : object + "/@" + name;
+}
+
+std::string describe_type(hid_t type)
+{
+    const auto bits = H5Tget_size(type) * 8;
+    switch (H5Tget_class(type)) {
+    case H5T_INTEGER: return fmt::format("integer ({} bits)", bits);
+    case H5T_FLOAT: return fmt::format("float{}", bits);
+    case H5T_STRING: return "string";
+    case H5T_COMPOUND: return "compound";
+    case H5T_ENUM: return "enum";
+    case H5T_ARRAY: return "array";
+    case H5T_VLEN: return "variable-length sequence";
+    case H5T_OPAQUE: return "opaque";
+    case H5T_BITFIELD: return "bitfield";
+    case H5T_REFERENCE: return "reference";
+    case H5T_TIME: return "time";
+    default: return "an unknown type";
+    }
+}
+
+/// Comma-separated component names, each trimmed of surrounding blanks.
+std::vector<std::string> split_names(const std::string& text)
+{
+    std::vector<std::string> names;
+    std::size_t begin = 0;
+    for (;;) {
+        const auto end = text.find(',', begin);
+        auto item = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+        const auto first = item.find_first_not_of(" \t");
+        const auto last = item.find_last_not_of(" \t");
+        names.push_back(first == std::string::npos ? std::string() : item.substr(first, last - first + 1));
+        if (end == std::string::npos) return names;
+        begin = end + 1;
+    }
+}
+
+/// @throws input_error "<path>: found ..., expected ..." unless @p path names a
+///         readable regular file with an HDF5 signature.
+void check_readable_file(const std::string& path)
+{
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        throw_input_error(path, fmt::format("a file that cannot be opened ({})", std::strerror(errno)),
+                          "a readable HDF5 solution file");
+    struct stat info {};
+    const bool stat_ok = ::fstat(fd, &info) == 0;
+    ::close(fd);
+    if (!stat_ok || !S_ISREG(info.st_mode))
+        throw_input_error(path, "something that is not a regular file", "a readable HDF5 solution file");
+}
+
+struct attribute_names {
+    std::vector<std::string> names;
+    bool too_many = false;
+    bool overlong = false;
+};
+
+herr_t collect_attribute_name(hid_t /*object*/, const char* name, const H5A_info_t* /*info*/, void* data) noexcept
+{
+    auto* collected = static_cast<attribute_names*>(data);
+    collected->too_many = collected->names.size() == max_parameters;
+    collected->overlong = ::strnlen(name, max_member_name_bytes + 1) > max_member_name_bytes;
+    if (collected->too_many || collected->overlong) return 1;
+    try {
+        collected->names.emplace_back(name);
+    } catch (...) {
+        return -1; // NOTE: no exception may cross HDF5's C frames.
+    }
+    return 0;
+}
+
+class file_reader {
+public:
+    file_reader(std::string path, const read_limits& limits) : m_path(std::move(path)), m_limits(limits) {}
+
+    solution read()
+    {
+        check_readable_file(m_path);
+        detail::silence_hdf5_errors();
+        if (H5Fis_hdf5(m_path.c_str()) <= 0)
+            throw_input_error(m_path, "a file without an HDF5 signature", "an HDF5 solution file");
+        m_file = hdf5_handle(H5Fopen(m_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+        if (!m_file)
+            throw_input_error(m_path, fmt::format("a file HDF5 cannot open ({})", detail::hdf5_error_text()),
+                              "a well-formed HDF5 file");
+        const hdf5_handle root(H5Gopen2(m_file.get(), "/", H5P_DEFAULT), H5Gclose);
+        if (!root) fail("/", unreadable("group"), "a readable root group");
+
+        solution sol;
+        sol.source = m_path;
+        read_header(root.get(), sol);
+
+        const auto phases = open_object(root.get(), "/", "phases", H5I_GROUP);
+        const auto names = members(phases.get(), "/phases", static_cast<hsize_t>(m_limits.max_phases), "max_phases");
+        if (names.empty()) fail("/phases", "no phases", "at least one phase group /phases/0");
+        check_contiguous(names, "/phases", "phase");
+        for (std::size_t k = 0; k < names.size(); ++k) sol.phases.push_back(read_phase(phases.get(), k));
+
+        read_knots(root.get(), sol);
+        return sol;
+    }
+
+private:
+    std::string m_path;
+    read_limits m_limits;
+    hdf5_handle m_file;
+    std::unique_ptr<model> m_model;
+
+    [[noreturn]] void fail(const std::string& piece, const std::string& found, const std::string& expected) const
+    {
+        throw_input_error(m_path + ": " + piece, found, expected);
+    }
+
+    static std::string unreadable(const char* what)
+    {
+        return fmt::format("an unreadable {} (HDF5: {})", what, detail::hdf5_error_text());
+    }
+
+    bool has_link(hid_t loc, const std::string& piece, const char* name) const
+    {
+        const htri_t exists = H5Lexists(loc, name, H5P_DEFAULT);
+        if (exists < 0) fail(piece, unreadable("link"), "a readable link");
+        return exists > 0;
+    }
+
+    /// Opens the hard link @p name of @p loc, which must be an object of type @p want.
+    hdf5_handle open_object(hid_t loc, const std::string& parent, const char* name, H5I_type_t want) const
+    {
+        const auto piece = join_path(parent, name);
+        const char* expected = want == H5I_GROUP ? "a group" : "a dataset";
+        if (!has_link(loc, piece, name)) fail(piece, "nothing", expected);
+        H5L_info_t link{};
+        if (H5Lget_info(loc, name, &link, H5P_DEFAULT) < 0) fail(piece, unreadable("link"), expected);
+        // NOTE: a soft or external link could point anywhere, including into
+        // another file the auditor never asked to read; only hard links are
+        // followed.
+        if (link.type == H5L_TYPE_EXTERNAL) fail(piece, "an external link", fmt::format("{} in this file (links are refused)", expected));
+        if (link.type != H5L_TYPE_HARD) fail(piece, "a soft link", fmt::format("{} (links are refused)", expected));
+        hdf5_handle object(H5Oopen(loc, name, H5P_DEFAULT), H5Oclose);
+        if (!object) fail(piece, unreadable("object"), expected);
+        const H5I_type_t type = H5Iget_type(object.get());
+        if (type != want)
+            fail(piece, type == H5I_GROUP ? "a group" : type == H5I_DATASET ? "a dataset" : "a named datatype", expected);
+        return object;
+    }
+
+    /// Names of the members of @p group, refused beyond @p limit members.
+    std::vector<std::string> members(hid_t group, const std::string& piece, hsize_t limit, const char* limit_name) const
+    {
+        H5G_info_t info{};
+        if (H5Gget_info(group, &info) < 0) fail(piece, unreadable("group"), "a readable group");
+        if (info.nlinks > limit)
+            fail(piece, fmt::format("{} members", info.nlinks), fmt::format("at most {} (read_limits::{})", limit, limit_name));
+        std::vector<std::string> names;
+        for (hsize_t i = 0; i < info.nlinks; ++i) {
+            const ssize_t length = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+            if (length < 0) fail(piece, unreadable("member name"), "readable member names");
+            if (static_cast<std::size_t>(length) > max_member_name_bytes)
+                fail(piece, fmt::format("a member name of {} bytes", length), "decimal member names");
+            std::string name(static_cast<std::size_t>(length) + 1, '\0');
+            if (H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT) < 0)
+                fail(piece, unreadable("member name"), "readable member names");
+            name.resize(static_cast<std::size_t>(length));
+            names.push_back(std::move(name));
+        }
+        return names;
+    }
+
+    /// The members must be named 0 .. n-1 in decimal, without gaps or extras.
+    void check_contiguous(const std::vector<std::string>& names, const std::string& piece, const char* what) const
+    {
+        const auto n = names.size();
+        std::vector<bool> present(n, false);
+        for (const auto& name : names) {
+            const bool decimal = !name.empty() && name.size() <= 19 &&
+                                 name.find_first_not_of("0123456789") == std::string::npos &&
+                                 (name == "0" || name[0] != '0');
+            if (!decimal)
+                fail(join_path(piece, name), "an unexpected member",
+                     fmt::format("only {} groups named 0..{}", what, n - 1));
+            const auto index = std::stoull(name);
+            if (index < n) present[index] = true;
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+            if (present[k]) continue;
+            std::vector<std::string> listed(names.begin(), names.begin() + std::min(n, max_listed_members));
+            fail(join_path(piece, std::to_string(k)), fmt::format("nothing (members: {})", fmt::join(listed, ", ")),
+                 fmt::format("a {} group: {} groups are named 0..{} without gaps", what, what, n - 1));
+        }
+    }
+
+    std::optional<hdf5_handle> open_attribute(hid_t object, const std::string& piece, const char* name,
+                                              bool required, const char* expected) const
+    {
+        const htri_t exists = H5Aexists(object, name);
+        if (exists < 0) fail(piece, unreadable("attribute"), expected);
+        if (exists == 0) {
+            if (required) fail(piece, "no such attribute", expected);
+            return std::nullopt;
+        }
+        hdf5_handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+        if (!attr) fail(piece, unreadable("attribute"), expected);
+        const hdf5_handle space(H5Aget_space(attr.get()), H5Sclose);
+        if (!space) fail(piece, unreadable("dataspace"), expected);
+        const H5S_class_t cls = H5Sget_simple_extent_type(space.get());
+        const hssize_t points = H5Sget_simple_extent_npoints(space.get());
+        if (cls != H5S_SCALAR && !(cls == H5S_SIMPLE && points == 1))
+            fail(piece, cls == H5S_NULL ? std::string("an empty attribute") : fmt::format("{} values", points), fmt::format("one value: {}", expected));
+        return attr;
+    }
+
+    /// A string attribute: fixed length (as MATLAB writes, null- or
+    /// space-padded) or variable length (as h5py writes), ASCII or UTF-8.
+    std::optional<std::string> read_string(hid_t object, const std::string& object_path, const char* name,
+                                           bool required, const char* expected) const
+    {
+        const auto piece = attribute_path(object_path, name);
+        const auto attr = open_attribute(object, piece, name, required, expected);
+        if (!attr) return std::nullopt;
+        const hdf5_handle type(H5Aget_type(attr->get()), H5Tclose);
+        if (!type) fail(piece, unreadable("datatype"), expected);
+        if (H5Tget_class(type.get()) != H5T_STRING) fail(piece, describe_type(type.get()), expected);
+        const H5T_cset_t cset = H5Tget_cset(type.get());
+        const htri_t variable = H5Tis_variable_str(type.get());
+        if (variable < 0 || cset < 0) fail(piece, unreadable("string type"), expected);
+
+        hdf5_handle memory(H5Tcopy(H5T_C_S1), H5Tclose);
+        if (!memory || H5Tset_cset(memory.get(), cset) < 0) fail(piece, unreadable("string type"), expected);
+        if (variable > 0) {
+            char* value = nullptr;
+            if (H5Tset_size(memory.get(), H5T_VARIABLE) < 0 || H5Aread(attr->get(), memory.get(), &value) < 0)
+                fail(piece, unreadable("string"), expected);
+            const std::unique_ptr<char, herr_t (*)(void*)> owned(value, H5free_memory);
+            if (value == nullptr) return std::string();
+            const auto length = ::strnlen(value, max_string_bytes + 1);
+            if (length > max_string_bytes)
+                fail(piece, "a string longer than the limit", fmt::format("at most {} bytes", max_string_bytes));
+            return std::string(value, length);
+        }
+        const std::size_t size = H5Tget_size(type.get());
+        if (size == 0 || size > max_string_bytes)
+            fail(piece, fmt::format("a string of {} bytes", size), fmt::format("at most {} bytes", max_string_bytes));
+        std::string value(size, '\0');
+        if (H5Tset_size(memory.get(), size) < 0 || H5Tset_strpad(memory.get(), H5T_STR_NULLPAD) < 0 ||
+            H5Aread(attr->get(), memory.get(), value.data()) < 0)
+            fail(piece, unreadable("string"), expected);
+        value.resize(std::strlen(value.c_str()));
+        // NOTE: MATLAB pads fixed-length strings with blanks (H5T_STR_SPACEPAD).
+        value.erase(value.find_last_not_of(' ') + 1);
+        return value;
+    }
+
+    /// A numeric (integer or floating-point) scalar attribute, as a double.
+    double read_number(hid_t attr, const std::string& piece) const
+    {
+        const hdf5_handle type(H5Aget_type(attr), H5Tclose);
+        if (!type) fail(piece, unreadable("datatype"), "a float64 scalar");
+        const auto cls = H5Tget_class(type.get());
+        if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail(piece, describe_type(type.get()), "a float64 scalar");
+        double value = 0;
+        if (H5Aread(attr, H5T_NATIVE_DOUBLE, &value) < 0) fail(piece, unreadable("number"), "a float64 scalar");
+        return value;
+    }
+
+    void read_header(hid_t root, solution& sol)
+    {
+        const auto format = read_string(root, "/", "format", true, "the string 'ocpaudit-solution'");
+        if (*format != format_tag) fail("/@format", fmt::format("'{}'", *format), fmt::format("'{}'", format_tag));
+
+        const auto version = open_attribute(root, "/@format_version", "format_version", true, "the integer 1");
+        {
+            const hdf5_handle type(H5Aget_type(version->get()), H5Tclose);
+            if (!type) fail("/@format_version", unreadable("datatype"), "the integer 1");
+            if (H5Tget_class(type.get()) != H5T_INTEGER) fail("/@format_version", describe_type(type.get()), "an integer");
+            long long value = 0;
+            if (H5Aread(version->get(), H5T_NATIVE_LLONG, &value) < 0)
+                fail("/@format_version", unreadable("integer"), "the integer 1");
+            if (value != supported_format_version)
+                fail("/@format_version", fmt::format("{} (unsupported format version)", value),
+                     fmt::format("{}, the version this reader supports", supported_format_version));
+            sol.format_version = static_cast<int>(value);
+        }
+
+        sol.model = *read_string(root, "/", "model", true, "a string naming the dynamics model");
+        const auto cost_text = *read_string(root, "/", "cost", true, "'minimum-time' or 'mayer'");
+        const auto cost = cost_kind_from_string(cost_text);
+        if (!cost) fail("/@cost", fmt::format("'{}'", cost_text), "'minimum-time' or 'mayer'");
+        sol.cost = *cost;
+        sol.producer = read_string(root, "/", "producer", false, "a free-text string").value_or("");
+
+        sol.parameters = read_parameters(root);
+        try {
+            m_model = make_model(sol.model, sol.parameters);
+        } catch (const input_error& e) {
+            throw input_error(m_path + ": " + e.what());
+        }
+    }
+
+    std::map<std::string, double> read_parameters(hid_t root) const
+    {
+        const auto group = open_object(root, "/", "parameters", H5I_GROUP);
+        attribute_names names;
+        hsize_t position = 0;
+        if (H5Aiterate2(group.get(), H5_INDEX_NAME, H5_ITER_INC, &position, collect_attribute_name, &names) < 0)
+            fail("/parameters", unreadable("attribute list"), "readable parameter attributes");
+        if (names.too_many)
+            fail("/parameters", fmt::format("more than {} attributes", max_parameters), "one attribute per model parameter");
+        if (names.overlong)
+            fail("/parameters", fmt::format("an attribute name longer than {} bytes", max_member_name_bytes),
+                 "parameter names");
+        std::map<std::string, double> parameters;
+        for (const auto& name : names.names) {
+            const auto piece = attribute_path("/parameters", name);
+            const auto attr = open_attribute(group.get(), piece, name.c_str(), true, "a float64 scalar");
+            parameters[name] = read_number(attr->get(), piece);
+        }
+        return parameters;
+    }
+
+    enum class names_rule { none, required, if_present };
+
+    /// Reads a float64 dataset of @p expected shape into an N x columns matrix,
+    /// checking everything about it before the data is allocated and read.
+    Eigen::MatrixXd read_dataset(hid_t group, const std::string& group_path, const char* name, const shape& expected,
+                                 const std::array<hsize_t, 2>& limit, const std::array<const char*, 2>& limit_name,
+                                 names_rule rule = names_rule::none,
+                                 const std::vector<std::string>* names = nullptr) const
+    {
+        const auto piece = join_path(group_path, name);
+        const auto dataset = open_object(group, group_path, name, H5I_DATASET);
+        check_storage(dataset.get(), piece);
+
+        const hdf5_handle type(H5Dget_type(dataset.get()), H5Tclose);
+        if (!type) fail(piece, unreadable("datatype"), "float64");
+        const auto size = H5Tget_size(type.get());
+        // NOTE: float32 converts exactly; other float widths (which only a
+        // hand-made file has) are refused rather than trusted to a conversion.
+        if (H5Tget_class(type.get()) != H5T_FLOAT || (size != 4 && size != 8))
+            fail(piece, describe_type(type.get()), "float64");
+
+        const hdf5_handle space(H5Dget_space(dataset.get()), H5Sclose);
+        if (!space) fail(piece, unreadable("dataspace"), "a simple dataspace");
+        const auto expected_text = fmt::format("rank {} {}", expected.rank, to_string(expected));
+        if (H5Sget_simple_extent_type(space.get()) != H5S_SIMPLE) fail(piece, "a scalar or empty dataspace", expected_text);
+        const int rank = H5Sget_simple_extent_ndims(space.get());
+        if (rank < 0 || rank > H5S_MAX_RANK) fail(piece, unreadable("dataspace"), expected_text);
+        std::array<hsize_t, H5S_MAX_RANK> dims{};
+        if (H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0) fail(piece, unreadable("dataspace"), expected_text);
+        shape found{rank, {dims[0], rank > 1 ? dims[1] : 0}};
+        if (rank != expected.rank) {
+            std::vector<hsize_t> extents(dims.begin(), dims.begin() + rank);
+            fail(piece, fmt::format("rank {} ({})", rank, fmt::join(extents, ",")), expected_text);
+        }
+        for (int d = 0; d < rank; ++d) {
+            if (dims[d] > limit[d])
+                fail(piece, to_string(found, false), fmt::format("at most {} {}", limit[d], limit_name[d]));
+        }
+        for (int d = 0; d < rank; ++d) {
+            if (expected.extent[d] != 0 && dims[d] != expected.extent[d]) fail(piece, to_string(found, false), to_string(expected));
+        }
+        if (rule != names_rule::none) check_names(dataset.get(), piece, rule, *names);
+
+        const auto rows = static_cast<Eigen::Index>(dims[0]);
+        const auto cols = rank > 1 ? static_cast<Eigen::Index>(dims[1]) : Eigen::Index{1};
+        Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> data(rows, cols);
+        if (data.size() > 0 && H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+            fail(piece, unreadable("data"), "readable float64 data");
+        for (Eigen::Index i = 0; i < rows; ++i) {
+            for (Eigen::Index j = 0; j < cols; ++j) {
+                if (std::isfinite(data(i, j))) continue;
+                fail(rank == 1 ? fmt::format("{}[{}]", piece, i) : fmt::format("{}[{},{}]", piece, i, j),
+                     fmt::format("{}", data(i, j)), "a finite number");
+            }
+        }
+        return data;
+    }
+
+    /// Data of the solution must live in this file.
+    void check_storage(hid_t dataset, const std::string& piece) const
+    {
+        const hdf5_handle dcpl(H5Dget_create_plist(dataset), H5Pclose);
+        if (!dcpl) fail(piece, unreadable("creation property list"), "a readable dataset");
+        const H5D_layout_t layout = H5Pget_layout(dcpl.get());
+        if (layout == H5D_VIRTUAL)
+            fail(piece, "a virtual dataset (mapped from other datasets or files)", "data stored in this file");
+        if (layout < 0) fail(piece, unreadable("layout"), "a readable dataset");
+        const int external = H5Pget_external_count(dcpl.get());
+        if (external != 0)
+            fail(piece, external < 0 ? unreadable("external file list") : fmt::format("external storage in {} raw file(s)", external),
+                 "data stored in this file");
+    }
+
+    void check_names(hid_t dataset, const std::string& piece, names_rule rule, const std::vector<std::string>& names) const
+    {
+        const auto wanted = fmt::format("'{}' (model {}, in this order)", fmt::join(names, ","), m_model->id());
+        const auto text = read_string(dataset, piece, "names", rule == names_rule::required, wanted.c_str());
+        if (!text) return;
+        if (split_names(*text) != names) fail(attribute_path(piece, "names"), fmt::format("'{}'", *text), wanted);
+    }
+
+    phase read_phase(hid_t phases, std::size_t k) const
+    {
+        const auto name = std::to_string(k);
+        const auto path = join_path("/phases", name);
+        const auto group = open_object(phases, "/phases", name.c_str(), H5I_GROUP);
+        const auto g = group.get();
+        const auto nodes = static_cast<hsize_t>(m_limits.max_nodes);
+        const auto components = static_cast<hsize_t>(m_limits.max_components);
+        const std::array<hsize_t, 2> limit{nodes, components};
+        const std::array<const char*, 2> limit_name{"nodes (read_limits::max_nodes)",
+                                                    "columns (read_limits::max_components)"};
+        const auto nx = static_cast<hsize_t>(m_model->nx());
+        const auto nu = static_cast<hsize_t>(m_model->nu());
+
+        phase p;
+        p.name = read_string(g, path, "name", false, "a string").value_or("");
+        p.time = read_dataset(g, path, "time", shape{1, {0, 0}}, limit, limit_name).col(0);
+        const auto n = static_cast<hsize_t>(p.time.size());
+        const auto time_path = join_path(path, "time");
+        if (n < 2) fail(time_path, fmt::format("{} node(s)", n), "at least 2 nodes");
+        for (Eigen::Index i = 1; i < p.time.size(); ++i) {
+            if (!(p.time(i) > p.time(i - 1)))
+                fail(fmt::format("{}[{}]", time_path, i), fmt::format("{} after {}", p.time(i), p.time(i - 1)),
+                     "strictly increasing times");
+        }
+        p.states = read_dataset(g, path, "states", shape{2, {n, nx}}, limit, limit_name, names_rule::required,
+                                &m_model->state_names());
+        p.controls = read_dataset(g, path, "controls", shape{2, {n, nu}}, limit, limit_name, names_rule::required,
+                                  &m_model->control_names());
+        if (has_link(g, join_path(path, "costates"), "costates"))
+            p.costates = read_dataset(g, path, "costates", shape{2, {n, nx}}, limit, limit_name, names_rule::required,
+                                      &m_model->costate_names());
+        if (has_link(g, join_path(path, "hamiltonian"), "hamiltonian"))
+            p.hamiltonian = read_dataset(g, path, "hamiltonian", shape{1, {n, 0}}, limit, limit_name).col(0);
+        if (has_link(g, join_path(path, "control_multipliers"), "control_multipliers"))
+            p.control_multipliers = read_dataset(g, path, "control_multipliers", shape{2, {n, nu}}, limit, limit_name,
+                                                 names_rule::if_present, &m_model->control_names());
+        return p;
+    }
+
+    void read_knots(hid_t root, solution& sol) const
+    {
+        const auto wanted = sol.phases.size() - 1;
+        const auto expected = fmt::format("{} knot group(s), one per junction of {} phase(s)", wanted, sol.phases.size());
+        if (!has_link(root, "/knots", "knots")) {
+            if (wanted == 0) return;
+            fail("/knots", "nothing", expected);
+        }
+        const auto knots = open_object(root, "/", "knots", H5I_GROUP);
+        const auto names = members(knots.get(), "/knots", static_cast<hsize_t>(m_limits.max_phases), "max_phases");
+        if (names.size() != wanted) fail("/knots", fmt::format("{} member(s)", names.size()), expected);
+        check_contiguous(names, "/knots", "knot");
+        const std::array<hsize_t, 2> limit{static_cast<hsize_t>(m_limits.max_components), 0};
+        const std::array<const char*, 2> limit_name{"entries (read_limits::max_components)", ""};
+        const auto nx = static_cast<hsize_t>(m_model->nx());
+        for (std::size_t k = 0; k < wanted; ++k) {
+            const auto name = std::to_string(k);
+            const auto path = join_path("/knots", name);
+            const auto group = open_object(knots.get(), "/knots", name.c_str(), H5I_GROUP);
+            knot kn;
+            const auto kind_text =
+                *read_string(group.get(), path, "kind", true, "'continuous', 'swingby', 'impulse' or 'stay'");
+            const auto kind = knot_kind_from_string(kind_text);
+            if (!kind)
+                fail(attribute_path(path, "kind"), fmt::format("'{}'", kind_text),
+                     "'continuous', 'swingby', 'impulse' or 'stay'");
+            kn.kind = *kind;
+            kn.body = read_string(group.get(), path, "body", false, "a string").value_or("");
+            if (has_link(group.get(), join_path(path, "delta_v"), "delta_v"))
+                kn.delta_v = read_dataset(group.get(), path, "delta_v", shape{1, {nx, 0}}, limit, limit_name).col(0);
+            sol.knots.push_back(std::move(kn));
+        }
+    }
+};
+
+// NOTE: a message from the child is our own text, but it crossed a process
+// boundary from a process HDF5 may have corrupted; it is cut to a sane length.
+constexpr std::size_t max_message_bytes = 4096;
+
+} // namespace
+
+solution read_solution_in_process(const std::string& path, const read_limits& limits)
+{
+    return file_reader(path, limits).read();
+}
+
+solution read_solution(const std::string& path, const read_limits& limits)
+{
+    check_readable_file(path);
+    const detail::sandbox_limits sandbox{limits.timeout_seconds, limits.memory_bytes, limits.memory_bytes};
+    auto result = detail::run_sandboxed(
+        [&] { return detail::encode_solution(read_solution_in_process(path, limits)); }, sandbox);
+    switch (result.status) {
+    case detail::child_result::kind::ok:
+        try {
+            return detail::decode_solution(result.payload, limits);
+        } catch (const std::invalid_argument& e) {
+            throw input_error(fmt::format("{}: the reader process sent a malformed result ({})", path, e.what()));
+        }
+    case detail::child_result::kind::input_error:
+        if (result.payload.size() > max_message_bytes) result.payload.resize(max_message_bytes);
+        throw input_error(result.payload);
+    case detail::child_result::kind::failure:
+        break;
+    }
+    if (result.payload.size() > max_message_bytes) result.payload.resize(max_message_bytes);
+    throw input_error(fmt::format("{}: HDF5 {} while reading the file; expected a well-formed solution file", path,
+                                  result.payload));
+}
+
+} // namespace ocpaudit
