@@ -1,0 +1,38 @@
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(MUPARSER IMPORTED_TARGET muparser)
+endif()
+if(TARGET PkgConfig::MUPARSER)
+  set(ocpaudit_muparser PkgConfig::MUPARSER)
+else()
+  find_library(MUPARSER_LIBRARY NAMES muparser REQUIRED)
+  find_path(MUPARSER_INCLUDE_DIR NAMES muParser.h REQUIRED)
+  add_library(ocpaudit_muparser_lib UNKNOWN IMPORTED)
+  set_target_properties(ocpaudit_muparser_lib PROPERTIES
+    IMPORTED_LOCATION ${MUPARSER_LIBRARY}
+    INTERFACE_INCLUDE_DIRECTORIES ${MUPARSER_INCLUDE_DIR})
+  set(ocpaudit_muparser ocpaudit_muparser_lib)
+endif()
+
+add_library(ocpaudit_cases
+  src/event_constraint.cpp
+  src/event_variables.cpp
+  src/event_program.cpp
+  src/load_case.cpp
+  src/check_event_constraints.cpp)
+add_library(ocpaudit::cases ALIAS ocpaudit_cases)
+target_include_directories(ocpaudit_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# NOTE: check_result is a plain struct; the header is enough until the checks
+# library exists, and linking it then brings to_string/overall_verdict along.
+if(TARGET ocpaudit_checks)
+  target_link_libraries(ocpaudit_cases PUBLIC ocpaudit_checks)
+else()
+  target_include_directories(ocpaudit_cases PUBLIC ${PROJECT_SOURCE_DIR}/checks/include)
+endif()
+target_link_libraries(ocpaudit_cases
+  PUBLIC ocpaudit::core Eigen3::Eigen
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json ${ocpaudit_muparser})
+
+if(OCPAUDIT_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// A case: the optimal-control problem a solution claims to solve (model,
+/// parameters, cost, boundary conditions as event constraints), the thresholds
+/// to check it with, and the verdicts its reference solutions must get.
+/// Read from a case file by load_case() (see cases/README.md for the format).
+
+#include "ocpaudit/cases/event_constraint.hpp"
+#include "ocpaudit/cases/event_program.hpp"
+#include "ocpaudit/core/solution.hpp"
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ocpaudit {
+
+/// A body on a circular coplanar orbit.
+struct case_body {
+    std::string name;                   ///< lower case, e.g. "earth"; variable a_<name>
+    double a = 0.0;                     ///< orbit radius, DU
+    std::optional<double> mu_km3_s2;    ///< gravitational parameter, for swing-bys
+    std::optional<double> radius_km;
+};
+
+/// What ocpaudit must conclude on one solution of the case.
+struct case_expectation {
+    std::string verdict;                      ///< "pass" | "fail" | "inconclusive" | "error"
+    std::vector<std::string> failing_checks;  ///< exactly the checks with status fail
+    std::vector<std::string> inconclusive_checks; ///< exactly the checks with status inconclusive
+};
+
+/// A solution file of the case and its expectation.
+struct case_solution {
+    std::filesystem::path file;   ///< absolute (resolved against the case file's folder)
+    case_expectation expected;
+};
+
+struct case_definition {
+    std::string source;                          ///< the case file, for messages
+    std::string name;
+    std::string description;
+    std::string model;                           ///< model id, e.g. "sail2d-polar"
+    std::map<std::string, double> parameters;    ///< e.g. beta, mu
+    cost_kind cost = cost_kind::minimum_time;
+    std::vector<case_body> bodies;
+    std::map<std::string, double> constants;
+    std::vector<event_constraint> events;
+    double event_tolerance = 0.0;                ///< on the solution's nodes
+    double propagated_event_tolerance = 0.0;     ///< on the propagated final state
+    /// Per-check thresholds (check name -> value); a check not named uses the CLI default.
+    std::map<std::string, double> thresholds;
+    std::vector<case_solution> solutions;        ///< at least one; the first is the default
+
+    /// The events parsed once at load, bound to variables(); shared by copies.
+    std::shared_ptr<const event_program> program;
+};
+
+} // namespace ocpaudit

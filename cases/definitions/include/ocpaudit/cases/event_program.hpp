@@ -1,0 +1,44 @@
+#pragma once
+/// @file
+/// The event constraints of a case, each expression parsed once by muparser and
+/// bound to one value slot per event variable.
+
+#include "ocpaudit/cases/event_constraint.hpp"
+#include "ocpaudit/cases/event_variables.hpp"
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace ocpaudit {
+
+class event_program {
+public:
+    /// Parses every expression. @p source names the case file and @p pointer_prefix
+    /// the JSON array holding the constraints (e.g. "/events/constraints"), for messages.
+    /// @throws input_error "<source>: <prefix>/<i>/expression: found '<expr>' (<muparser
+    ///         message or unknown variable>), expected ..." on a syntax error or unknown name.
+    event_program(event_variables variables, std::vector<event_constraint> constraints,
+                  const std::string& source, const std::string& pointer_prefix);
+    ~event_program();
+    event_program(const event_program&) = delete;
+    event_program& operator=(const event_program&) = delete;
+    event_program(event_program&&) noexcept;
+    event_program& operator=(event_program&&) noexcept;
+
+    [[nodiscard]] const event_variables& variables() const;
+    [[nodiscard]] const std::vector<event_constraint>& constraints() const;
+
+    /// Value of each constraint expression, in constraints() order, with the
+    /// variables set to @p values (variables() order, e.g. from event_variables::bind).
+    /// A numerical failure (NaN, division by zero) is a non-finite value, never thrown.
+    /// Safe to call from several threads (the slots are guarded).
+    [[nodiscard]] std::vector<double> evaluate(std::span<const double> values) const;
+
+private:
+    struct impl;
+    std::unique_ptr<impl> m_impl;
+};
+
+} // namespace ocpaudit

@@ -1,0 +1,123 @@
+#include "ocpaudit/cases/check_event_constraints.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <limits>
+
+namespace ocpaudit {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+std::string bounds_text(const event_constraint& c)
+{
+    if (c.lower == c.upper) return fmt::format("= {:.17g}", c.lower);
+    return fmt::format("in [{:.17g}, {:.17g}]", c.lower, c.upper);
+}
+
+check_result event_result(const event_constraint& c, double value, double tolerance, bool propagated,
+                          const solution& sol)
+{
+    check_result r;
+    r.name = propagated ? fmt::format("event:{}:propagated", c.name) : fmt::format("event:{}", c.name);
+    r.threshold = tolerance;
+    r.unit = "canonical";
+    const auto last = sol.phases.empty() ? 0 : sol.phases.size() - 1;
+    r.where = propagated ? fmt::format("propagated state at the last node of phase {}", last)
+                         : fmt::format("nodes of {}", sol.source.empty() ? "the solution" : sol.source);
+    r.value = event_violation(c, value);
+    r.detail = fmt::format("{} = {:.17g}, required {} (expression '{}')", c.name, value, bounds_text(c), c.expression);
+    if (!std::isfinite(value)) {
+        r.status = check_status::inconclusive;
+        r.detail += "; the expression is not finite here";
+    } else {
+        r.status = r.value <= tolerance ? check_status::pass : check_status::fail;
+    }
+    return r;
+}
+
+} // namespace
+
+std::vector<check_result> check_event_constraints(const case_definition& c, const solution& sol,
+                                                  const std::optional<Eigen::VectorXd>& propagated_final_state)
+{
+    std::vector<check_result> out;
+    if (!c.program || c.program->constraints().empty()) return out;
+    const auto& constraints = c.program->constraints();
+    const auto& vars = c.program->variables();
+
+    const auto on_nodes = c.program->evaluate(vars.bind(sol));
+    for (std::size_t i = 0; i < constraints.size(); ++i)
+        if (constraints[i].on != event_target::propagated)
+            out.push_back(event_result(constraints[i], on_nodes[i], c.event_tolerance, false, sol));
+
+    std::vector<double> on_propagated;
+    if (propagated_final_state) on_propagated = c.program->evaluate(vars.bind(sol, propagated_final_state));
+    for (std::size_t i = 0; i < constraints.size(); ++i) {
+        if (constraints[i].on == event_target::solution) continue;
+        if (propagated_final_state) {
+            out.push_back(event_result(constraints[i], on_propagated[i], c.propagated_event_tolerance, true, sol));
+        } else {
+            check_result r;
+            r.name = fmt::format("event:{}:propagated", constraints[i].name);
+            r.status = check_status::skipped;
+            r.value = nan;
+            r.threshold = c.propagated_event_tolerance;
+            r.unit = "canonical";
+            r.detail = fmt::format("no propagated final state (expression '{}')", constraints[i].expression);
+            out.push_back(std::move(r));
+        }
+    }
+    return out;
+}
+
+check_result check_case_parameters(const case_definition& c, const solution& sol)
+{
+    check_result r;
+    r.name = "case_parameters";
+    r.threshold = case_parameter_tolerance;
+    r.unit = "relative";
+    r.where = fmt::format("{} against {}", sol.source.empty() ? "the solution" : sol.source, c.source);
+    std::vector<std::string> problems;
+    if (sol.model != c.model) problems.push_back(fmt::format("model '{}', the case has '{}'", sol.model, c.model));
+    if (sol.cost != c.cost)
+        problems.push_back(fmt::format("cost '{}', the case has '{}'", to_string(sol.cost), to_string(c.cost)));
+    double worst = 0.0;
+    for (const auto& [name, expected] : c.parameters) {
+        const auto it = sol.parameters.find(name);
+        if (it == sol.parameters.end()) {
+            problems.push_back(fmt::format("no parameter {} (the case has {:.17g})", name, expected));
+            worst = std::numeric_limits<double>::infinity();
+            continue;
+        }
+        const double rel = std::abs(it->second - expected) / std::max(1.0, std::abs(expected));
+        if (!(rel <= case_parameter_tolerance))
+            problems.push_back(fmt::format("{} = {:.17g}, the case has {:.17g}", name, it->second, expected));
+        if (!(rel <= worst)) worst = rel;
+    }
+    for (const auto& [name, value] : sol.parameters)
+        if (!c.parameters.contains(name)) problems.push_back(fmt::format("parameter {} = {:.17g} not in the case", name, value));
+    r.value = worst;
+    if (problems.empty()) {
+        r.status = check_status::pass;
+        r.detail = fmt::format("model '{}', cost '{}', parameters as declared", c.model, to_string(c.cost));
+    } else {
+        r.status = check_status::fail;
+        r.detail = fmt::format("solution differs from case '{}': {}", c.name, fmt::join(problems, "; "));
+    }
+    return r;
+}
+
+std::vector<check_result> check_case(const case_definition& c, const solution& sol,
+                                     const std::optional<Eigen::VectorXd>& propagated_final_state)
+{
+    std::vector<check_result> out{check_case_parameters(c, sol)};
+    auto events = check_event_constraints(c, sol, propagated_final_state);
+    out.insert(out.end(), std::make_move_iterator(events.begin()), std::make_move_iterator(events.end()));
+    return out;
+}
+
+} // namespace ocpaudit

@@ -1,0 +1,101 @@
+#include "ocpaudit/cases/event_variables.hpp"
+
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/units.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace ocpaudit {
+
+namespace {
+
+template <class... Ts>
+struct overloaded : Ts... {
+    using Ts::operator()...;
+};
+
+const char* suffix(endpoint end) { return end == endpoint::initial ? "_0" : "_f"; }
+
+} // namespace
+
+event_variables event_variables::endpoints(const std::vector<std::string>& state_names)
+{
+    event_variables vars;
+    for (const auto end : {endpoint::initial, endpoint::final}) {
+        for (std::size_t j = 0; j < state_names.size(); ++j)
+            vars.add(state_names[j] + suffix(end), state_source{end, static_cast<int>(j)});
+        vars.add(std::string("t") + suffix(end), time_source{end});
+    }
+    vars.add("pi", fixed_source{units::pi});
+    return vars;
+}
+
+bool event_variables::add(const std::string& name, event_variable_source source)
+{
+    if (contains(name)) return false;
+    m_variables.push_back({name, source});
+    return true;
+}
+
+bool event_variables::contains(const std::string& name) const
+{
+    return std::any_of(m_variables.begin(), m_variables.end(), [&](const auto& v) { return v.name == name; });
+}
+
+std::vector<std::string> event_variables::names() const
+{
+    std::vector<std::string> out;
+    out.reserve(m_variables.size());
+    for (const auto& v : m_variables) out.push_back(v.name);
+    return out;
+}
+
+std::vector<double> event_variables::bind(const solution& sol,
+                                          const std::optional<Eigen::VectorXd>& propagated_final) const
+{
+    if (sol.phases.empty()) throw_input_error(sol.source + ": /phases", "no phase", "at least one phase");
+    const auto last = sol.phases.size() - 1;
+    const auto phase_of = [&](endpoint end) -> const phase& {
+        const std::size_t k = end == endpoint::initial ? 0 : last;
+        const auto& ph = sol.phases[k];
+        if (ph.nodes() == 0)
+            throw_input_error(fmt::format("{}: /phases/{}/time", sol.source, k), "no node", "at least one node");
+        return ph;
+    };
+    std::vector<double> values;
+    values.reserve(m_variables.size());
+    for (const auto& var : m_variables) {
+        values.push_back(std::visit(
+            overloaded{
+                [&](const state_source& s) {
+                    if (s.end == endpoint::final && propagated_final) {
+                        if (s.component >= propagated_final->size())
+                            throw_input_error(fmt::format("propagated final state of {}", sol.source),
+                                              fmt::format("{} components", propagated_final->size()),
+                                              fmt::format("at least {} for '{}'", s.component + 1, var.name));
+                        return (*propagated_final)(s.component);
+                    }
+                    const auto& ph = phase_of(s.end);
+                    if (s.component >= ph.states.cols() || ph.states.rows() == 0)
+                        throw_input_error(
+                            fmt::format("{}: /phases/{}/states", sol.source, s.end == endpoint::initial ? 0 : last),
+                            fmt::format("{} x {}", ph.states.rows(), ph.states.cols()),
+                            fmt::format("a row per node and at least {} columns for '{}'", s.component + 1,
+                                                        var.name));
+                    return s.end == endpoint::initial ? ph.states(0, s.component)
+                                                      : ph.states(ph.states.rows() - 1, s.component);
+                },
+                [&](const time_source& s) {
+                    const auto& ph = phase_of(s.end);
+                    return s.end == endpoint::initial ? ph.t0() : ph.tf();
+                },
+                [](const fixed_source& s) { return s.value; },
+            },
+            var.source));
+    }
+    return values;
+}
+
+} // namespace ocpaudit
