@@ -1,0 +1,188 @@
+// The planar sail model (Stevens 2002, ch. III, eq. 2-3) against oracles that
+// do not share its algebra: central finite differences of H for dH/dalpha,
+// d2H/dalpha2 and the costate equations lambda' = -dH/dx, brute-force
+// minimisation of H over alpha for the steering law, and Kepler for beta = 0.
+
+#include "ocpaudit/core/sail2d_polar.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace {
+
+using ocpaudit::sail2d_polar;
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+constexpr double half_pi = 1.57079632679489661923;
+constexpr double beta = 0.17; // thesis value for the Earth-Mars case
+constexpr double mu = 1.0;    // canonical units
+constexpr int samples = 200;
+
+struct sample {
+    std::array<double, 4> x;
+    std::array<double, 4> lambda;
+    double alpha;
+};
+
+/// States in a heliocentric band r in [0.5, 2] AU with sub-escape speeds,
+/// costates of the magnitude the thesis solutions show (|lambda| <= 15).
+std::vector<sample> random_samples(unsigned seed)
+{
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> r(0.5, 2.0), th(0.0, 6.283), vr(-0.3, 0.3), vt(0.5, 1.5),
+        lam(-15.0, 15.0), alpha(-half_pi, half_pi);
+    std::vector<sample> out;
+    for (int i = 0; i < samples; ++i)
+        out.push_back({{r(rng), th(rng), vr(rng), vt(rng)}, {lam(rng), lam(rng), lam(rng), lam(rng)}, alpha(rng)});
+    return out;
+}
+
+double hamiltonian(const sail2d_polar& m, const std::array<double, 4>& x, double alpha,
+                   const std::array<double, 4>& lambda)
+{
+    const std::array<double, 1> u{alpha};
+    return m.hamiltonian(x, u, lambda, 1.0);
+}
+
+/// Scale of the alpha-dependent part of H: beta mu / r^2 (|lambda_u| + |lambda_v|).
+/// With g(alpha) = lu cos^3 + lv cos^2 sin = (lu (3c + cos 3a) + lv (s + sin 3a)) / 4,
+/// the k-th alpha-derivative of H is bounded by (3 + 3^k) / 4 times it.
+double sail_scale(const sample& s) { return beta * mu / (s.x[0] * s.x[0]) * (std::abs(s.lambda[2]) + std::abs(s.lambda[3])); }
+
+TEST(sail2d_polar, gradient_u_matches_central_difference_of_h)
+{
+    const sail2d_polar m(beta, mu);
+    // NOTE: h = 1e-5 ~ cbrt(eps) balances truncation h^2/6 |H'''| against
+    // rounding eps |H| / h; the tolerance is 10 times that bound.
+    constexpr double h = 1e-5;
+    for (const sample& s : random_samples(1)) {
+        const std::array<double, 1> u{s.alpha};
+        std::array<double, 1> grad{};
+        m.hamiltonian_gradient_u(s.x, u, s.lambda, grad);
+        const double fd = (hamiltonian(m, s.x, s.alpha + h, s.lambda) - hamiltonian(m, s.x, s.alpha - h, s.lambda)) / (2 * h);
+        const double H = std::abs(hamiltonian(m, s.x, s.alpha, s.lambda)) + 1.0;
+        const double tol = 10.0 * (h * h / 6.0 * 7.5 * sail_scale(s) + 4.0 * eps * H / h);
+        EXPECT_NEAR(grad[0], fd, tol) << "alpha = " << s.alpha;
+    }
+}
+
+TEST(sail2d_polar, hessian_u_matches_second_central_difference_of_h)
+{
+    const sail2d_polar m(beta, mu);
+    // NOTE: h = 2e-4 ~ (eps |H| / S)^(1/4) balances truncation h^2/12 |H''''|
+    // against rounding 4 eps |H| / h^2; the tolerance is 10 times that bound.
+    constexpr double h = 2e-4;
+    for (const sample& s : random_samples(2)) {
+        const std::array<double, 1> u{s.alpha};
+        std::array<double, 1> hess{};
+        m.hamiltonian_hessian_u(s.x, u, s.lambda, hess);
+        const double h0 = hamiltonian(m, s.x, s.alpha, s.lambda);
+        const double fd = (hamiltonian(m, s.x, s.alpha + h, s.lambda) - 2.0 * h0 + hamiltonian(m, s.x, s.alpha - h, s.lambda)) / (h * h);
+        const double tol = 10.0 * (h * h / 12.0 * 21.0 * sail_scale(s) + 8.0 * eps * (std::abs(h0) + 1.0) / (h * h));
+        EXPECT_NEAR(hess[0], fd, tol) << "alpha = " << s.alpha;
+    }
+}
+
+TEST(sail2d_polar, costate_dynamics_are_minus_dh_dx)
+{
+    const sail2d_polar m(beta, mu);
+    // NOTE: h = 1e-6 per component. On r >= 0.5 the third x-derivatives of H
+    // stay below ~1e4 (the worst term is 24 mu lambda_u / r^5), so truncation is
+    // below 1e4 h^2 / 6 ~ 2e-9, and rounding below 4 eps |H| / h ~ 1e-8 for |H| <= 20.
+    constexpr double h = 1e-6;
+    constexpr double tol = 1e-7;
+    for (const sample& s : random_samples(3)) {
+        const std::array<double, 1> u{s.alpha};
+        std::array<double, 4> dlambda{};
+        m.costate_dynamics(s.x, u, s.lambda, dlambda);
+        for (int j = 0; j < 4; ++j) {
+            auto xp = s.x, xm = s.x;
+            xp[j] += h;
+            xm[j] -= h;
+            const double fd = (hamiltonian(m, xp, s.alpha, s.lambda) - hamiltonian(m, xm, s.alpha, s.lambda)) / (xp[j] - xm[j]);
+            EXPECT_NEAR(dlambda[j], -fd, tol) << "component " << j << " at r = " << s.x[0];
+        }
+    }
+}
+
+TEST(sail2d_polar, steering_law_minimises_h_over_a_fine_grid)
+{
+    const sail2d_polar m(beta, mu);
+    constexpr int grid = 200001;
+    constexpr double spacing = 2 * half_pi / (grid - 1);
+    // NOTE: H at the law's angle may exceed the exact minimum only by rounding
+    // of H itself: a few ulps of the largest term of lambda . f.
+    constexpr double rounding_ulps = 16.0;
+    // NOTE: a minimum counts as unique when every grid angle farther than
+    // 0.01 rad from the argmin has H above it by 1e-6 of the sail scale; near a
+    // minimum of curvature ~ S that margin is crossed at ~1.4e-3 rad.
+    constexpr double unique_radius = 0.01, unique_margin = 1e-6;
+    int unique_checked = 0;
+    for (const sample& s : random_samples(4)) {
+        std::array<double, 1> u{};
+        m.optimal_control(s.x, s.lambda, u);
+        ASSERT_GE(u[0], -half_pi);
+        ASSERT_LE(u[0], half_pi);
+        const double h_law = hamiltonian(m, s.x, u[0], s.lambda);
+        double h_min = std::numeric_limits<double>::infinity(), a_min = 0.0;
+        std::vector<double> hs(grid);
+        for (int i = 0; i < grid; ++i) {
+            const double a = -half_pi + i * spacing;
+            hs[i] = hamiltonian(m, s.x, a, s.lambda);
+            if (hs[i] < h_min) {
+                h_min = hs[i];
+                a_min = a;
+            }
+        }
+        const double scale = std::abs(s.lambda[0] * s.x[2]) + std::abs(s.lambda[1] * s.x[3] / s.x[0])
+                             + std::abs(s.lambda[2]) * (s.x[3] * s.x[3] / s.x[0] + mu / (s.x[0] * s.x[0]))
+                             + std::abs(s.lambda[3] * s.x[2] * s.x[3] / s.x[0]) + sail_scale(s);
+        EXPECT_LE(h_law, h_min + rounding_ulps * eps * scale) << "law alpha = " << u[0] << ", grid alpha = " << a_min;
+        double h_far = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < grid; ++i)
+            if (std::abs(-half_pi + i * spacing - a_min) > unique_radius) h_far = std::min(h_far, hs[i]);
+        if (h_far > h_min + unique_margin * sail_scale(s)) {
+            ++unique_checked;
+            EXPECT_LE(std::abs(u[0] - a_min), spacing) << "law alpha = " << u[0] << ", grid alpha = " << a_min;
+        }
+    }
+    EXPECT_GT(unique_checked, samples / 2) << "too few samples with a unique minimum to check the angle";
+}
+
+TEST(sail2d_polar, steering_law_handles_zero_lambda_v)
+{
+    // lambda_v = 0: H's sail part is beta mu lambda_u cos^3(alpha) / r^2, least at
+    // alpha = 0 when lambda_u < 0 and at the edge-on bounds (H part = 0) otherwise.
+    const sail2d_polar m(beta, mu);
+    const std::array<double, 4> x{1.0, 0.0, 0.0, 1.0};
+    std::array<double, 1> u{};
+    m.optimal_control(x, std::array<double, 4>{0.0, 0.0, -2.0, 0.0}, u);
+    EXPECT_EQ(u[0], 0.0);
+    m.optimal_control(x, std::array<double, 4>{0.0, 0.0, 2.0, 0.0}, u);
+    EXPECT_EQ(std::abs(u[0]), half_pi);
+}
+
+TEST(sail2d_polar, zero_beta_is_kepler)
+{
+    const sail2d_polar m(0.0, mu);
+    for (const sample& s : random_samples(5)) {
+        const std::array<double, 1> u{s.alpha};
+        std::array<double, 4> f{};
+        m.dynamics(s.x, u, f);
+        const double r = s.x[0], vr = s.x[2], vt = s.x[3];
+        // Polar Kepler: r' = u, theta' = v/r, u' = v^2/r - mu/r^2, v' = -u v / r.
+        EXPECT_DOUBLE_EQ(f[0], vr);
+        EXPECT_DOUBLE_EQ(f[1], vt / r);
+        EXPECT_NEAR(f[2], vt * vt / r - mu / (r * r), 4 * eps * (vt * vt / r + mu / (r * r)));
+        EXPECT_NEAR(f[3], -vr * vt / r, 4 * eps * std::abs(vr * vt / r));
+        std::array<double, 1> grad{};
+        m.hamiltonian_gradient_u(s.x, u, s.lambda, grad);
+        EXPECT_EQ(grad[0], 0.0) << "H does not depend on alpha without a sail";
+    }
+}
+
+} // namespace
