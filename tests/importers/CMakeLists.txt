@@ -1,0 +1,20 @@
+add_executable(test_importers
+  test_files.cpp
+  test_valid_files.cpp
+  test_malformed_files.cpp
+  test_sandbox.cpp
+  test_hostile_files.cpp)
+# NOTE: the tests reach into importers/src for the RAII HDF5 handle (to write
+# malformed files), the sandbox and the codec, which have no public header.
+target_include_directories(test_importers PRIVATE ${PROJECT_SOURCE_DIR}/importers/src)
+target_link_libraries(test_importers PRIVATE
+  ocpaudit::importers hdf5::hdf5 fmt::fmt GTest::gmock GTest::gtest_main)
+target_compile_definitions(test_importers PRIVATE OCPAUDIT_SHARED_DIR="${OCPAUDIT_SHARED_DIR}")
+gtest_discover_tests(test_importers
+  TEST_FILTER "-hostile_files.*"
+  PROPERTIES TIMEOUT 120 LABELS importers)
+# NOTE: a hanging file costs its whole 5 s timeout; the reproducers that hang
+# HDF5 1.10.8 are few, so the suite stays far below this bound.
+gtest_discover_tests(test_importers
+  TEST_FILTER "hostile_files.*"
+  PROPERTIES TIMEOUT 900 LABELS "importers;hostile")

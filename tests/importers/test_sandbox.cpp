@@ -1,0 +1,203 @@
+// The sandbox the reader runs HDF5 in: every way a child can go wrong comes
+// back to the parent as a child_result, and the limits are really set.
+
+#include "sandbox.hpp"
+#include "solution_codec.hpp"
+#include "test_files.hpp"
+
+#include "ocpaudit/core/input_error.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+namespace ocpaudit::detail {
+namespace {
+
+using ::testing::HasSubstr;
+using kind = child_result::kind;
+
+sandbox_limits short_limits()
+{
+    sandbox_limits limits;
+    limits.timeout_seconds = 1.0;
+    limits.memory_bytes = std::size_t{1} << 30;
+    return limits;
+}
+
+TEST(sandbox, returns_the_payload_larger_than_a_pipe_buffer)
+{
+    const std::string big(std::size_t{10} << 20, 'x');
+    const auto result = run_sandboxed([&] { return big; }, short_limits());
+    EXPECT_EQ(result.status, kind::ok);
+    EXPECT_EQ(result.payload, big);
+}
+
+TEST(sandbox, passes_an_input_error_back)
+{
+    const auto result = run_sandboxed([]() -> std::string { throw input_error("f.h5: /x: found a, expected b"); },
+                                      short_limits());
+    EXPECT_EQ(result.status, kind::input_error);
+    EXPECT_EQ(result.payload, "f.h5: /x: found a, expected b");
+}
+
+TEST(sandbox, reports_a_segfault_by_its_signal)
+{
+    const auto result = run_sandboxed([]() -> std::string { std::raise(SIGSEGV); return "survived"; }, short_limits());
+    EXPECT_EQ(result.status, kind::failure);
+    EXPECT_EQ(result.payload, "crashed: signal 11 (SIGSEGV)");
+}
+
+TEST(sandbox, reports_an_abort_by_its_signal)
+{
+    const auto result = run_sandboxed([]() -> std::string { std::abort(); }, short_limits());
+    EXPECT_EQ(result.status, kind::failure);
+    EXPECT_EQ(result.payload, "crashed: signal 6 (SIGABRT)");
+}
+
+TEST(sandbox, kills_a_child_that_hangs)
+{
+    auto limits = short_limits();
+    limits.timeout_seconds = 0.5;
+    const auto result = run_sandboxed(
+        []() -> std::string {
+            for (;;) ::pause();
+        },
+        limits);
+    EXPECT_EQ(result.status, kind::failure);
+    EXPECT_EQ(result.payload, "did not finish within 0.5 s");
+}
+
+TEST(sandbox, reports_an_exhausted_memory_limit)
+{
+    auto limits = short_limits();
+    limits.memory_bytes = std::size_t{512} << 20;
+    const auto result = run_sandboxed(
+        [] {
+            std::vector<char> too_much(std::size_t{4} << 30, 'x');
+            return std::string(1, too_much.back());
+        },
+        limits);
+    EXPECT_EQ(result.status, kind::failure);
+    EXPECT_EQ(result.payload, "ran out of memory (limit 512 MiB)");
+}
+
+TEST(sandbox, sets_the_resource_limits_in_the_child)
+{
+    auto limits = short_limits();
+    limits.memory_bytes = std::size_t{768} << 20;
+    rlimit parent_before{};
+    getrlimit(RLIMIT_FSIZE, &parent_before);
+    const auto result = run_sandboxed(
+        [] {
+            const auto current = [](int resource) {
+                rlimit r{};
+                getrlimit(resource, &r);
+                return std::to_string(r.rlim_cur);
+            };
+            return current(RLIMIT_AS) + " " + current(RLIMIT_CORE) + " " + current(RLIMIT_FSIZE) + " " +
+                   current(RLIMIT_CPU);
+        },
+        limits);
+    ASSERT_EQ(result.status, kind::ok);
+    EXPECT_EQ(result.payload, std::to_string(std::size_t{768} << 20) + " 0 0 2")
+        << "CPU: the 1 s timeout rounded up plus a 1 s margin";
+    rlimit parent_after{};
+    getrlimit(RLIMIT_FSIZE, &parent_after);
+    EXPECT_EQ(parent_after.rlim_cur, parent_before.rlim_cur) << "the parent keeps its own limits";
+}
+
+TEST(sandbox, child_cannot_write_files)
+{
+    const test::temp_dir dir;
+    const auto path = dir.file("written-by-child");
+    const auto result = run_sandboxed(
+        [&] {
+            std::FILE* f = std::fopen(path.c_str(), "w");
+            if (f == nullptr) return std::string("no open");
+            std::fputs("data", f);
+            std::fflush(f);
+            std::fclose(f);
+            return std::string("wrote");
+        },
+        short_limits());
+    EXPECT_EQ(result.status, kind::failure);
+    EXPECT_EQ(result.payload, "crashed: signal 25 (SIGXFSZ)") << "RLIMIT_FSIZE = 0";
+}
+
+TEST(sandbox, reports_a_child_that_exits_without_a_result)
+{
+    const auto result = run_sandboxed([]() -> std::string { ::_exit(0); }, short_limits());
+    EXPECT_EQ(result.status, kind::failure);
+    EXPECT_EQ(result.payload, "sent a truncated result (0 of 9 header bytes)");
+}
+
+TEST(sandbox, reports_a_child_that_exits_with_a_status)
+{
+    const auto result = run_sandboxed([]() -> std::string { ::_exit(7); }, short_limits());
+    EXPECT_EQ(result.status, kind::failure);
+    EXPECT_EQ(result.payload, "exited with status 7 without a complete result");
+}
+
+TEST(sandbox, refuses_a_result_beyond_the_limit)
+{
+    auto limits = short_limits();
+    limits.max_result_bytes = 1000;
+    const auto result = run_sandboxed([] { return std::string(100'000, 'x'); }, limits);
+    EXPECT_EQ(result.status, kind::failure);
+    EXPECT_EQ(result.payload, "sent a result larger than the limit of 1000 bytes");
+}
+
+TEST(sandbox, runs_from_several_threads_at_once)
+{
+    std::vector<std::thread> threads;
+    std::vector<child_result> results(4);
+    for (std::size_t i = 0; i < results.size(); ++i)
+        threads.emplace_back([&, i] { results[i] = run_sandboxed([i] { return std::to_string(i); }, short_limits()); });
+    for (auto& t : threads) t.join();
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        EXPECT_EQ(results[i].status, kind::ok);
+        EXPECT_EQ(results[i].payload, std::to_string(i));
+    }
+}
+
+TEST(solution_codec, decodes_what_it_encodes_exactly)
+{
+    const auto sol = test::two_phase_solution();
+    const auto back = decode_solution(encode_solution(sol), read_limits{});
+    ASSERT_EQ(back.phases.size(), 2U);
+    EXPECT_TRUE(back.phases[0].states == sol.phases[0].states);
+    EXPECT_TRUE(*back.phases[0].costates == *sol.phases[0].costates);
+    EXPECT_FALSE(back.phases[1].costates.has_value());
+    EXPECT_TRUE(*back.knots[0].delta_v == *sol.knots[0].delta_v);
+    EXPECT_EQ(back.knots[0].body, "mars");
+    EXPECT_EQ(back.parameters, sol.parameters);
+}
+
+TEST(solution_codec, refuses_every_truncation)
+{
+    const auto bytes = encode_solution(test::one_phase_solution());
+    for (std::size_t n = 0; n < bytes.size(); n += 97)
+        EXPECT_THROW((void)decode_solution(bytes.substr(0, n), read_limits{}), std::invalid_argument) << n << " bytes";
+}
+
+TEST(solution_codec, refuses_sizes_beyond_the_limits)
+{
+    const auto bytes = encode_solution(test::one_phase_solution());
+    read_limits limits;
+    limits.max_nodes = 15;
+    EXPECT_THROW((void)decode_solution(bytes, limits), std::invalid_argument);
+    limits = {};
+    limits.max_components = 3;
+    EXPECT_THROW((void)decode_solution(bytes, limits), std::invalid_argument);
+}
+
+} // namespace
+} // namespace ocpaudit::detail
