@@ -58,6 +58,9 @@ integration_result arkode_integrator::integrate(const rhs_function& rhs, std::sp
     if (setup_failed(ERKStepSetErrHandlerFn(mem.get(), error_handler, &data), "ERKStepSetErrHandlerFn"))
         return result;
     if (setup_failed(ERKStepSetUserData(mem.get(), &data), "ERKStepSetUserData")) return result;
+    // NOTE: ARKODE_VERNER_8_5_6 is Verner's 8-stage 6(5) pair (SUNDIALS names
+    // tables stages_embedding_order); 6.4 has no Verner 8(7). A method absent from
+    // odeint keeps the two families independent.
     if (setup_failed(ERKStepSetTableNum(mem.get(), ARKODE_VERNER_8_5_6), "ERKStepSetTableNum")) return result;
     if (setup_failed(ERKStepSStolerances(mem.get(), m_settings.rel_tol, m_settings.abs_tol), "ERKStepSStolerances"))
         return result;

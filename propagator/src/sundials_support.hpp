@@ -42,7 +42,8 @@ using nonlinear_solver_ptr = std::unique_ptr<std::remove_pointer_t<SUNNonlinearS
 struct callback_data {
     counting_rhs* rhs = nullptr;
     sunindextype n = 0;
-    std::string last_error; ///< from the error handler or a throwing rhs
+    std::string last_error; ///< from the solver's error handler
+    std::string rhs_error;  ///< from a throwing rhs (the solver's own message follows it)
 };
 
 /// ydot = rhs(t, y). A non-finite derivative is a recoverable failure (the
@@ -57,10 +58,10 @@ inline int rhs_trampoline(realtype t, N_Vector y, N_Vector ydot, void* user_data
     try {
         (*data->rhs)(t, ys, dys);
     } catch (const std::exception& e) {
-        data->last_error = fmt::format("rhs threw: {}", e.what());
+        data->rhs_error = fmt::format("rhs threw: {}", e.what());
         return -1;
     } catch (...) {
-        data->last_error = "rhs threw a non-standard exception";
+        data->rhs_error = "rhs threw a non-standard exception";
         return -1;
     }
     return all_finite(dys) ? 0 : 1;
@@ -81,6 +82,7 @@ std::string describe_flag(FlagName flag_name, int flag, double t, const callback
     const std::unique_ptr<char, c_string_deleter> name(flag_name(flag));
     std::string text = fmt::format("{} at t = {:.17g}", name ? name.get() : "unknown flag", t);
     if (!data.last_error.empty()) text += fmt::format(" ({})", data.last_error);
+    if (!data.rhs_error.empty()) text += fmt::format("; {}", data.rhs_error);
     return text;
 }
 
