@@ -1,0 +1,91 @@
+// ocpaudit_generate <problem> --nodes N --output FILE
+// Solves a minimum-time solar-sail transfer by indirect shooting (Pontryagin) and
+// writes the extremal, sampled at LGL nodes, as a version-1 solution file.
+
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/units.hpp"
+#include "ocpaudit/generator/reference_solution.hpp"
+#include "ocpaudit/importers/solution_writer.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <exception>
+
+namespace gen = ocpaudit::generator;
+namespace units = ocpaudit::units;
+
+int main(int argc, char** argv)
+{
+    CLI::App app{"Indirect (Pontryagin) reference-solution generator for the sail2d-polar cases"};
+    std::string problem_id;
+    int nodes = 40;
+    std::string output;
+    std::vector<std::string> ids;
+    for (const auto& p : gen::transfer_problems()) ids.emplace_back(p.id);
+    app.add_option("problem", problem_id, "Transfer to solve")->required()->check(CLI::IsMember(ids));
+    app.add_option("--nodes", nodes, "LGL nodes of the written solution")->check(CLI::Range(2, 100000));
+    app.add_option("--output", output, "Solution file to write (omit to solve only)");
+    CLI11_PARSE(app, argc, argv);
+
+    try {
+        const auto start = std::chrono::steady_clock::now();
+        const gen::transfer_problem& problem = gen::find_transfer_problem(problem_id);
+        const gen::reference_settings settings;
+        const gen::reference_extremal ext = gen::solve_reference(problem, settings);
+
+        fmt::print("problem: {} ({})\n", problem.id, problem.description);
+        fmt::print("guess: {}\n", ext.how_guessed);
+        for (std::size_t i = 0; i < ext.attempts.size(); ++i) {
+            const auto& a = ext.attempts[i];
+            fmt::print("  attempt {}: {} after {} iterations, max|residual| = {:.3e}, tf = {:.10f}\n", i,
+                       a.converged ? "converged" : "failed", a.iterations, a.residual_norm, a.z[3]);
+        }
+        if (!ext.converged) {
+            fmt::print(stderr, "no attempt converged: {}\n", ext.shooting.message);
+            return 1;
+        }
+        const auto& s = ext.shooting;
+        const auto& y = ext.final_state;
+        const double tf = s.z[3];
+        fmt::print("converged: {} ({} Newton iterations, {} propagations)\n", s.message, s.iterations,
+                   s.residual_evaluations);
+        fmt::print("residual: [{:.3e}, {:.3e}, {:.3e}, {:.3e}], max = {:.3e}\n", s.residual[0], s.residual[1],
+                   s.residual[2], s.residual[3], s.residual_norm);
+        fmt::print("lambda(0): lambda_r = {:.12f}, lambda_theta = 0, lambda_u = {:.12f}, lambda_v = {:.12f}\n",
+                   s.z[0], s.z[1], s.z[2]);
+        fmt::print("tf: {:.10f} TU = {:.6f} years = {:.4f} days\n", tf, units::tu_to_years(tf),
+                   tf * units::tu_days());
+        fmt::print("final angle: theta(tf) = {:.6f} rad = {:.4f} deg\n", y[1], units::rad_to_deg(y[1]));
+        const double approach = gen::relative_speed_to_target(problem, y);
+        fmt::print("speed relative to the target's circular velocity: {:.6e} DU/TU = {:.4f} km/s\n", approach,
+                   approach * units::vu_km_s());
+
+        if (!output.empty()) {
+            const auto& integ = settings.shooting.integration;
+            const std::string producer = fmt::format(
+                "ocpaudit_generate {} (indirect shooting: Boost.Odeint runge_kutta_fehlberg78 controlled, "
+                "abs_tol = {:g}, rel_tol = {:g}; SUNDIALS KINSOL line-search Newton, central-difference "
+                "Jacobian, {} iterations, max|residual| = {:.2e}; guess: {}), {} LGL nodes sampled by "
+                "integration",
+                problem.id, integ.abs_tol, integ.rel_tol, s.iterations, s.residual_norm, ext.how_guessed, nodes);
+            const auto sampled = gen::sample_reference(problem, s.z, nodes, producer, integ);
+            if (!sampled.ok) {
+                fmt::print(stderr, "sampling at the LGL nodes failed: {}\n", sampled.failure);
+                return 1;
+            }
+            ocpaudit::write_solution(output, sampled.sol);
+            fmt::print("wrote {} ({} nodes)\n", output, nodes);
+        }
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        fmt::print("runtime: {:.2f} s\n", seconds);
+        return 0;
+    } catch (const ocpaudit::input_error& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return 3;
+    }
+}
