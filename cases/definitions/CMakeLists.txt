@@ -22,15 +22,10 @@ add_library(ocpaudit_cases
   src/check_event_constraints.cpp)
 add_library(ocpaudit::cases ALIAS ocpaudit_cases)
 target_include_directories(ocpaudit_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# NOTE: check_result is a plain struct; the header is enough until the checks
-# library exists, and linking it then brings to_string/overall_verdict along.
-if(TARGET ocpaudit_checks)
-  target_link_libraries(ocpaudit_cases PUBLIC ocpaudit_checks)
-else()
-  target_include_directories(ocpaudit_cases PUBLIC ${PROJECT_SOURCE_DIR}/checks/include)
-endif()
+# NOTE: the checks library gives check_result and the threshold names a case
+# file may set, so the names live in one place (audit_settings.cpp).
 target_link_libraries(ocpaudit_cases
-  PUBLIC ocpaudit::core Eigen3::Eigen
+  PUBLIC ocpaudit::core ocpaudit::checks Eigen3::Eigen
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json ${ocpaudit_muparser})
 
 if(OCPAUDIT_BUILD_TESTS)

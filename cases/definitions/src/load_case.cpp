@@ -1,5 +1,6 @@
 #include "ocpaudit/cases/load_case.hpp"
 
+#include "ocpaudit/checks/audit_settings.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/model_registry.hpp"
 
@@ -167,9 +168,7 @@ void check_expectation(const case_reader& rd, const case_expectation& e, const s
 
 const std::vector<std::string>& known_threshold_names()
 {
-    static const std::vector<std::string> names{"feasibility",    "control_bounds",   "hamiltonian_spread",
-                                                "hamiltonian_zero", "hamiltonian_file", "second_order",
-                                                "steering_law",   "adjoint"};
+    static const std::vector<std::string> names = threshold_names();
     return names;
 }
 
@@ -283,7 +282,8 @@ case_definition parse_case(std::string_view text, const std::string& source, con
             const auto pointer = "/thresholds/" + key;
             if (std::find(known.begin(), known.end(), key) == known.end())
                 rd.fail(pointer, fmt::format("the check '{}'", key), fmt::format("one of {}", known));
-            c.thresholds[key] = rd.positive(value, pointer);
+            // NOTE: not positive(): second_order's threshold is a (negative) curvature floor.
+            c.thresholds[key] = rd.number(value, pointer);
         }
     }
 

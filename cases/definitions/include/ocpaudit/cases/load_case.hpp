@@ -22,7 +22,7 @@ namespace ocpaudit {
 [[nodiscard]] case_definition parse_case(std::string_view text, const std::string& source,
                                          const std::filesystem::path& base_dir);
 
-/// Check names a case may give a threshold for.
+/// Check names a case may give a threshold for (threshold_names() of the checks).
 [[nodiscard]] const std::vector<std::string>& known_threshold_names();
 
 } // namespace ocpaudit
