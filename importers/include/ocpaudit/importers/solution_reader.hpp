@@ -15,6 +15,8 @@
 
 namespace ocpaudit {
 
+/// Bounds on what a file may declare; sizes beyond them are refused from the
+/// dataspace before anything is allocated.
 struct read_limits {
     long max_nodes = 1'000'000;      ///< per phase; a larger declared size is refused before reading
     long max_components = 64;        ///< columns of states / controls / costates
@@ -23,10 +25,24 @@ struct read_limits {
     std::size_t memory_bytes = std::size_t{2} << 30; ///< RLIMIT_AS of the child
 };
 
-/// Sandboxed read: the result, or input_error "<file>: <piece>: found ..., expected ...".
+/// Sandboxed read: the result, or input_error "<file>: <piece>: found ..., expected ...",
+/// e.g. "sol.h5: /phases/0/time[3]: found 1.2 after 1.5, expected strictly increasing times".
+/// A crash, hang or exhausted limit of the child is an input_error too:
+/// "sol.h5: HDF5 crashed: signal 11 (SIGSEGV) while reading the file; ...",
+/// "sol.h5: HDF5 did not finish within 20 s while reading the file; ...".
+/// Safe to call from several threads. The child is forked from this process, so
+/// a thread inside HDF5 at that instant can leave the child deadlocked: that
+/// ends as the timeout error, never as a hang of the caller.
+/// @throws input_error for every defect of the file (docs/solution-format.md lists them);
+///         std::system_error when no pipe or child process can be made.
 [[nodiscard]] solution read_solution(const std::string& path, const read_limits& limits = {});
 
-/// Unguarded read in this process. Same checks and messages as read_solution.
+/// Unguarded read in this process: same checks and messages as read_solution,
+/// but a file that crashes or hangs HDF5 crashes or hangs the caller. On some
+/// malformed files (e.g. cve-2020-10812) HDF5 1.10.8 refuses the file cleanly
+/// yet crashes later, in its teardown at exit(). Use it only on files this
+/// program wrote itself; read_solution for everything else.
+/// timeout_seconds and memory_bytes of @p limits are not used here.
 [[nodiscard]] solution read_solution_in_process(const std::string& path, const read_limits& limits = {});
 
 } // namespace ocpaudit
