@@ -1,0 +1,119 @@
+# ctest registration of the reference cases and their corrupted variants.
+#
+# Reference runs: every solution a case file lists (cases/<case>/case.json,
+# "solutions"), with the exit status and failing / inconclusive checks written
+# there, as test case.<case>.<solution stem> (LABELS case).
+#
+# Corrupted runs: the table below, the one place their expectations live. Each
+# row makes a fixture test corrupt.<case>.<corruption> (ocpaudit_corrupt writes
+# the variant into the build tree) and the test corrupted.<case>.<corruption>
+# (LABELS corrupted) that asserts the exact exit status and checks.
+#
+# Row: case | solution corrupted | corruption | exit | failing checks (,) | inconclusive checks (,)
+# NOTE: the expectations come from real runs (cases/README.md records them);
+# a corruption no check catches is reported there, never expected to pass.
+set(ocpaudit_corrupted_variants
+  "earth_mars_rendezvous|rendezvous_40.h5|control-5deg|1|steering_law|"
+  "earth_mars_rendezvous|rendezvous_40.h5|state-1e-3|1|feasibility|"
+  "earth_mars_rendezvous|rendezvous_40.h5|wrong-beta|1|case_parameters|"
+  "earth_mars_rendezvous|rendezvous_40.h5|time-stretch-1pct|1|feasibility|"
+  "earth_mars_rendezvous|rendezvous_40.h5|costate-flip|1|steering_law|"
+  "earth_mars_rendezvous|rendezvous_40.h5|steering-drift|1|steering_law|"
+)
+
+# Seconds a single ocpaudit run may take (six integrators, five interpolants).
+set(ocpaudit_case_timeout 60)
+
+set(ocpaudit_case_names earth_mars_flyby earth_mars_rendezvous mars_earth_rendezvous)
+
+if(NOT (TARGET ocpaudit AND TARGET ocpaudit_case_runner))
+  message(STATUS "cases: ocpaudit or ocpaudit_case_runner not built; no case tests")
+  return()
+endif()
+
+set(ocpaudit_reports_dir ${CMAKE_CURRENT_BINARY_DIR}/reports)
+
+function(ocpaudit_exit_of_verdict verdict out)
+  if(verdict STREQUAL "pass")
+    set(${out} 0 PARENT_SCOPE)
+  elseif(verdict STREQUAL "error")
+    set(${out} 2 PARENT_SCOPE)
+  else()
+    set(${out} 1 PARENT_SCOPE)
+  endif()
+endfunction()
+
+# JSON array at <json> <key...> as a comma-separated string ("" when absent).
+function(ocpaudit_json_list out json)
+  string(JSON kind ERROR_VARIABLE missing TYPE "${json}" ${ARGN})
+  set(items "")
+  if(NOT missing AND kind STREQUAL "ARRAY")
+    string(JSON n LENGTH "${json}" ${ARGN})
+    if(n GREATER 0)
+      math(EXPR last "${n} - 1")
+      foreach(i RANGE ${last})
+        string(JSON item GET "${json}" ${ARGN} ${i})
+        list(APPEND items "${item}")
+      endforeach()
+    endif()
+  endif()
+  string(REPLACE ";" "," items "${items}")
+  set(${out} "${items}" PARENT_SCOPE)
+endfunction()
+
+function(ocpaudit_add_case_run test_name case_file solution exit failed inconclusive)
+  add_test(NAME ${test_name}
+    COMMAND $<TARGET_FILE:ocpaudit_case_runner>
+      --ocpaudit $<TARGET_FILE:ocpaudit>
+      --case ${case_file}
+      --solution ${solution}
+      --expect-exit ${exit}
+      --expect-failed "${failed}"
+      --expect-inconclusive "${inconclusive}"
+      --json ${ocpaudit_reports_dir}/${test_name}.json)
+  set_tests_properties(${test_name} PROPERTIES TIMEOUT ${ocpaudit_case_timeout})
+endfunction()
+
+foreach(name IN LISTS ocpaudit_case_names)
+  set(case_file ${CMAKE_CURRENT_SOURCE_DIR}/${name}/case.json)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${case_file})
+  file(READ ${case_file} case_json)
+  string(JSON n_solutions LENGTH "${case_json}" solutions)
+  math(EXPR last "${n_solutions} - 1")
+  foreach(i RANGE ${last})
+    string(JSON file GET "${case_json}" solutions ${i} file)
+    string(JSON verdict GET "${case_json}" solutions ${i} expected verdict)
+    ocpaudit_json_list(failed "${case_json}" solutions ${i} expected failing_checks)
+    ocpaudit_json_list(inconclusive "${case_json}" solutions ${i} expected inconclusive_checks)
+    ocpaudit_exit_of_verdict(${verdict} exit)
+    get_filename_component(stem ${file} NAME_WE)
+    ocpaudit_add_case_run(case.${name}.${stem} ${case_file} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/${file}
+      ${exit} "${failed}" "${inconclusive}")
+    set_tests_properties(case.${name}.${stem} PROPERTIES LABELS case)
+  endforeach()
+endforeach()
+
+if(NOT TARGET ocpaudit_corrupt)
+  message(STATUS "cases: ocpaudit_corrupt not built; no corrupted-variant tests")
+  return()
+endif()
+
+foreach(row IN LISTS ocpaudit_corrupted_variants)
+  string(REPLACE "|" ";" fields "${row}|")
+  list(GET fields 0 name)
+  list(GET fields 1 file)
+  list(GET fields 2 corruption)
+  list(GET fields 3 exit)
+  list(GET fields 4 failed)
+  list(GET fields 5 inconclusive)
+  set(variant ${CMAKE_CURRENT_BINARY_DIR}/corrupted/${name}/${corruption}.h5)
+  set(fixture corrupted.${name}.${corruption}.file)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corrupted/${name})
+  add_test(NAME corrupt.${name}.${corruption}
+    COMMAND $<TARGET_FILE:ocpaudit_corrupt> ${CMAKE_CURRENT_SOURCE_DIR}/${name}/${file} ${corruption} ${variant})
+  set_tests_properties(corrupt.${name}.${corruption} PROPERTIES
+    FIXTURES_SETUP ${fixture} LABELS corrupted TIMEOUT ${ocpaudit_case_timeout})
+  ocpaudit_add_case_run(corrupted.${name}.${corruption} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/case.json ${variant}
+    ${exit} "${failed}" "${inconclusive}")
+  set_tests_properties(corrupted.${name}.${corruption} PROPERTIES FIXTURES_REQUIRED ${fixture} LABELS corrupted)
+endforeach()
