@@ -38,6 +38,8 @@ constexpr const char* format_tag = "ocpaudit-solution";
 constexpr std::size_t max_string_bytes = 64 * 1024;
 constexpr hsize_t max_parameters = 1024;
 constexpr std::size_t max_member_name_bytes = 256;
+/// Digits of a member name that can still be an index: 10^19 - 1 fits std::uint64_t.
+constexpr std::size_t max_index_digits = 19;
 /// Members listed in a message about a group's names.
 constexpr std::size_t max_listed_members = 10;
 
@@ -238,7 +240,7 @@ private:
         const auto n = names.size();
         std::vector<bool> present(n, false);
         for (const auto& name : names) {
-            const bool decimal = !name.empty() && name.size() <= 19 &&
+            const bool decimal = !name.empty() && name.size() <= max_index_digits &&
                                  name.find_first_not_of("0123456789") == std::string::npos &&
                                  (name == "0" || name[0] != '0');
             if (!decimal)

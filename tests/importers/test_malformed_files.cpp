@@ -239,6 +239,9 @@ TEST_P(malformed_file, is_refused_naming_the_file_and_the_piece)
     RecordProperty("message", message);
     EXPECT_THAT(message, StartsWith(path + ": "));
     for (const auto& piece : c.pieces) EXPECT_THAT(message, HasSubstr(piece));
+    if (r.read == &read_solution_in_process) {
+        EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0) << "an HDF5 object left open on the error path";
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(every_defect, malformed_file,
