@@ -2,6 +2,8 @@
 
 #include "ocpaudit/core/input_error.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace ocpaudit::generator {
@@ -58,9 +60,10 @@ const transfer_problem& find_transfer_problem(std::string_view id)
     std::string known;
     for (const auto& p : transfer_problems()) {
         if (p.id == id) return p;
-        known += (known.empty() ? "" : ", ") + std::string(p.id);
+        if (!known.empty()) known += ", ";
+        known += p.id;
     }
-    throw_input_error("problem", "'" + std::string(id) + "'", "one of " + known);
+    throw_input_error("problem", fmt::format("'{}'", id), fmt::format("one of {}", known));
 }
 
 double circular_speed(double r) { return 1.0 / std::sqrt(r); }

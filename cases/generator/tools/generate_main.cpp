@@ -27,12 +27,18 @@ int main(int argc, char** argv)
     app.add_option("problem", problem_id, "Transfer to solve")->required()->check(CLI::IsMember(ids));
     app.add_option("--nodes", nodes, "LGL nodes of the written solution")->check(CLI::Range(2, 100000));
     app.add_option("--output", output, "Solution file to write (omit to solve only)");
+    double integration_tolerance = gen::integration_settings{}.abs_tol;
+    app.add_option("--integration-tolerance", integration_tolerance,
+                   "Absolute and relative tolerance of the RKF78 steps (for sensitivity studies)")
+        ->check(CLI::Range(1e-16, 1e-6));
     CLI11_PARSE(app, argc, argv);
 
     try {
         const auto start = std::chrono::steady_clock::now();
         const gen::transfer_problem& problem = gen::find_transfer_problem(problem_id);
-        const gen::reference_settings settings;
+        gen::reference_settings settings;
+        settings.shooting.integration.abs_tol = integration_tolerance;
+        settings.shooting.integration.rel_tol = integration_tolerance;
         const gen::reference_extremal ext = gen::solve_reference(problem, settings);
 
         fmt::print("problem: {} ({})\n", problem.id, problem.description);

@@ -1,0 +1,45 @@
+// ocpaudit_compare_solutions <reference.h5> <candidate.h5> --tolerance T
+// Number-by-number comparison of two solution files; exit 0 when every dataset
+// agrees to T (absolute), 1 otherwise.
+
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/generator/solution_compare.hpp"
+#include "ocpaudit/importers/solution_reader.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <exception>
+
+int main(int argc, char** argv)
+{
+    CLI::App app{"Compares two solution files number by number"};
+    std::string reference, candidate;
+    double tolerance = 1e-9;
+    app.add_option("reference", reference, "The committed file")->required();
+    app.add_option("candidate", candidate, "The regenerated file")->required();
+    app.add_option("--tolerance", tolerance, "Largest absolute difference accepted")->check(CLI::NonNegativeNumber);
+    CLI11_PARSE(app, argc, argv);
+    try {
+        const auto diff = ocpaudit::generator::compare_solutions(ocpaudit::read_solution_in_process(reference),
+                                                                 ocpaudit::read_solution_in_process(candidate));
+        if (!diff.same_layout) fmt::print("layout differs: {}\n", diff.layout_note);
+        for (const auto& d : diff.datasets) {
+            if (!d.same_shape)
+                fmt::print("{:<28} shape differs or missing on one side\n", d.dataset);
+            else
+                fmt::print("{:<28} max |difference| = {:.3e} at [{}, {}]{}\n", d.dataset, d.max_abs, d.row, d.column,
+                           d.max_abs <= tolerance ? "" : "  > tolerance");
+        }
+        const bool ok = diff.within(tolerance);
+        fmt::print("{}: max |difference| {:.3e}, tolerance {:.1e}\n", ok ? "agree" : "DIFFER", diff.max_abs(),
+                   tolerance);
+        return ok ? 0 : 1;
+    } catch (const ocpaudit::input_error& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return 3;
+    }
+}

@@ -1,0 +1,45 @@
+// ocpaudit_corrupt <in.h5> <corruption> <out.h5>
+// Writes a copy of a solution file with one deliberate defect (corruption.hpp).
+
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/generator/corruption.hpp"
+#include "ocpaudit/importers/solution_reader.hpp"
+#include "ocpaudit/importers/solution_writer.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <exception>
+
+namespace gen = ocpaudit::generator;
+
+int main(int argc, char** argv)
+{
+    CLI::App app{"Writes a corrupted copy of a solution file"};
+    std::string input, name, output;
+    std::vector<std::string> names;
+    std::string help = "One of:";
+    for (const auto& c : gen::corruptions()) {
+        names.emplace_back(c.name);
+        help += fmt::format("\n  {}: {}", c.name, c.description);
+    }
+    app.add_option("input", input, "Solution file to read")->required();
+    app.add_option("corruption", name, help)->required()->check(CLI::IsMember(names));
+    app.add_option("output", output, "Corrupted copy to write")->required();
+    CLI11_PARSE(app, argc, argv);
+    try {
+        const gen::corruption& c = gen::find_corruption(name);
+        ocpaudit::solution sol = ocpaudit::read_solution_in_process(input);
+        c.apply(sol);
+        sol.producer += fmt::format(" [corrupted by ocpaudit_corrupt: {}: {}]", c.name, c.description);
+        ocpaudit::write_solution(output, sol);
+        fmt::print("wrote {} ({} of {})\n", output, c.name, input);
+        return 0;
+    } catch (const ocpaudit::input_error& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return 3;
+    }
+}
