@@ -4,6 +4,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <stdexcept>
 
 namespace ocpaudit {
@@ -23,30 +26,41 @@ barycentric_lagrange::barycentric_lagrange(Eigen::VectorXd nodes, Eigen::MatrixX
                             "strictly increasing nodes",
                             j, m_nodes(j), j - 1, m_nodes(j - 1)));
     m_weights = barycentric_weights(m_nodes);
-    m_values_by_node = m_values.transpose();
 }
 
 void barycentric_lagrange::evaluate(double t, std::span<double> out) const
 {
+    // NOTE: hot path of every re-propagation. The node terms c_j = w_j / (t - t_j)
+    // are formed a block at a time in a stack buffer, so Eigen vectorises the
+    // divisions and the reductions (no allocation, no branch in the loop). A t
+    // equal to a node makes a c_j infinite; that is detected once, afterwards.
+    constexpr Eigen::Index block = 64;
+    alignas(64) std::array<double, block> buffer;
     const Eigen::Index n = m_nodes.size();
     const Eigen::Index m = m_values.cols();
-    const double* nodes = m_nodes.data();
-    const double* weights = m_weights.data();
-    const double* values = m_values_by_node.data();
-    for (Eigen::Index k = 0; k < m; ++k) out[static_cast<std::size_t>(k)] = 0.0;
     double denominator = 0.0;
-    for (Eigen::Index j = 0; j < n; ++j) {
-        const double dt = t - nodes[j];
-        if (dt == 0.0) {
-            for (Eigen::Index k = 0; k < m; ++k) out[static_cast<std::size_t>(k)] = values[j * m + k];
-            return;
-        }
-        const double c = weights[j] / dt;
-        denominator += c;
-        for (Eigen::Index k = 0; k < m; ++k) out[static_cast<std::size_t>(k)] += c * values[j * m + k];
+    for (Eigen::Index k = 0; k < m; ++k) out[static_cast<std::size_t>(k)] = 0.0;
+    for (Eigen::Index j0 = 0; j0 < n; j0 += block) {
+        const Eigen::Index len = std::min(block, n - j0);
+        Eigen::Map<Eigen::ArrayXd> c(buffer.data(), len);
+        c = m_weights.segment(j0, len).array() / (t - m_nodes.segment(j0, len).array());
+        denominator += c.sum();
+        for (Eigen::Index k = 0; k < m; ++k)
+            out[static_cast<std::size_t>(k)] += c.matrix().dot(m_values.col(k).segment(j0, len));
     }
-    const double inv = 1.0 / denominator;
-    for (Eigen::Index k = 0; k < m; ++k) out[static_cast<std::size_t>(k)] *= inv;
+    if (std::isfinite(denominator)) {
+        const double inv = 1.0 / denominator;
+        for (Eigen::Index k = 0; k < m; ++k) out[static_cast<std::size_t>(k)] *= inv;
+        return;
+    }
+    if (std::isnan(t)) {
+        for (Eigen::Index k = 0; k < m; ++k) out[static_cast<std::size_t>(k)] = t;
+        return;
+    }
+    // t is a node (or within an underflow of one): its value, exactly.
+    Eigen::Index nearest = 0;
+    (m_nodes.array() - t).abs().minCoeff(&nearest);
+    for (Eigen::Index k = 0; k < m; ++k) out[static_cast<std::size_t>(k)] = m_values(nearest, k);
 }
 
 Eigen::MatrixXd barycentric_lagrange::evaluate_many(const Eigen::VectorXd& times) const

@@ -59,7 +59,6 @@ private:
     Eigen::VectorXd m_nodes;
     Eigen::MatrixXd m_values;
     Eigen::VectorXd m_weights;
-    Eigen::MatrixXd m_values_by_node; ///< m x N, column j = node j's values (contiguous in the hot loop)
 };
 
 } // namespace ocpaudit
