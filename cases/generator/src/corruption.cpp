@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace ocpaudit::generator {
@@ -38,13 +39,13 @@ phase& single_phase(solution& sol, std::string_view what)
 void control_5deg(solution& sol)
 {
     phase& ph = single_phase(sol, "control-5deg");
-    ph.controls(quarter_node(ph.nodes()), 0) += control_offset;
+    ph.controls(quarter_node(ph), 0) += control_offset;
 }
 
 void state_1e3(solution& sol)
 {
     phase& ph = single_phase(sol, "state-1e-3");
-    ph.states(quarter_node(ph.nodes()), 0) += radius_offset;
+    ph.states(quarter_node(ph), 0) += radius_offset;
 }
 
 void wrong_beta(solution& sol)
@@ -85,7 +86,14 @@ void steering_drift(solution& sol)
 
 } // namespace
 
-Eigen::Index quarter_node(Eigen::Index nodes) { return std::clamp<Eigen::Index>((nodes - 1) / 4, 1, nodes - 2); }
+Eigen::Index quarter_node(const phase& ph)
+{
+    const double target = ph.t0() + 0.25 * (ph.tf() - ph.t0());
+    Eigen::Index best = 1;
+    for (Eigen::Index i = 2; i + 1 < ph.nodes(); ++i)
+        if (std::abs(ph.time(i) - target) < std::abs(ph.time(best) - target)) best = i;
+    return best;
+}
 
 const std::vector<corruption>& corruptions()
 {

@@ -25,7 +25,8 @@ struct corruption {
 [[nodiscard]] const corruption& find_corruption(std::string_view name);
 
 /// The interior node "about a quarter of the way in" that the single-node
-/// corruptions change: (N - 1) / 4 clamped to [1, N - 2]. Needs N >= 3.
-[[nodiscard]] Eigen::Index quarter_node(Eigen::Index nodes);
+/// corruptions change: of nodes 1 .. N - 2, the one whose time is nearest
+/// t0 + (tf - t0) / 4 (by time, since LGL nodes crowd the ends). Needs N >= 3.
+[[nodiscard]] Eigen::Index quarter_node(const phase& ph);
 
 } // namespace ocpaudit::generator
