@@ -1,3 +1,7 @@
 add_executable(test_propagator test_interpolants.cpp test_integrators.cpp test_propagate.cpp)
+# Separate binary: it replaces the global operator new.
+add_executable(test_propagator_allocation test_no_allocation.cpp)
+target_link_libraries(test_propagator_allocation PRIVATE ocpaudit::propagator ocpaudit::core GTest::gtest_main)
+gtest_discover_tests(test_propagator_allocation)
 target_link_libraries(test_propagator PRIVATE ocpaudit::propagator ocpaudit::core GTest::gtest_main)
 gtest_discover_tests(test_propagator)
