@@ -17,12 +17,16 @@ struct phase_propagation {
 };
 
 /// x' = f(x, u(t, x)) from the first node's state to every node time.
+/// A failed integration is success = false with the integrator's message.
+/// @throws input_error when the phase's shape does not fit @p m.
 [[nodiscard]] phase_propagation propagate_states(const model& m, const phase& ph, const control_interpolant& u,
                                                  const integrator& integ);
 
 /// [x; lambda]' = [f; -dH/dx] from the first node's state and costates, to every
-/// node time. Result states are N x 2 nx (states then costates).
-/// @pre ph.costates
+/// node time. Result states are N x 2 nx (states then costates). The control
+/// is u(t, x) of @p u at the propagated x (a steering interpolant keeps using
+/// the node costates' interpolant, not the propagated costates).
+/// @throws input_error when the phase has no costates or its shape does not fit @p m.
 [[nodiscard]] phase_propagation propagate_with_adjoint(const model& m, const phase& ph,
                                                        const control_interpolant& u, const integrator& integ);
 
