@@ -243,7 +243,8 @@ case_definition parse_case(std::string_view text, const std::string& source, con
     }
 
     const auto& events_j = rd.object(doc["events"], "/events");
-    rd.keys(events_j, "/events", {"tolerance", "constraints"}, {"propagated_tolerance"});
+    rd.keys(events_j, "/events", {"tolerance", "constraints"}, {"propagated_tolerance", "note"});
+    if (events_j.contains("note")) c.event_note = rd.string(events_j["note"], "/events/note");
     c.event_tolerance = rd.positive(events_j["tolerance"], "/events/tolerance");
     c.propagated_event_tolerance = events_j.contains("propagated_tolerance")
                                        ? rd.positive(events_j["propagated_tolerance"], "/events/propagated_tolerance")

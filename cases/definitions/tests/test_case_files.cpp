@@ -67,6 +67,7 @@ TEST_P(repository_case, declares_the_thesis_problem)
     EXPECT_EQ(c.events[4].lower, GetParam().a_arrival);
     EXPECT_EQ(c.events[4].upper, GetParam().a_arrival);
     EXPECT_FALSE(c.solutions.empty());
+    EXPECT_FALSE(c.event_note.empty()) << "every tolerance states its reason";
 }
 
 TEST_P(repository_case, circular_endpoints_meet_every_event)

@@ -51,6 +51,7 @@ struct case_definition {
     std::vector<event_constraint> events;
     double event_tolerance = 0.0;                ///< on the solution's nodes
     double propagated_event_tolerance = 0.0;     ///< on the propagated final state
+    std::string event_note;                      ///< the reason for the tolerances (/events/note)
     /// Per-check thresholds (check name -> value); a check not named uses the CLI default.
     std::map<std::string, double> thresholds;
     std::vector<case_solution> solutions;        ///< at least one; the first is the default
