@@ -12,13 +12,28 @@
 # Row: case | solution corrupted | corruption | exit | failing checks (,) | inconclusive checks (,)
 # NOTE: the expectations come from real runs (cases/README.md records them);
 # a corruption no check catches is reported there, never expected to pass.
+# Every run also asserts that the case's own checks (case_parameters and each
+# event) not listed as failing or inconclusive passed, so a CLI that ignores
+# --case cannot match.
 set(ocpaudit_corrupted_variants
-  "earth_mars_rendezvous|rendezvous_40.h5|control-5deg|1|steering_law|"
-  "earth_mars_rendezvous|rendezvous_40.h5|state-1e-3|1|feasibility|"
-  "earth_mars_rendezvous|rendezvous_40.h5|wrong-beta|1|case_parameters|"
-  "earth_mars_rendezvous|rendezvous_40.h5|time-stretch-1pct|1|feasibility|"
-  "earth_mars_rendezvous|rendezvous_40.h5|costate-flip|1|steering_law|"
-  "earth_mars_rendezvous|rendezvous_40.h5|steering-drift|1|steering_law|"
+  "earth_mars_flyby|flyby_40.h5|control-5deg|1|hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
+  "earth_mars_flyby|flyby_40.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
+  "earth_mars_flyby|flyby_40.h5|wrong-beta|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,adjoint,case_parameters,event:r_f:propagated|"
+  "earth_mars_flyby|flyby_40.h5|time-stretch-1pct|1|feasibility,adjoint,event:r_f:propagated|"
+  "earth_mars_flyby|flyby_40.h5|costate-flip|1|feasibility,hamiltonian_zero,hamiltonian_file,second_order,steering_law,adjoint,event:r_f:propagated|"
+  "earth_mars_flyby|flyby_40.h5|steering-drift|1|hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|feasibility"
+  "earth_mars_rendezvous|rendezvous_40.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
+  "earth_mars_rendezvous|rendezvous_40.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
+  "earth_mars_rendezvous|rendezvous_40.h5|wrong-beta|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,adjoint,case_parameters,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
+  "earth_mars_rendezvous|rendezvous_40.h5|time-stretch-1pct|1|feasibility,adjoint,event:r_f:propagated,event:v_f:propagated|"
+  "earth_mars_rendezvous|rendezvous_40.h5|costate-flip|1|feasibility,hamiltonian_zero,hamiltonian_file,second_order,steering_law,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
+  "earth_mars_rendezvous|rendezvous_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
+  "mars_earth_rendezvous|rendezvous_40.h5|control-5deg|1|hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|feasibility"
+  "mars_earth_rendezvous|rendezvous_40.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
+  "mars_earth_rendezvous|rendezvous_40.h5|wrong-beta|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,adjoint,case_parameters,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
+  "mars_earth_rendezvous|rendezvous_40.h5|time-stretch-1pct|1|feasibility,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
+  "mars_earth_rendezvous|rendezvous_40.h5|costate-flip|1|feasibility,hamiltonian_zero,hamiltonian_file,second_order,steering_law,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
+  "mars_earth_rendezvous|rendezvous_40.h5|steering-drift|1|hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|feasibility"
 )
 
 # Seconds a single ocpaudit run may take (six integrators, five interpolants).
@@ -61,7 +76,41 @@ function(ocpaudit_json_list out json)
   set(${out} "${items}" PARENT_SCOPE)
 endfunction()
 
+# The checks a case adds: case_parameters, event:<name>, event:<name>:propagated.
+function(ocpaudit_case_checks out json)
+  set(checks case_parameters)
+  string(JSON n LENGTH "${json}" events constraints)
+  if(n GREATER 0)
+    math(EXPR last "${n} - 1")
+    foreach(i RANGE ${last})
+      string(JSON name GET "${json}" events constraints ${i} name)
+      string(JSON on ERROR_VARIABLE no_on GET "${json}" events constraints ${i} on)
+      if(no_on)
+        set(on both)
+      endif()
+      if(NOT on STREQUAL "propagated")
+        list(APPEND checks event:${name})
+      endif()
+      if(NOT on STREQUAL "solution")
+        list(APPEND checks event:${name}:propagated)
+      endif()
+    endforeach()
+  endif()
+  set(${out} "${checks}" PARENT_SCOPE)
+endfunction()
+
+# Comma-separated: the case's checks that are neither failing nor inconclusive.
+function(ocpaudit_passed_checks out json failed inconclusive)
+  ocpaudit_case_checks(checks "${json}")
+  string(REPLACE "," ";" not_passing "${failed},${inconclusive}")
+  list(REMOVE_ITEM checks ${not_passing} "")
+  string(REPLACE ";" "," checks "${checks}")
+  set(${out} "${checks}" PARENT_SCOPE)
+endfunction()
+
 function(ocpaudit_add_case_run test_name case_file solution exit failed inconclusive)
+  file(READ ${case_file} json)
+  ocpaudit_passed_checks(passed "${json}" "${failed}" "${inconclusive}")
   add_test(NAME ${test_name}
     COMMAND $<TARGET_FILE:ocpaudit_case_runner>
       --ocpaudit $<TARGET_FILE:ocpaudit>
@@ -70,6 +119,7 @@ function(ocpaudit_add_case_run test_name case_file solution exit failed inconclu
       --expect-exit ${exit}
       --expect-failed "${failed}"
       --expect-inconclusive "${inconclusive}"
+      --expect-passed "${passed}"
       --json ${ocpaudit_reports_dir}/${test_name}.json)
   set_tests_properties(${test_name} PROPERTIES TIMEOUT ${ocpaudit_case_timeout})
 endfunction()

@@ -26,8 +26,11 @@ check_result event_result(const event_constraint& c, double value, double tolera
     r.threshold = tolerance;
     r.unit = "canonical";
     const auto last = sol.phases.empty() ? 0 : sol.phases.size() - 1;
-    r.where = propagated ? fmt::format("propagated state at the last node of phase {}", last)
-                         : fmt::format("nodes of {}", sol.source.empty() ? "the solution" : sol.source);
+    const auto last_node = sol.phases.empty() ? 0 : sol.phases.back().nodes() - 1;
+    r.where = propagated ? fmt::format("propagated state at phase {} node {} (reference integrator, primary "
+                                       "interpolant); initial values from phase 0 node 0",
+                                       last, last_node)
+                         : fmt::format("solution nodes: phase 0 node 0, phase {} node {}", last, last_node);
     r.value = event_violation(c, value);
     r.detail = fmt::format("{} = {:.17g}, required {} (expression '{}')", c.name, value, bounds_text(c), c.expression);
     if (!std::isfinite(value)) {
