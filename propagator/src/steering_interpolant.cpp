@@ -9,63 +9,76 @@ namespace ocpaudit::detail {
 namespace {
 
 /// NOTE: where |d2H/du2| falls below this fraction of its largest node value,
-/// H barely depends on the control and the law is undefined (a flyby's
-/// transversality gives lambda_u(tf) = lambda_v(tf) = 0: the law's root there
-/// is the ratio of two rounding errors). There the file's controls,
-/// Lagrange-interpolated, are used. At 1e-6, interpolation noise of the costates
-/// of ~1e-10 relative turns into at most ~1e-4 rad of steering error outside the window.
+/// H barely depends on the control and the law is undefined: a flyby's
+/// transversality gives lambda_u(tf) = lambda_v(tf) = 0, where the law's root
+/// is the ratio of two rounding errors. Such a window at either end of the
+/// phase is steered by its limit: the costates are held at the window's edge.
 constexpr double flat_hamiltonian_fraction = 1e-6;
-
-/// Frobenius norm of d2H/du2 at (x, u, lambda).
-double curvature(const model& m, std::span<const double> x, std::span<const double> u,
-                 std::span<const double> lambda)
-{
-    std::array<double, max_stack_components> hess{};
-    const auto nu = static_cast<std::size_t>(m.nu());
-    const std::span<double> h(hess.data(), nu * nu);
-    m.hamiltonian_hessian_u(x, u, lambda, h);
-    double sum = 0.0;
-    for (double v : h) sum += v * v;
-    return std::sqrt(sum);
-}
+/// Bisection steps locating a window edge: 2^-60 of the node interval.
+constexpr int edge_bisections = 60;
 
 class steering_interpolant final : public control_interpolant {
 public:
     steering_interpolant(const phase& ph, const model& m)
-        : m_costates(ph.time, *ph.costates), m_controls(ph.time, ph.controls), m_model(&m), m_t0(ph.t0()),
-          m_tf(ph.tf()), m_nx(static_cast<std::size_t>(m.nx())), m_nu(static_cast<std::size_t>(m.nu()))
+        : m_costates(ph.time, *ph.costates), m_model(&m), m_t0(ph.t0()), m_tf(ph.tf()),
+          m_nx(static_cast<std::size_t>(m.nx())), m_nu(static_cast<std::size_t>(m.nu())), m_hold_start(m_t0),
+          m_hold_end(m_tf)
     {
-        std::array<double, max_stack_components> x{}, u{}, l{};
-        double largest = 0.0;
-        for (Eigen::Index i = 0; i < ph.nodes(); ++i) {
-            for (std::size_t k = 0; k < m_nx; ++k) {
-                x[k] = ph.states(i, static_cast<Eigen::Index>(k));
-                l[k] = (*ph.costates)(i, static_cast<Eigen::Index>(k));
-            }
-            for (std::size_t k = 0; k < m_nu; ++k) u[k] = ph.controls(i, static_cast<Eigen::Index>(k));
-            largest = std::max(largest, curvature(m, {x.data(), m_nx}, {u.data(), m_nu}, {l.data(), m_nx}));
-        }
-        m_flat = flat_hamiltonian_fraction * largest;
+        const barycentric_lagrange states(ph.time, ph.states);
+        const Eigen::Index n = ph.nodes();
+        Eigen::VectorXd c(n);
+        for (Eigen::Index i = 0; i < n; ++i) c(i) = curvature_at(states, ph.time(i));
+        const double flat = flat_hamiltonian_fraction * c.maxCoeff();
+        // Last non-flat node from each end; the window edge lies in the interval beyond it.
+        Eigen::Index first = 0, last = n - 1;
+        while (first < n && c(first) < flat) ++first;
+        while (last >= 0 && c(last) < flat) --last;
+        if (first >= n) return; // flat everywhere: nothing to hold on to, the law as it comes
+        if (first > 0) m_hold_start = edge(states, ph.time(first - 1), ph.time(first), flat);
+        if (last < n - 1) m_hold_end = edge(states, ph.time(last + 1), ph.time(last), flat);
     }
     [[nodiscard]] interpolant_kind kind() const override { return interpolant_kind::steering; }
     void evaluate(double t, std::span<const double> x, std::span<double> u) const override
     {
         std::array<double, max_stack_components> lambda; // the first nx entries are written below
         const std::span<double> lambda_view(lambda.data(), m_nx);
-        m_costates.evaluate(clamp_time(t, m_t0, m_tf), lambda_view);
+        m_costates.evaluate(std::clamp(t, m_hold_start, m_hold_end), lambda_view);
         m_model->optimal_control(x, lambda_view, u);
-        if (curvature(*m_model, x, u, lambda_view) < m_flat) m_controls.evaluate(clamp_time(t, m_t0, m_tf), u);
     }
 
 private:
+    /// |d2H/du2| (Frobenius) of the law's control at time t, states from @p states.
+    double curvature_at(const barycentric_lagrange& states, double t) const
+    {
+        std::array<double, max_stack_components> x{}, l{}, u{}, h{};
+        const std::span<double> xs(x.data(), m_nx), ls(l.data(), m_nx), us(u.data(), m_nu), hs(h.data(), m_nu * m_nu);
+        states.evaluate(t, xs);
+        m_costates.evaluate(t, ls);
+        m_model->optimal_control(xs, ls, us);
+        m_model->hamiltonian_hessian_u(xs, us, ls, hs);
+        double sum = 0.0;
+        for (double v : hs) sum += v * v;
+        return std::sqrt(sum);
+    }
+    /// The time between a flat node and a non-flat one where the curvature crosses @p flat.
+    double edge(const barycentric_lagrange& states, double flat_time, double steep_time, double flat) const
+    {
+        double a = flat_time, b = steep_time;
+        for (int i = 0; i < edge_bisections; ++i) {
+            const double mid = 0.5 * (a + b);
+            (curvature_at(states, mid) < flat ? a : b) = mid;
+        }
+        return b;
+    }
+
     barycentric_lagrange m_costates;
-    barycentric_lagrange m_controls;
     const model* m_model;
     double m_t0;
     double m_tf;
     std::size_t m_nx;
     std::size_t m_nu;
-    double m_flat = 0.0;
+    double m_hold_start; ///< before it, the costates of m_hold_start steer
+    double m_hold_end;   ///< after it, those of m_hold_end
 };
 
 } // namespace
