@@ -1,5 +1,7 @@
 #include "check_command.hpp"
 
+#include "ocpaudit/cases/check_event_constraints.hpp"
+#include "ocpaudit/cases/load_case.hpp"
 #include "ocpaudit/checks/audit.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/model_registry.hpp"
@@ -12,6 +14,8 @@
 #include <fmt/ranges.h>
 
 #include <fstream>
+#include <map>
+#include <optional>
 #include <iostream>
 
 namespace ocpaudit::app {
@@ -39,9 +43,11 @@ std::string threshold_help()
     return text + ". See README.md, 'Checks and thresholds'.";
 }
 
-audit_settings make_settings(const check_options& o)
+/// @param case_thresholds the case file's, applied before the command line's.
+audit_settings make_settings(const check_options& o, const std::map<std::string, double>& case_thresholds)
 {
     audit_settings s = default_audit_settings();
+    for (const auto& [name, value] : case_thresholds) set_threshold(s.thresholds, name, value);
     if (!o.integrators.empty()) {
         s.integrators.clear();
         for (const auto& name : o.integrators) {
@@ -105,6 +111,10 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
     CLI::App* c = app.add_subcommand("check", "Audit one solution file (format version 1, docs/solution-format.md).");
     c->add_option("FILE", o.file, "Solution file (HDF5).")->required();
     c->add_option("--json", o.json_out, "Also write the machine-readable report to this file.");
+    c->add_option("--case", o.case_file,
+                  "Case file (JSON, cases/README.md): adds its event constraints, checked on the solution's "
+                  "first and last nodes and on the propagated final state, and a check that the file's model "
+                  "and parameters are the case's; its thresholds replace the defaults (--threshold still wins).");
     c->add_option("--interpolant", o.interpolant,
                   fmt::format("Control reconstruction used for the verdict: auto (steering when the file has "
                               "costates, else lagrange) or one of {}.",
@@ -142,7 +152,9 @@ int run_check(const check_options& o)
     ctx.input_file = o.file;
     ctx.case_file = o.case_file;
     try {
-        const audit_settings settings = make_settings(o);
+        std::optional<case_definition> the_case;
+        if (!o.case_file.empty()) the_case = load_case(o.case_file);
+        const audit_settings settings = make_settings(o, the_case ? the_case->thresholds : std::map<std::string, double>{});
         ctx.settings = &settings;
         ctx.input_sha256 = sha256_file(o.file);
         read_limits limits;
@@ -150,7 +162,11 @@ int run_check(const check_options& o)
         const solution sol = read_solution(o.file, limits);
         ctx.sol = &sol;
         const auto m = make_model(sol.model, sol.parameters);
-        const audit_report report = run_audit(sol, *m, settings);
+        audit_report report = run_audit(sol, *m, settings);
+        if (the_case) {
+            for (auto& c : check_case(*the_case, sol, report.propagated_final_state())) report.checks.push_back(std::move(c));
+            report.verdict = overall_verdict(report.checks);
+        }
         write_text_report(std::cout, report, ctx);
         if (!o.json_out.empty()) write_file(o.json_out, json_report(report, ctx));
         return report.verdict == check_status::pass ? 0 : 1;

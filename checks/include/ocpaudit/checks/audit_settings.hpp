@@ -16,14 +16,18 @@ namespace ocpaudit {
 /// Defaults and the reasons for them are in README.md ("Checks and thresholds").
 struct audit_thresholds {
     /// Largest |propagated - node| of any state at any node, canonical units
-    /// (DU, rad, DU/TU). NOTE: 1e-6 DU is 150 km; a 40-node LGL solution of the
-    /// thesis cases re-propagated through the steering law lands within 1e-9,
-    /// through global Lagrange controls within ~1e-6 (cases/README.md).
-    double feasibility = 1e-6;
+    /// (DU, rad, DU/TU). NOTE: 1e-5 DU is 1500 km. The exact rendezvous extremal
+    /// (cases/earth_mars_rendezvous) sampled at 40 LGL nodes and re-propagated
+    /// through the steering law misses by 1.5e-6 (at 60 nodes 1.7e-7): that is
+    /// the error of Lagrange-interpolating its costates across the sharp turn,
+    /// not of the solution. 1e-5 keeps a margin of 6 over it and is 100 times
+    /// below a 1e-3 DU state error, which must fail.
+    double feasibility = 1e-5;
     /// Largest difference between any two integrators' propagated states. NOTE:
     /// 100x below the feasibility threshold, so the spread of the integrators
-    /// cannot decide a pass; above it the verdict is inconclusive.
-    double integrator_agreement = 1e-8;
+    /// cannot decide a pass; above it the verdict is inconclusive. At the default
+    /// rtol 1e-11 the six integrators spread by 1.1e-8 to 1.3e-8 over the 7 TU rendezvous.
+    double integrator_agreement = 1e-7;
     /// Allowed excess of a control over its bounds, rad. NOTE: NLP solvers meet
     /// bounds to their constraint tolerance (IPOPT: 1e-8); 1e-6 rad leaves room.
     double control_bounds = 1e-6;
