@@ -48,8 +48,9 @@ TEST_P(extremal_audit, every_check_passes_on_an_exact_extremal)
     // the re-propagation lands within the integrators' own error (rtol 1e-11).
     EXPECT_LT(find(r, "feasibility").value, 1e-8);
     EXPECT_LT(find(r, "steering_law").value, 1e-8) << "controls are the law's own, to rounding";
-    EXPECT_LT(find(r, "hamiltonian_zero").value, 1e-7) << "lambda0 is given to 9 digits";
-    EXPECT_GT(find(r, "second_order").value, 0.0) << "the steering law picks the minimum of H";
+    EXPECT_LT(find(r, "hamiltonian_zero").value, 1e-11) << "the generator's Newton residual is 1.5e-14";
+    EXPECT_GT(find(r, "second_order").value, -1e-12)
+        << "the steering law picks the minimum of H; 0 to rounding at tf, where H does not depend on alpha";
 }
 
 INSTANTIATE_TEST_SUITE_P(nodes, extremal_audit, ::testing::Values(16, 40));
@@ -61,8 +62,8 @@ TEST(kepler_audit, sail_off_orbit_is_feasible_and_costate_checks_skip)
     const audit_report r = audit(testing::kepler_circular(20, a, period));
     EXPECT_EQ(find(r, "feasibility").status, check_status::pass);
     EXPECT_LT(find(r, "feasibility").value, 1e-8);
-    for (const char* name : {"hamiltonian_spread", "hamiltonian_zero", "hamiltonian_file", "second_order",
-                             "steering_law", "adjoint"}) {
+    EXPECT_EQ(find(r, "hamiltonian_zero").status, check_status::skipped) << "a Mayer cost: tf is not free";
+    for (const char* name : {"hamiltonian_spread", "hamiltonian_file", "second_order", "steering_law", "adjoint"}) {
         EXPECT_EQ(find(r, name).status, check_status::skipped) << name;
         EXPECT_NE(find(r, name).detail.find("no costates"), std::string::npos) << name;
     }
@@ -111,7 +112,7 @@ TEST(corrupted, flipped_costates_fail_hamiltonian_and_second_order)
     EXPECT_EQ(find(r, "hamiltonian_zero").status, check_status::fail);
     EXPECT_NEAR(find(r, "hamiltonian_zero").value, 2.0, 1e-6) << "H = 1 - lambda.f = 2 with lambda.f = -1";
     EXPECT_EQ(find(r, "second_order").status, check_status::fail) << "-lambda maximises H";
-    EXPECT_LT(find(r, "second_order").value, 0.0);
+    EXPECT_NEAR(find(r, "second_order").value, -1.0, 1e-12) << "d2H/du2 is negated at every node";
     EXPECT_EQ(find(r, "steering_law").status, check_status::fail);
     EXPECT_EQ(find(r, "hamiltonian_spread").status, check_status::pass) << "H is still constant (= 2)";
 }

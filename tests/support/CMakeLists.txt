@@ -2,4 +2,5 @@
 add_library(ocpaudit_test_support INTERFACE)
 add_library(ocpaudit::test_support ALIAS ocpaudit_test_support)
 target_include_directories(ocpaudit_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ocpaudit_test_support INTERFACE ocpaudit::core ocpaudit::propagator)
+target_link_libraries(ocpaudit_test_support INTERFACE ocpaudit::core ocpaudit::importers)
+target_compile_definitions(ocpaudit_test_support INTERFACE OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

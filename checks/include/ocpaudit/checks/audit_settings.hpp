@@ -38,8 +38,10 @@ struct audit_thresholds {
     double hamiltonian_zero = 1e-6;
     /// max |H_file - H| over the nodes, same scale.
     double hamiltonian_file = 1e-6;
-    /// Smallest d2H/du2 allowed at nodes with the control off its bounds. NOTE:
-    /// Legendre-Clebsch requires >= 0; -1e-8 absorbs rounding of an O(1) curvature.
+    /// Smallest d2H/du2 (smallest eigenvalue) allowed at nodes with the control
+    /// off its bounds, relative to the largest |d2H/du2| there. NOTE:
+    /// Legendre-Clebsch requires >= 0; -1e-8 absorbs rounding where H is flat
+    /// (a flyby's final node, where lambda_u = lambda_v = 0, gives -1e-15).
     double second_order = -1e-8;
     /// Largest angle between file controls and the steering law at interior
     /// nodes, deg. NOTE: a direct method's controls miss the law by its
