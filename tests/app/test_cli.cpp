@@ -1,0 +1,183 @@
+// The command line as a CI sees it: exit status 0 / 1 / 2, the JSON report,
+// and a message naming the file on bad input.
+
+#include "ocpaudit/importers/solution_reader.hpp"
+#include "ocpaudit/importers/solution_writer.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct run_result {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+std::string slurp(const fs::path& p)
+{
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+class cli : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        m_dir = fs::temp_directory_path() / ("ocpaudit_cli_" + std::to_string(::getpid()) + "_"
+                                             + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(m_dir);
+    }
+    void TearDown() override { fs::remove_all(m_dir); }
+
+    run_result run(const std::string& args) const
+    {
+        const auto out = m_dir / "stdout.txt", err = m_dir / "stderr.txt";
+        const std::string cmd = std::string("'") + OCPAUDIT_EXE + "' " + args + " >'" + out.string() + "' 2>'"
+                                + err.string() + "'";
+        const int raw = std::system(cmd.c_str());
+        return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+    }
+    static std::string source(const std::string& rel) { return std::string(OCPAUDIT_SOURCE_DIR) + "/" + rel; }
+    fs::path m_dir;
+};
+
+const std::string flyby16 = "cases/earth_mars_flyby/flyby_16.h5";
+
+TEST_F(cli, help_explains_every_option_and_threshold)
+{
+    const auto r = run("check --help");
+    EXPECT_EQ(r.status, 0);
+    for (const char* opt : {"--json", "--case", "--interpolant", "--integrators", "--compare", "--full-matrix", "--rtol",
+                            "--atol", "--max-step", "--step-over-nodes", "--samples", "--threshold", "--read-timeout"})
+        EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+    for (const char* name : {"feasibility=", "integrator_agreement=", "control_bounds=", "hamiltonian_spread=",
+                             "hamiltonian_zero=", "hamiltonian_file=", "second_order=", "steering_law=", "adjoint="})
+        EXPECT_NE(r.out.find(name), std::string::npos) << name;
+}
+
+TEST_F(cli, usage_errors_exit_2)
+{
+    EXPECT_EQ(run("").status, 2);
+    EXPECT_EQ(run("check").status, 2) << "FILE is required";
+    EXPECT_EQ(run("check '" + source(flyby16) + "' --no-such-option").status, 2);
+    EXPECT_EQ(run("frobnicate").status, 2);
+    const auto bad_threshold = run("check '" + source(flyby16) + "' --threshold nonsense=1");
+    EXPECT_EQ(bad_threshold.status, 2);
+    EXPECT_NE(bad_threshold.err.find("nonsense"), std::string::npos) << bad_threshold.err;
+    const auto bad_value = run("check '" + source(flyby16) + "' --threshold feasibility=abc");
+    EXPECT_EQ(bad_value.status, 2);
+    EXPECT_NE(bad_value.err.find("'abc'"), std::string::npos) << bad_value.err;
+    const auto bad_integrator = run("check '" + source(flyby16) + "' --integrators odeint-rkf78,euler");
+    EXPECT_EQ(bad_integrator.status, 2);
+    EXPECT_NE(bad_integrator.err.find("euler"), std::string::npos) << bad_integrator.err;
+}
+
+TEST_F(cli, bundled_reference_passes_with_a_complete_json_report)
+{
+    const auto json_path = m_dir / "report.json";
+    const auto r = run("check '" + source(flyby16) + "' --json '" + json_path.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("Mean-square error"), std::string::npos);
+    const auto j = nlohmann::json::parse(slurp(json_path));
+    EXPECT_EQ(j.at("verdict"), "pass");
+    EXPECT_EQ(j.at("checks").size(), 8u);
+    for (const auto& c : j.at("checks")) {
+        for (const char* key : {"name", "status", "value", "threshold"}) EXPECT_TRUE(c.contains(key)) << key;
+        EXPECT_NE(c.at("status"), "fail") << c.at("name");
+    }
+    const auto& p = j.at("provenance");
+    EXPECT_EQ(p.at("input_sha256").get<std::string>().size(), 64u);
+    EXPECT_NE(p.at("input_file").get<std::string>().find("flyby_16.h5"), std::string::npos);
+    EXPECT_FALSE(p.at("ocpaudit_version").get<std::string>().empty());
+    EXPECT_EQ(p.at("settings").at("integrators").size(), 6u);
+    for (const auto& prop : j.at("propagations"))
+        for (const char* state : {"r", "theta", "u", "v"}) EXPECT_TRUE(prop.at("mean_square_error").contains(state));
+}
+
+TEST_F(cli, corrupted_solution_exits_1_naming_the_failed_check)
+{
+    ocpaudit::solution sol = ocpaudit::read_solution_in_process(source(flyby16));
+    sol.phases[0].states(6, 0) += 1e-3;
+    const auto file = m_dir / "corrupt.h5", json_path = m_dir / "report.json";
+    ocpaudit::write_solution(file.string(), sol);
+    const auto r = run("check '" + file.string() + "' --json '" + json_path.string() + "'");
+    EXPECT_EQ(r.status, 1);
+    const auto j = nlohmann::json::parse(slurp(json_path));
+    EXPECT_EQ(j.at("verdict"), "fail");
+    bool feasibility_failed = false;
+    for (const auto& c : j.at("checks"))
+        if (c.at("name") == "feasibility") feasibility_failed = c.at("status") == "fail";
+    EXPECT_TRUE(feasibility_failed);
+}
+
+TEST_F(cli, a_threshold_set_on_the_command_line_decides)
+{
+    const auto r = run("check '" + source(flyby16) + "' --threshold feasibility=1e-15");
+    EXPECT_EQ(r.status, 1) << "re-propagation at rtol 1e-11 cannot land within 1e-15";
+    EXPECT_NE(r.out.find("1.000e-15"), std::string::npos) << "the report shows the threshold used";
+}
+
+TEST_F(cli, bad_input_exits_2_naming_the_file_and_writes_an_error_report)
+{
+    const auto missing = run("check '" + (m_dir / "nope.h5").string() + "'");
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.err.find("nope.h5"), std::string::npos) << missing.err;
+
+    const auto text = m_dir / "not_hdf5.h5", json_path = m_dir / "report.json";
+    std::ofstream(text) << "this is not an HDF5 file\n";
+    const auto r = run("check '" + text.string() + "' --json '" + json_path.string() + "'");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("not_hdf5.h5"), std::string::npos) << r.err;
+    const auto j = nlohmann::json::parse(slurp(json_path));
+    EXPECT_EQ(j.at("verdict"), "error");
+    EXPECT_NE(j.at("error").get<std::string>().find("not_hdf5.h5"), std::string::npos);
+
+    EXPECT_EQ(run("check '" + source(flyby16) + "' --json '" + (m_dir / "no/such/dir/r.json").string() + "'").status, 2);
+}
+
+TEST_F(cli, steering_without_costates_is_an_input_error)
+{
+    ocpaudit::solution sol = ocpaudit::read_solution_in_process(source(flyby16));
+    sol.phases[0].costates.reset();
+    sol.phases[0].hamiltonian.reset();
+    const auto file = m_dir / "no_costates.h5";
+    ocpaudit::write_solution(file.string(), sol);
+    const auto r = run("check '" + file.string() + "' --interpolant steering");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("costates"), std::string::npos) << r.err;
+    const auto ok = run("check '" + file.string() + "'");
+    EXPECT_EQ(ok.status, 0) << "without costates the Lagrange interpolant is used and costate checks skip\n" << ok.out;
+    EXPECT_NE(ok.out.find("skipped"), std::string::npos);
+}
+
+TEST_F(cli, case_adds_event_constraints_and_parameter_check)
+{
+    const auto json_path = m_dir / "report.json";
+    const auto r = run("check '" + source(flyby16) + "' --case '" + source("cases/earth_mars_flyby/case.json")
+                       + "' --json '" + json_path.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    const auto j = nlohmann::json::parse(slurp(json_path));
+    int events = 0;
+    bool parameters = false;
+    for (const auto& c : j.at("checks")) {
+        const auto name = c.at("name").get<std::string>();
+        if (name.rfind("event:", 0) == 0) ++events;
+        if (name == "case_parameters") parameters = c.at("status") == "pass";
+    }
+    EXPECT_GE(events, 5) << "r, theta, u, v at t0 and r at tf";
+    EXPECT_TRUE(parameters);
+}
+
+} // namespace
