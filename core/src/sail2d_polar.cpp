@@ -9,13 +9,6 @@ namespace ocpaudit {
 namespace {
 constexpr double half_pi = 1.57079632679489661923;
 
-/// The alpha-dependent part of H divided by beta mu / r^2:
-/// g(alpha) = lambda_u cos^3(alpha) + lambda_v cos^2(alpha) sin(alpha).
-double sail_part(double alpha, double lu, double lv)
-{
-    const double c = std::cos(alpha), s = std::sin(alpha);
-    return c * c * (lu * c + lv * s);
-}
 } // namespace
 
 sail2d_polar::sail2d_polar(double beta, double mu) : m_beta(beta), m_mu(mu) {}
@@ -95,28 +88,37 @@ void sail2d_polar::optimal_control(std::span<const double> /*x*/, std::span<cons
                                    std::span<double> u) const
 {
     const double lu = lambda[2], lv = lambda[3];
-    // Candidates: the edge-on bounds (g = 0) and the stationary points.
-    std::array<double, 4> candidates{-half_pi, half_pi, 0.0, 0.0};
-    int count = 2;
+    // The alpha-dependent part of H is (beta mu / r^2) g(alpha) with
+    // g = lu cos^3 + lv cos^2 sin; at the edge-on bounds g = 0. Inside, with
+    // T = tan(alpha) and cos(alpha) = 1 / sqrt(1 + T^2) > 0,
+    // g = (lu + lv T) / (1 + T^2)^(3/2): no trigonometry until the winner is known.
+    auto g_of_tan = [&](double t) {
+        const double q = 1.0 + t * t;
+        return (lu + lv * t) / (q * std::sqrt(q));
+    };
+    double best_t = 0.0, best_g = 0.0;
+    bool interior = false;
+    auto consider = [&](double t) {
+        const double g = g_of_tan(t);
+        if (g < best_g) {
+            best_g = g;
+            best_t = t;
+            interior = true;
+        }
+    };
     if (lv == 0.0) {
-        candidates[count++] = 0.0; // -3 lu tan(alpha) = 0
+        consider(0.0); // -3 lu tan(alpha) = 0
     } else {
         // NOTE: 2 lv T^2 + 3 lu T - lv = 0 has discriminant 9 lu^2 + 8 lv^2 > 0,
         // so two real roots; the product form avoids cancellation.
         const double disc = std::sqrt(9.0 * lu * lu + 8.0 * lv * lv);
         const double q = -0.5 * (3.0 * lu + std::copysign(disc, lu == 0.0 ? 1.0 : lu));
-        candidates[count++] = std::atan(q / (2.0 * lv));
-        candidates[count++] = std::atan(-lv / q);
+        consider(q / (2.0 * lv));
+        consider(-lv / q);
     }
-    double best = candidates[0], best_g = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < count; ++i) {
-        const double g = sail_part(candidates[i], lu, lv);
-        if (g < best_g) {
-            best_g = g;
-            best = candidates[i];
-        }
-    }
-    u[0] = best;
+    // NOTE: when no interior root makes g negative, H is least edge-on; of the
+    // two bounds (equal H) the lower one is returned, as before.
+    u[0] = interior ? std::atan(best_t) : -half_pi;
 }
 
 void sail2d_polar::control_bounds(std::span<double> lower, std::span<double> upper) const

@@ -58,10 +58,11 @@ integration_result arkode_integrator::integrate(const rhs_function& rhs, std::sp
     if (setup_failed(ERKStepSetErrHandlerFn(mem.get(), error_handler, &data), "ERKStepSetErrHandlerFn"))
         return result;
     if (setup_failed(ERKStepSetUserData(mem.get(), &data), "ERKStepSetUserData")) return result;
-    // NOTE: ARKODE_VERNER_8_5_6 is Verner's 8-stage 6(5) pair (SUNDIALS names
-    // tables stages_embedding_order); 6.4 has no Verner 8(7). A method absent from
-    // odeint keeps the two families independent.
-    if (setup_failed(ERKStepSetTableNum(mem.get(), ARKODE_VERNER_8_5_6), "ERKStepSetTableNum")) return result;
+    // NOTE: ARKODE_FEHLBERG_13_7_8 is SUNDIALS 6.4's only explicit table of
+    // order 8 (names are stages_embedding_order). Its tableau is the one odeint's
+    // rkf78 uses, but the implementation (step control, error norm, stop times)
+    // is SUNDIALS' own, so the two families stay independent code.
+    if (setup_failed(ERKStepSetTableNum(mem.get(), ARKODE_FEHLBERG_13_7_8), "ERKStepSetTableNum")) return result;
     if (setup_failed(ERKStepSStolerances(mem.get(), m_settings.rel_tol, m_settings.abs_tol), "ERKStepSStolerances"))
         return result;
     if (setup_failed(ERKStepSetMaxNumSteps(mem.get(), max_steps_per_interval), "ERKStepSetMaxNumSteps"))

@@ -21,8 +21,8 @@ enum class integrator_kind {
     odeint_bulirsch_stoer,  ///< Bulirsch-Stoer extrapolation
     cvode_adams,            ///< CVODE variable-order Adams-Moulton, functional iteration
     cvode_bdf,              ///< CVODE BDF, Newton with dense linear solver
-    arkode_erk8             ///< ARKODE ERKStep, Verner 6(5) with 8 stages (ARKODE_VERNER_8_5_6: SUNDIALS 6.4
-                            ///< ships no Verner 8(7); its only 8th-order table is Fehlberg's, as odeint_rkf78)
+    arkode_erk8             ///< ARKODE ERKStep, Fehlberg 7(8), 13 stages (ARKODE_FEHLBERG_13_7_8: SUNDIALS 6.4's
+                            ///< only 8th-order explicit table)
 };
 
 [[nodiscard]] const char* to_string(integrator_kind kind);
