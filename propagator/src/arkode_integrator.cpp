@@ -43,6 +43,10 @@ integration_result arkode_integrator::integrate(const rhs_function& rhs, std::sp
         fail(result, 1, "ARKODE: could not allocate the state vector");
         return result;
     }
+    // NOTE: the fused vector kernels do a stage combination in one pass; without
+    // them SUNDIALS falls back to one N_VLinearSum per term, which dominated the
+    // run time for these 4- and 8-component systems.
+    N_VEnableFusedOps_Serial(y.get(), SUNTRUE);
     std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y.get()));
     const erkstep_ptr mem(ERKStepCreate(rhs_trampoline, times[0], y.get(), context));
     if (!mem) {

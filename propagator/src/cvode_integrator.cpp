@@ -58,6 +58,10 @@ integration_result cvode_integrator::integrate(const rhs_function& rhs, std::spa
         fail(result, 1, "CVODE: could not allocate the solver");
         return result;
     }
+    // NOTE: the fused vector kernels do a stage combination in one pass; without
+    // them SUNDIALS falls back to one N_VLinearSum per term, which dominated the
+    // run time for these 4- and 8-component systems.
+    N_VEnableFusedOps_Serial(y.get(), SUNTRUE);
     std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y.get()));
 
     auto setup_failed = [&](int flag, const char* what, std::size_t first_bad_row = 1) {
