@@ -1,6 +1,6 @@
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE ocpaudit::importers nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE OCPAUDIT_EXE="$<TARGET_FILE:ocpaudit>"
-  OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCPAUDIT_SHARED_DIR="${OCPAUDIT_SHARED_DIR}")
 add_dependencies(test_cli ocpaudit)
 gtest_discover_tests(test_cli PROPERTIES TIMEOUT 120)

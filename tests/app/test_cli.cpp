@@ -106,6 +106,19 @@ TEST_F(cli, bundled_reference_passes_with_a_complete_json_report)
         for (const char* state : {"r", "theta", "u", "v"}) EXPECT_TRUE(prop.at("mean_square_error").contains(state));
 }
 
+TEST_F(cli, shared_sample_passes_when_present)
+{
+    const fs::path sample = fs::path(OCPAUDIT_SHARED_DIR) / "samples" / "flyby_sample.h5";
+    if (!fs::exists(sample)) GTEST_SKIP() << "no " << sample << " (the shared material is optional)";
+    const auto json_path = m_dir / "report.json";
+    const auto r = run("check '" + sample.string() + "' --json '" + json_path.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    const auto j = nlohmann::json::parse(slurp(json_path));
+    EXPECT_EQ(j.at("verdict"), "pass");
+    EXPECT_NEAR(j.at("solution").at("phases")[0].at("tf").get<double>(), 2.8494, 5e-5)
+        << "the sample's final time (solution-format.md), 0.4535 years";
+}
+
 TEST_F(cli, corrupted_solution_exits_1_naming_the_failed_check)
 {
     ocpaudit::solution sol = ocpaudit::read_solution_in_process(source(flyby16));
