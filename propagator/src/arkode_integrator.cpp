@@ -75,24 +75,11 @@ integration_result arkode_integrator::integrate(const rhs_function& rhs, std::sp
         && setup_failed(ERKStepSetMaxStep(mem.get(), m_settings.max_step), "ERKStepSetMaxStep"))
         return result;
 
-    const std::span<const double> y_view(N_VGetArrayPointer(y.get()), y0.size());
-    realtype t = times[0];
-    for (std::size_t i = 1; i < times.size(); ++i) {
-        if (m_settings.node_to_node
-            && setup_failed(ERKStepSetStopTime(mem.get(), times[i]), "ERKStepSetStopTime", i))
-            break;
-        const int flag = ERKStepEvolve(mem.get(), times[i], y.get(), &t, ARK_NORMAL);
-        if (flag < 0) {
-            fail(result, i, "ARKODE: " + describe_flag(ERKStepGetReturnFlagName, flag, t, data));
-            break;
-        }
-        if (!all_finite(y_view)) {
-            fail(result, i, fmt::format("ARKODE: non-finite state at t = {:.17g}", t));
-            break;
-        }
-        store_row(result, i, y_view);
-        if (i + 1 == times.size()) result.success = true;
-    }
+    step_to_outputs(
+        "ARKODE", "ERKStepSetStopTime", result, y.get(), times, m_settings.node_to_node, data,
+        [&](double stop) { return ERKStepSetStopTime(mem.get(), stop); },
+        [&](double tout, realtype* t) { return ERKStepEvolve(mem.get(), tout, y.get(), t, ARK_NORMAL); },
+        ERKStepGetReturnFlagName);
     long steps = 0;
     ERKStepGetNumSteps(mem.get(), &steps);
     result.stats.steps = steps;

@@ -98,24 +98,11 @@ integration_result cvode_integrator::integrate(const rhs_function& rhs, std::spa
             return result;
     }
 
-    const std::span<const double> y_view(N_VGetArrayPointer(y.get()), y0.size());
-    realtype t = times[0];
-    for (std::size_t i = 1; i < times.size(); ++i) {
-        if (m_settings.node_to_node
-            && setup_failed(CVodeSetStopTime(mem.get(), times[i]), "CVodeSetStopTime", i))
-            break;
-        const int flag = CVode(mem.get(), times[i], y.get(), &t, CV_NORMAL);
-        if (flag < 0) {
-            fail(result, i, "CVODE: " + describe_flag(CVodeGetReturnFlagName, flag, t, data));
-            break;
-        }
-        if (!all_finite(y_view)) {
-            fail(result, i, fmt::format("CVODE: non-finite state at t = {:.17g}", t));
-            break;
-        }
-        store_row(result, i, y_view);
-        if (i + 1 == times.size()) result.success = true;
-    }
+    step_to_outputs(
+        "CVODE", "CVodeSetStopTime", result, y.get(), times, m_settings.node_to_node, data,
+        [&](double stop) { return CVodeSetStopTime(mem.get(), stop); },
+        [&](double tout, realtype* t) { return CVode(mem.get(), tout, y.get(), t, CV_NORMAL); },
+        CVodeGetReturnFlagName);
     long steps = 0;
     CVodeGetNumSteps(mem.get(), &steps);
     result.stats.steps = steps;

@@ -86,4 +86,36 @@ std::string describe_flag(FlagName flag_name, int flag, double t, const callback
     return text;
 }
 
+/// Advances a CVODE or ARKODE integrator from times[0] through every output
+/// time, storing each state row. With @p node_to_node, @p set_stop(t) first
+/// makes t a stop time, so no step crosses it. @p evolve(tout, &t) advances;
+/// @p family ("CVODE", "ARKODE") and @p stop_name name them in messages.
+/// On success result.success is set; a failure is recorded by fail().
+template <class SetStop, class Evolve, class FlagName>
+void step_to_outputs(const char* family, const char* stop_name, integration_result& result, N_Vector y,
+                     std::span<const double> times, bool node_to_node, const callback_data& data, SetStop set_stop,
+                     Evolve evolve, FlagName flag_name)
+{
+    const std::span<const double> y_view(N_VGetArrayPointer(y), static_cast<std::size_t>(data.n));
+    realtype t = times[0];
+    for (std::size_t i = 1; i < times.size(); ++i) {
+        if (node_to_node) {
+            if (const int flag = set_stop(times[i]); flag < 0) {
+                fail(result, i, fmt::format("{}: {} failed with flag {} ({})", family, stop_name, flag, data.last_error));
+                return;
+            }
+        }
+        if (const int flag = evolve(times[i], &t); flag < 0) {
+            fail(result, i, fmt::format("{}: {}", family, describe_flag(flag_name, flag, t, data)));
+            return;
+        }
+        if (!all_finite(y_view)) {
+            fail(result, i, fmt::format("{}: non-finite state at t = {:.17g}", family, t));
+            return;
+        }
+        store_row(result, i, y_view);
+    }
+    result.success = true;
+}
+
 } // namespace ocpaudit::detail
