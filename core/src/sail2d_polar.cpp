@@ -40,6 +40,22 @@ void sail2d_polar::dynamics(std::span<const double> x, std::span<const double> u
     dxdt[3] = -vr * vt * inv_r + a_sail * s;
 }
 
+bool sail2d_polar::dynamics_jacobian(std::span<const double> x, std::span<const double> u,
+                                     std::span<double> jac) const
+{
+    const double r = x[0], vr = x[2], vt = x[3];
+    const double c = std::cos(u[0]), s = std::sin(u[0]);
+    const double inv_r = 1.0 / r, inv_r2 = inv_r * inv_r, inv_r3 = inv_r2 * inv_r, bm = m_beta * m_mu;
+    // rows: r' = u, theta' = v/r, u' = v^2/r - mu/r^2 + bm c^3/r^2, v' = -u v/r + bm c^2 s/r^2
+    jac[0] = 0.0, jac[1] = 0.0, jac[2] = 1.0, jac[3] = 0.0;
+    jac[4] = -vt * inv_r2, jac[5] = 0.0, jac[6] = 0.0, jac[7] = inv_r;
+    jac[8] = -vt * vt * inv_r2 + 2.0 * m_mu * inv_r3 - 2.0 * bm * c * c * c * inv_r3;
+    jac[9] = 0.0, jac[10] = 0.0, jac[11] = 2.0 * vt * inv_r;
+    jac[12] = vr * vt * inv_r2 - 2.0 * bm * c * c * s * inv_r3;
+    jac[13] = 0.0, jac[14] = -vt * inv_r, jac[15] = -vr * inv_r;
+    return true;
+}
+
 double sail2d_polar::hamiltonian(std::span<const double> x, std::span<const double> u,
                                  std::span<const double> lambda, double running_cost) const
 {

@@ -25,6 +25,14 @@ public:
 
     /// dx/dt = f(x, u). Hot path: no allocation.
     virtual void dynamics(std::span<const double> x, std::span<const double> u, std::span<double> dxdt) const = 0;
+    /// df/dx at (x, u), nx x nx entries, row-major (jac[i * nx + j] = df_i/dx_j). Hot path: no allocation.
+    /// @return false, leaving @p jac untouched, when the model has no analytic
+    ///         Jacobian (the default); callers then difference dynamics().
+    virtual bool dynamics_jacobian(std::span<const double> /*x*/, std::span<const double> /*u*/,
+                                   std::span<double> /*jac*/) const
+    {
+        return false;
+    }
     /// H = F + lambda . f(x, u).
     [[nodiscard]] virtual double hamiltonian(std::span<const double> x, std::span<const double> u,
                                              std::span<const double> lambda, double running_cost) const = 0;

@@ -25,6 +25,9 @@ public:
     [[nodiscard]] const std::vector<std::string>& costate_names() const override;
 
     void dynamics(std::span<const double> x, std::span<const double> u, std::span<double> dxdt) const override;
+    /// Analytic df/dx; always returns true.
+    bool dynamics_jacobian(std::span<const double> x, std::span<const double> u,
+                           std::span<double> jac) const override;
     [[nodiscard]] double hamiltonian(std::span<const double> x, std::span<const double> u,
                                      std::span<const double> lambda, double running_cost) const override;
     void costate_dynamics(std::span<const double> x, std::span<const double> u, std::span<const double> lambda,
