@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// Checks of the knots of a multi-phase solution (docs/solution-format.md) and
+/// of its swingbys (Stevens 2002, III.D.3), and the per-encounter summary of
+/// thesis Table 5. States are planar polar, columns r, theta, u, v
+/// (sail2d-polar). Numerical trouble, a body the settings do not know or a
+/// state with fewer than 4 columns is a failed or inconclusive result with the
+/// reason, never an exception.
+///
+/// Check names, k the knot index (between phase k and phase k + 1):
+/// - swingby: `swingby:<k>:position` (Cartesian distance between the two
+///   sides' positions, DU), `swingby:<k>:time` (|t_0(k+1) - t_f(k)|, TU),
+///   `swingby:<k>:radius` (max |r - a_body| of both sides, DU),
+///   `swingby:<k>:vinf` (||V_inf-| - |V_inf+||, VU), `swingby:<k>:periapsis`
+///   (r_p in body radii against the body's periapsis_limits);
+/// - continuous: `continuous:<k>:state` (max |x(k+1, first) - x(k, last)| over
+///   the components), `continuous:<k>:time`;
+/// - impulse: `impulse:<k>:position`, `impulse:<k>:time`, `impulse:<k>:delta_v`
+///   (max |delta_v - (x(k+1, first) - x(k, last))|; skipped without delta_v);
+/// - stay: `stay:<k>:arrival` and `stay:<k>:departure` (|r - a_body| at the
+///   last node of phase k and the first of phase k + 1, DU), `stay:<k>:time`
+///   (how far phase k + 1 starts before phase k ends, TU; a gap is allowed);
+/// - `launch_delta_v`: |V_0 - V_launch_body| at phase 0 node 0, km/s, when
+///   mission_settings::launch_delta_v_max_km_s is set.
+
+#include "ocpaudit/checks/check_result.hpp"
+#include "ocpaudit/core/solution.hpp"
+#include "ocpaudit/mission/mission_settings.hpp"
+
+#include <string>
+#include <vector>
+
+namespace ocpaudit {
+
+/// The checks of knot @p k (0 <= k < sol.knots.size()), by its kind.
+/// @throws std::out_of_range for a @p k with no knot (a programming error).
+[[nodiscard]] std::vector<check_result> check_knot(const solution& sol, std::size_t k,
+                                                   const mission_settings& settings);
+
+/// `launch_delta_v`; skipped when the settings set no limit.
+[[nodiscard]] check_result check_launch_delta_v(const solution& sol, const mission_settings& settings);
+
+/// check_knot for every knot, in order, then launch_delta_v when its limit is set.
+/// Empty for a single phase without a launch limit.
+[[nodiscard]] std::vector<check_result> check_mission(const solution& sol, const mission_settings& settings);
+
+/// One swingby in the form of thesis Table 5.
+struct encounter_summary {
+    std::size_t knot = 0;
+    std::string body;
+    double vinf_km_s = 0.0;           ///< (|V-| + |V+|) / 2
+    double vinf_minus_km_s = 0.0;
+    double vinf_plus_km_s = 0.0;
+    double periapsis_body_radii = 0.0;
+    double turn_angle_deg = 0.0;
+    /// Time of flight of phase k, the phase arriving at the body, in months
+    /// (1/12 of the year of 2 pi TU).
+    double time_to_body_months = 0.0;
+    std::string detail; ///< why figures are NaN (unknown body, missing constants), else empty
+};
+
+/// One row per swingby knot, in knot order.
+[[nodiscard]] std::vector<encounter_summary> encounter_table(const solution& sol, const mission_settings& settings);
+
+/// TU to months of 1/12 year.
+[[nodiscard]] double tu_to_months(double t);
+
+} // namespace ocpaudit

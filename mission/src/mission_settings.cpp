@@ -1,0 +1,24 @@
+#include "ocpaudit/mission/mission_settings.hpp"
+
+namespace ocpaudit {
+
+mission_settings default_mission_settings()
+{
+    mission_settings s;
+    for (const auto& b : {earth_constants(), mars_constants()}) s.bodies[b.name] = b;
+    return s;
+}
+
+const body_constants* find_body(const mission_settings& settings, const std::string& name)
+{
+    const auto it = settings.bodies.find(name);
+    return it == settings.bodies.end() ? nullptr : &it->second;
+}
+
+periapsis_limits limits_for(const mission_settings& settings, const std::string& name)
+{
+    const auto it = settings.periapsis.find(name);
+    return it == settings.periapsis.end() ? periapsis_limits{} : it->second;
+}
+
+} // namespace ocpaudit
