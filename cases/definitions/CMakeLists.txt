@@ -23,9 +23,10 @@ add_library(ocpaudit_cases
 add_library(ocpaudit::cases ALIAS ocpaudit_cases)
 target_include_directories(ocpaudit_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # NOTE: the checks library gives check_result and the threshold names a case
-# file may set, so the names live in one place (audit_settings.cpp).
+# file may set, so the names live in one place (audit_settings.cpp); mission
+# gives the mission_settings a case file's /mission section fills.
 target_link_libraries(ocpaudit_cases
-  PUBLIC ocpaudit::core ocpaudit::checks Eigen3::Eigen
+  PUBLIC ocpaudit::core ocpaudit::checks ocpaudit::mission Eigen3::Eigen
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json ${ocpaudit_muparser})
 
 if(OCPAUDIT_BUILD_TESTS)

@@ -89,6 +89,10 @@ check_result check_case_parameters(const case_definition& c, const solution& sol
     if (sol.cost != c.cost)
         problems.push_back(fmt::format("cost '{}', the case has '{}'", to_string(sol.cost), to_string(c.cost)));
     double worst = 0.0;
+    if (c.phases && sol.phases.size() != static_cast<std::size_t>(*c.phases)) {
+        problems.push_back(fmt::format("{} phases, the case has {}", sol.phases.size(), *c.phases));
+        worst = std::numeric_limits<double>::infinity();
+    }
     for (const auto& [name, expected] : c.parameters) {
         const auto it = sol.parameters.find(name);
         if (it == sol.parameters.end()) {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace ocpaudit {
 
@@ -16,6 +17,8 @@ struct overloaded : Ts... {
     using Ts::operator()...;
 };
 
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
 const char* suffix(endpoint end) { return end == endpoint::initial ? "_0" : "_f"; }
 
 } // namespace
@@ -25,11 +28,25 @@ event_variables event_variables::endpoints(const std::vector<std::string>& state
     event_variables vars;
     for (const auto end : {endpoint::initial, endpoint::final}) {
         for (std::size_t j = 0; j < state_names.size(); ++j)
-            vars.add(state_names[j] + suffix(end), state_source{end, static_cast<int>(j)});
-        vars.add(std::string("t") + suffix(end), time_source{end});
+            vars.add(state_names[j] + suffix(end), state_source{end, static_cast<int>(j), std::nullopt});
+        vars.add(std::string("t") + suffix(end), time_source{end, std::nullopt});
     }
     vars.add("pi", fixed_source{units::pi});
     return vars;
+}
+
+bool event_variables::add_phase_endpoints(const std::vector<std::string>& state_names, int phases)
+{
+    bool all = true;
+    for (int k = 0; k < phases; ++k) {
+        for (const auto end : {endpoint::initial, endpoint::final}) {
+            const auto tail = fmt::format("{}_p{}", suffix(end), k);
+            for (std::size_t j = 0; j < state_names.size(); ++j)
+                all = add(state_names[j] + tail, state_source{end, static_cast<int>(j), k}) && all;
+            all = add("t" + tail, time_source{end, k}) && all;
+        }
+    }
+    return all;
 }
 
 bool event_variables::add(const std::string& name, event_variable_source source)
@@ -57,8 +74,12 @@ std::vector<double> event_variables::bind(const solution& sol,
 {
     if (sol.phases.empty()) throw_input_error(sol.source + ": /phases", "no phase", "at least one phase");
     const auto last = sol.phases.size() - 1;
-    const auto phase_of = [&](endpoint end) -> const phase& {
-        const std::size_t k = end == endpoint::initial ? 0 : last;
+    const auto index_of = [&](endpoint end, const std::optional<int>& p) -> std::size_t {
+        if (p) return static_cast<std::size_t>(*p);
+        return end == endpoint::initial ? 0 : last;
+    };
+    const auto phase_of = [&](endpoint end, const std::optional<int>& p) -> const phase& {
+        const std::size_t k = index_of(end, p);
         const auto& ph = sol.phases[k];
         if (ph.nodes() == 0)
             throw_input_error(fmt::format("{}: /phases/{}/time", sol.source, k), "no node", "at least one node");
@@ -70,17 +91,18 @@ std::vector<double> event_variables::bind(const solution& sol,
         values.push_back(std::visit(
             overloaded{
                 [&](const state_source& s) {
-                    if (s.end == endpoint::final && propagated_final) {
+                    if (s.phase && static_cast<std::size_t>(*s.phase) > last) return nan;
+                    if (s.end == endpoint::final && propagated_final && !s.phase) {
                         if (s.component >= propagated_final->size())
                             throw_input_error(fmt::format("propagated final state of {}", sol.source),
                                               fmt::format("{} components", propagated_final->size()),
                                               fmt::format("at least {} for '{}'", s.component + 1, var.name));
                         return (*propagated_final)(s.component);
                     }
-                    const auto& ph = phase_of(s.end);
+                    const auto& ph = phase_of(s.end, s.phase);
                     if (s.component >= ph.states.cols() || ph.states.rows() == 0)
                         throw_input_error(
-                            fmt::format("{}: /phases/{}/states", sol.source, s.end == endpoint::initial ? 0 : last),
+                            fmt::format("{}: /phases/{}/states", sol.source, index_of(s.end, s.phase)),
                             fmt::format("{} x {}", ph.states.rows(), ph.states.cols()),
                             fmt::format("a row per node and at least {} columns for '{}'", s.component + 1,
                                                         var.name));
@@ -88,7 +110,8 @@ std::vector<double> event_variables::bind(const solution& sol,
                                                       : ph.states(ph.states.rows() - 1, s.component);
                 },
                 [&](const time_source& s) {
-                    const auto& ph = phase_of(s.end);
+                    if (s.phase && static_cast<std::size_t>(*s.phase) > last) return nan;
+                    const auto& ph = phase_of(s.end, s.phase);
                     return s.end == endpoint::initial ? ph.t0() : ph.tf();
                 },
                 [](const fixed_source& s) { return s.value; },

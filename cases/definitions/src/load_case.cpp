@@ -3,6 +3,7 @@
 #include "ocpaudit/checks/audit_settings.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/mission/body_constants.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -13,6 +14,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -21,6 +23,10 @@ namespace ocpaudit {
 namespace {
 
 using nlohmann::json;
+
+/// Largest /phases a case may declare. NOTE: the solution reader's default
+/// read_limits::max_phases; a solution with more cannot be read anyway.
+constexpr long long max_case_phases = 10000;
 
 /// Longest excerpt of an offending JSON value quoted in a message.
 constexpr std::size_t max_excerpt = 60;
@@ -145,6 +151,63 @@ double bound(const case_reader& rd, const json& j, const std::string& pointer, c
     return value;
 }
 
+/// A case body as the mission checks see it: the built-in body of that name
+/// supplies mu and R the case leaves out, NaN when there is none.
+body_constants mission_body(const case_body& b)
+{
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    const auto builtin = builtin_body(b.name);
+    body_constants out{b.name, b.a, builtin ? builtin->mu_km3_s2 : nan, builtin ? builtin->radius_km : nan};
+    if (b.mu_km3_s2) out.mu_km3_s2 = *b.mu_km3_s2;
+    if (b.radius_km) out.radius_km = *b.radius_km;
+    return out;
+}
+
+/// /mission: periapsis limits per body (body radii), the launch limit (km/s),
+/// the knot tolerances and a note.
+void read_mission(const case_reader& rd, const json& j, mission_settings& m)
+{
+    const std::string pointer = "/mission";
+    rd.object(j, pointer);
+    rd.keys(j, pointer, {}, {"periapsis", "launch_delta_v_max_km_s", "launch_body", "tolerances", "note"});
+    std::vector<std::string> known;
+    for (const auto& [name, b] : m.bodies) known.push_back(name);
+    const auto body_name = [&](const std::string& name, const std::string& where) {
+        if (!m.bodies.contains(name))
+            rd.fail(where, fmt::format("the body '{}'", name), fmt::format("one of {} (built in or in /bodies)", known));
+    };
+    if (j.contains("periapsis")) {
+        for (const auto& [name, lj] : rd.object(j["periapsis"], pointer + "/periapsis").items()) {
+            const auto lp = pointer + "/periapsis/" + name;
+            body_name(name, lp);
+            rd.object(lj, lp);
+            rd.keys(lj, lp, {}, {"rp_min", "rp_max"});
+            periapsis_limits limits;
+            if (lj.contains("rp_min")) limits.rp_min = rd.positive(lj["rp_min"], lp + "/rp_min");
+            if (lj.contains("rp_max")) limits.rp_max = rd.positive(lj["rp_max"], lp + "/rp_max");
+            if (limits.rp_min > limits.rp_max)
+                rd.fail(lp, fmt::format("rp_min {} > rp_max {}", limits.rp_min, limits.rp_max), "rp_min <= rp_max");
+            m.periapsis[name] = limits;
+        }
+    }
+    if (j.contains("launch_delta_v_max_km_s"))
+        m.launch_delta_v_max_km_s = rd.positive(j["launch_delta_v_max_km_s"], pointer + "/launch_delta_v_max_km_s");
+    if (j.contains("launch_body")) {
+        m.launch_body = rd.identifier(j["launch_body"], pointer + "/launch_body");
+        body_name(m.launch_body, pointer + "/launch_body");
+    }
+    if (j.contains("tolerances")) {
+        const auto tp = pointer + "/tolerances";
+        const auto& tj = rd.object(j["tolerances"], tp);
+        rd.keys(tj, tp, {}, {"position", "time", "state", "vinf"});
+        if (tj.contains("position")) m.position_tolerance = rd.positive(tj["position"], tp + "/position");
+        if (tj.contains("time")) m.time_tolerance = rd.positive(tj["time"], tp + "/time");
+        if (tj.contains("state")) m.state_tolerance = rd.positive(tj["state"], tp + "/state");
+        if (tj.contains("vinf")) m.vinf_tolerance = rd.positive(tj["vinf"], tp + "/vinf");
+    }
+    if (j.contains("note")) m.note = rd.string(j["note"], pointer + "/note");
+}
+
 void check_expectation(const case_reader& rd, const case_expectation& e, const std::string& pointer)
 {
     static const std::vector<std::string> verdicts{"pass", "fail", "inconclusive", "error"};
@@ -184,7 +247,7 @@ case_definition parse_case(std::string_view text, const std::string& source, con
     }
     rd.object(doc, "");
     rd.keys(doc, "", {"name", "description", "model", "cost", "events", "solutions"},
-            {"bodies", "constants", "thresholds"});
+            {"bodies", "constants", "thresholds", "phases", "mission"});
 
     case_definition c;
     c.source = source;
@@ -208,7 +271,17 @@ case_definition parse_case(std::string_view text, const std::string& source, con
     if (!cost) rd.fail("/cost", fmt::format("'{}'", cost_text), "'minimum-time' or 'mayer'");
     c.cost = *cost;
 
+    if (doc.contains("phases")) {
+        const auto& pj = doc["phases"];
+        if (!pj.is_number_integer() || pj.get<long long>() < 1 || pj.get<long long>() > max_case_phases)
+            rd.fail("/phases", describe(pj), fmt::format("an integer from 1 to {}", max_case_phases));
+        c.phases = static_cast<int>(pj.get<long long>());
+    }
+
     auto vars = event_variables::endpoints(state_names);
+    // NOTE: the per-phase names are defined before the parameters, constants and
+    // bodies, so a constant cannot shadow one (define() refuses a taken name).
+    vars.add_phase_endpoints(state_names, c.phases.value_or(1));
     const auto define = [&](const std::string& name, double value, const std::string& pointer) {
         if (!vars.add(name, fixed_source{value}))
             rd.fail(pointer, fmt::format("the name '{}', already a variable", name),
@@ -238,8 +311,17 @@ case_definition parse_case(std::string_view text, const std::string& source, con
             if (b.contains("mu_km3_s2")) body.mu_km3_s2 = rd.positive(b["mu_km3_s2"], pointer + "/mu_km3_s2");
             if (b.contains("radius_km")) body.radius_km = rd.positive(b["radius_km"], pointer + "/radius_km");
             define("a_" + body.name, body.a, pointer + "/name");
+            // NOTE: canonical units, mu_sun = the model's mu where it has one (1 by definition).
+            const double mu_sun = c.parameters.contains("mu") ? c.parameters.at("mu") : 1.0;
+            define("n_" + body.name, std::sqrt(mu_sun / (body.a * body.a * body.a)), pointer + "/name");
+            c.mission.bodies[body.name] = mission_body(body);
             c.bodies.push_back(std::move(body));
         }
+    }
+    c.mission.mu_sun = c.parameters.contains("mu") ? c.parameters.at("mu") : 1.0;
+    if (doc.contains("mission")) {
+        read_mission(rd, doc["mission"], c.mission);
+        c.has_mission_section = true;
     }
 
     const auto& events_j = rd.object(doc["events"], "/events");

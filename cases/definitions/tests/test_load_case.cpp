@@ -116,7 +116,7 @@ std::vector<malformed> malformed_cases()
         {"empty_expression", replaced(good, R"("expression": "r_f")", R"("expression": "")"),
          {"/events/constraints/0/expression", "muparser"}},
         {"bad_bound", replaced(good, R"("upper": "a_mars")", R"("upper": "a_venus")"),
-         {"/events/constraints/0/upper: found 'a_venus' (muparser", "over pi, beta, mu, k, a_earth, a_mars"}},
+         {"/events/constraints/0/upper: found 'a_venus' (muparser", "over pi, beta, mu, k, a_earth, n_earth, a_mars, n_mars"}},
         {"bound_not_number", replaced(good, R"("upper": "a_mars")", R"("upper": true)"),
          {"/events/constraints/0/upper: found a boolean (true)"}},
         {"bound_over_state", replaced(good, R"("upper": "a_mars")", R"("upper": "r_0")"),

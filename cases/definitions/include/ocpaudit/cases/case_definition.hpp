@@ -8,6 +8,7 @@
 #include "ocpaudit/cases/event_constraint.hpp"
 #include "ocpaudit/cases/event_program.hpp"
 #include "ocpaudit/core/solution.hpp"
+#include "ocpaudit/mission/mission_settings.hpp"
 
 #include <filesystem>
 #include <map>
@@ -47,7 +48,18 @@ struct case_definition {
     std::map<std::string, double> parameters;    ///< e.g. beta, mu
     cost_kind cost = cost_kind::minimum_time;
     std::vector<case_body> bodies;
+    /// The number of phases of the case's solutions (/phases); it defines the
+    /// per-phase variables <state>_0_p<k> ... for k < phases, and case_parameters
+    /// fails on a solution with another count. std::nullopt: not declared, and
+    /// only the phase-0 variables (_p0) are defined.
+    std::optional<int> phases;
     std::map<std::string, double> constants;
+    /// The mission checks' settings: default_mission_settings() with every
+    /// /bodies entry added (a, and mu_km3_s2 / radius_km where given, else the
+    /// built-in body's of that name, else NaN), and the /mission section's
+    /// periapsis limits, launch limit and tolerances.
+    mission_settings mission = default_mission_settings();
+    bool has_mission_section = false; ///< the file has a /mission section
     std::vector<event_constraint> events;
     double event_tolerance = 0.0;                ///< on the solution's nodes
     double propagated_event_tolerance = 0.0;     ///< on the propagated final state

@@ -22,7 +22,8 @@ namespace ocpaudit {
 [[nodiscard]] std::vector<check_result> check_event_constraints(
     const case_definition& c, const solution& sol, const std::optional<Eigen::VectorXd>& propagated_final_state);
 
-/// "case_parameters": fails when @p sol is for another model or cost, or one of
+/// "case_parameters": fails when @p sol is for another model or cost, has
+/// another number of phases than the case declares (/phases), or one of
 /// the case's parameters is missing from it or differs (beyond
 /// case_parameter_tolerance, relative), e.g. a wrong lightness number.
 [[nodiscard]] check_result check_case_parameters(const case_definition& c, const solution& sol);

@@ -4,12 +4,12 @@
 /// place its value comes from. The layout depends on the case only (model state
 /// names, constants, bodies); bind() reads the values out of one solution.
 ///
-/// Single-phase names: <state>_0 and <state>_f (r_0, theta_f, ...), t_0, t_f,
-/// the model parameters (beta, mu), the case's constants, a_<body> and pi.
-/// NOTE: a multi-phase case adds sources (a phase index on state_source and
-/// time_source, a knot source) and names such as r_f_p1; expressions, the
-/// compiled program and the checks stay unchanged because they only see names
-/// and slot indices.
+/// Names: <state>_0 and <state>_f (r_0, theta_f, ...), t_0, t_f: the first
+/// node of the first phase and the last node of the last phase; per phase k,
+/// <state>_0_p<k>, <state>_f_p<k>, t_0_p<k>, t_f_p<k> (add_phase_endpoints);
+/// the model parameters (beta, mu), the case's constants, a_<body>, n_<body>
+/// and pi. Expressions, the compiled program and the checks only see names and
+/// slot indices.
 
 #include "ocpaudit/core/solution.hpp"
 
@@ -24,15 +24,18 @@ namespace ocpaudit {
 
 enum class endpoint { initial, final };
 
-/// A state component at the first node of the first phase or the last node of the last phase.
+/// A state component at the first node of the first phase or the last node of
+/// the last phase, or, with @c phase, the first or last node of that phase.
 struct state_source {
     endpoint end = endpoint::initial;
     int component = 0;
+    std::optional<int> phase; ///< std::nullopt: the whole solution's first / last node
 };
 
 /// The time of that node.
 struct time_source {
     endpoint end = endpoint::initial;
+    std::optional<int> phase;
 };
 
 /// A value fixed by the case (a constant, a parameter, a body radius).
@@ -53,6 +56,10 @@ public:
     /// <state>_0, <state>_f, t_0, t_f, and the constant pi.
     [[nodiscard]] static event_variables endpoints(const std::vector<std::string>& state_names);
 
+    /// Adds <state>_0_p<k>, <state>_f_p<k>, t_0_p<k>, t_f_p<k> for k = 0 .. @p phases - 1.
+    /// @return false when one of the names was already defined (that one is not added).
+    bool add_phase_endpoints(const std::vector<std::string>& state_names, int phases);
+
     /// @return false (and adds nothing) when @p name is already defined.
     bool add(const std::string& name, event_variable_source source);
     [[nodiscard]] bool contains(const std::string& name) const;
@@ -62,7 +69,10 @@ public:
     [[nodiscard]] std::size_t size() const { return m_variables.size(); }
 
     /// Values in variables() order. With @p propagated_final, the final-state
-    /// sources read it instead of the last node (final times stay the node's).
+    /// sources of the whole solution read it instead of the last node (final
+    /// times stay the node's; per-phase sources always read the nodes).
+    /// NOTE: a per-phase source of a phase the solution does not have is NaN, so
+    /// its constraint is inconclusive and case_parameters names the phase count.
     /// @throws input_error when @p sol has no phase, an empty phase, or fewer state
     ///         columns than a source needs (naming sol.source and the dataset).
     [[nodiscard]] std::vector<double> bind(const solution& sol,
