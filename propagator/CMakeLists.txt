@@ -10,7 +10,9 @@ add_library(ocpaudit_propagator
   src/odeint_integrator.cpp
   src/cvode_integrator.cpp
   src/arkode_integrator.cpp
-  src/propagate.cpp)
+  src/propagate.cpp
+  src/chained_propagation.cpp
+  src/state_transition.cpp)
 add_library(ocpaudit::propagator ALIAS ocpaudit_propagator)
 target_include_directories(ocpaudit_propagator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ocpaudit_propagator
