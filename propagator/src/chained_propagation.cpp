@@ -1,6 +1,7 @@
 #include "ocpaudit/propagator/chained_propagation.hpp"
 
 #include "control_interpolants.hpp"
+#include "integration_support.hpp"
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/units.hpp"
@@ -222,20 +223,14 @@ integration_result integrate_with_step_bounds(const rhs_function& rhs, std::span
                                               std::span<const double> times, std::span<const double> max_steps,
                                               const integrator_settings& settings)
 {
-    integration_result out;
-    if (times.size() < 2 || max_steps.size() + 1 != times.size()) {
-        out = make_integrator(settings)->integrate(rhs, y0, times);
-        if (times.size() >= 2 && out.success) {
-            out.success = false;
-            out.message = fmt::format("{} step bounds for {} output times, expected {}", max_steps.size(),
-                                      times.size(), times.size() - 1);
-        }
+    if (times.size() < 2) return make_integrator(settings)->integrate(rhs, y0, times);
+    integration_result out = detail::start_result(y0, times.size());
+    if (max_steps.size() + 1 != times.size()) {
+        detail::fail(out, 1, fmt::format("{} step bounds for {} output times, expected {}", max_steps.size(),
+                                         times.size(), times.size() - 1));
         return out;
     }
     out.success = true;
-    out.y = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(times.size()), static_cast<Eigen::Index>(y0.size()),
-                                      nan);
-    for (std::size_t j = 0; j < y0.size(); ++j) out.y(0, static_cast<Eigen::Index>(j)) = y0[j];
     std::vector<double> start(y0.begin(), y0.end());
     std::size_t i = 0;
     while (i + 1 < times.size()) {
@@ -249,11 +244,10 @@ integration_result integrate_with_step_bounds(const rhs_function& rhs, std::span
         for (std::size_t row = 1; row < j - i + 1; ++row)
             out.y.row(static_cast<Eigen::Index>(i + row)) = seg.y.row(static_cast<Eigen::Index>(row));
         if (!seg.success) {
-            out.success = false;
-            out.message = fmt::format("interval {} to {} (t = {:.17g} to {:.17g}): {}", i, j, times[i], times[j],
-                                      seg.message);
-            for (Eigen::Index row = static_cast<Eigen::Index>(i) + 1; row < out.y.rows(); ++row)
-                out.y.row(row).setConstant(nan);
+            // the segment's rows up to its failure stay; the rows after it are NaN
+            detail::fail(out, j + 1,
+                         fmt::format("nodes {} to {} (t = {:.17g} to {:.17g}): {}", i, j, times[i], times[j],
+                                     seg.message));
             return out;
         }
         for (std::size_t c = 0; c < start.size(); ++c)
@@ -316,13 +310,18 @@ chained_result propagate_chained(const model& m, const solution& sol,
 chained_result propagate_chained(const model& m, const solution& sol, interpolant_kind kind,
                                  const integrator_settings& settings, const chain_settings& chain)
 {
-    std::vector<std::unique_ptr<control_interpolant>> owned;
-    std::vector<const control_interpolant*> view;
+    const phase_interpolants u = make_phase_interpolants(kind, sol, m);
+    return propagate_chained(m, sol, u.view, settings, chain);
+}
+
+phase_interpolants make_phase_interpolants(interpolant_kind kind, const solution& sol, const model& m)
+{
+    phase_interpolants out;
     for (const phase& ph : sol.phases) {
-        owned.push_back(make_control_interpolant(kind, ph, m));
-        view.push_back(owned.back().get());
+        out.owned.push_back(make_control_interpolant(kind, ph, m));
+        out.view.push_back(out.owned.back().get());
     }
-    return propagate_chained(m, sol, view, settings, chain);
+    return out;
 }
 
 std::vector<encounter_miss> encounter_misses(const model& m, const solution& sol,

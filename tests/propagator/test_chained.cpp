@@ -155,16 +155,11 @@ struct encounter_run {
 
 encounter_run run_encounter(const model& m, const solution& sol)
 {
-    std::vector<std::unique_ptr<control_interpolant>> owned;
-    std::vector<const control_interpolant*> view;
-    for (const phase& ph : sol.phases) {
-        owned.push_back(make_control_interpolant(interpolant_kind::linear, ph, m));
-        view.push_back(owned.back().get());
-    }
+    const phase_interpolants u = make_phase_interpolants(interpolant_kind::linear, sol, m);
     const chain_settings chain;
     encounter_run run;
-    run.chained = propagate_chained(m, sol, view, audit_settings(), chain);
-    run.misses = encounter_misses(m, sol, view, audit_settings(), chain, run.chained, default_body_radii_km());
+    run.chained = propagate_chained(m, sol, u.view, audit_settings(), chain);
+    run.misses = encounter_misses(m, sol, u.view, audit_settings(), chain, run.chained, default_body_radii_km());
     return run;
 }
 
@@ -272,6 +267,34 @@ TEST(chained, stay_knot_rides_with_the_body_over_the_gap)
     // the node difference (file_delta_v mode) spans the gap and reproduces it too
     const chained_result by_nodes = propagate_chained(kepler, sol, interpolant_kind::linear, audit_settings(), {});
     EXPECT_LT(worst_node_error(sol, by_nodes), reproduce_tol);
+}
+
+TEST(chained, a_failed_phase_ends_the_chain_as_a_value)
+{
+    // Radial fall from rest at r = 1 reaches the Sun after pi / (2 sqrt 2) =
+    // 1.11 TU (free-fall time, mu = 1): a phase to 1.2 TU cannot be integrated.
+    const sail2d_polar kepler(0.0, 1.0);
+    solution sol = make_kepler_swingby_solution(kepler);
+    const Eigen::VectorXd t0 = lgl_times(first_arc_nodes, 0.0, 1.2);
+    sol.phases[0].time = t0;
+    sol.phases[0].states.row(0) << 1.0, 0.0, 0.0, 0.0;
+    const Eigen::VectorXd t1 = lgl_times(second_arc_nodes, 1.2, 1.2 + second_arc_duration);
+    sol.phases[1].time = t1;
+    const phase_interpolants u = make_phase_interpolants(interpolant_kind::linear, sol, kepler);
+    const chained_result r = propagate_chained(kepler, sol, u.view, audit_settings(), {});
+    EXPECT_FALSE(r.success);
+    EXPECT_NE(r.message.find("phase 0"), std::string::npos) << r.message;
+    EXPECT_FALSE(r.phases[0].success);
+    EXPECT_TRUE(std::isfinite(r.phases[0].states(1, 0))); // rows before the failure are kept
+    EXPECT_TRUE(std::isnan(r.phases[0].states(first_arc_nodes - 1, 0)));
+    EXPECT_FALSE(r.phases[1].success);
+    EXPECT_TRUE(r.phases[1].states.array().isNaN().all());
+    EXPECT_FALSE(r.knots[0].applied);
+    const std::vector<encounter_miss> misses =
+        encounter_misses(kepler, sol, u.view, audit_settings(), {}, r, default_body_radii_km());
+    ASSERT_EQ(misses.size(), 1u);
+    EXPECT_FALSE(misses[0].success);
+    EXPECT_TRUE(std::isnan(misses[0].distance_du));
 }
 
 TEST(chained, knot_window_bounds_the_step_by_the_local_spacing)

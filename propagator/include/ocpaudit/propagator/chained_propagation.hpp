@@ -96,7 +96,10 @@ struct knot_crossing {
     Eigen::MatrixXd jump_jacobian;
     double turn_angle = 0.0;       ///< rad, signed, swingby with physical_turn (0 otherwise)
     double v_inf = 0.0;            ///< |propagated V_inf-|, swingby with physical_turn
-    double time_gap = 0.0;         ///< t(k + 1, first) - t(k, last)
+    /// t(k + 1, first) - t(k, last): spanned by the body's motion at a stay
+    /// knot with physical_turn; any other rule crosses the knot instantly and
+    /// restarts at phase k + 1's first time, so a gap there is only reported.
+    double time_gap = 0.0;
     bool applied = false;          ///< false when phase k failed
 };
 
@@ -107,6 +110,17 @@ struct chained_result {
     std::vector<knot_crossing> knots;
     integration_stats stats;              ///< summed over the phases
 };
+
+/// One control interpolant per phase, each over its own phase's nodes only.
+struct phase_interpolants {
+    std::vector<std::unique_ptr<control_interpolant>> owned;
+    std::vector<const control_interpolant*> view; ///< what the functions below take
+};
+
+/// make_control_interpolant(kind, sol.phases[k], m) for every phase (@p m must outlive the result).
+/// @throws input_error as make_control_interpolant.
+[[nodiscard]] phase_interpolants make_phase_interpolants(interpolant_kind kind, const solution& sol,
+                                                         const model& m);
 
 /// Per node interval of @p ph (N - 1 entries) the step bound the integrator
 /// gets: settings.max_step (0: none), and within chain.knot_window intervals
