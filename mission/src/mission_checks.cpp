@@ -109,10 +109,9 @@ std::string body_problem(const knot& kn, const body_constants* body, const missi
     return {};
 }
 
-std::vector<check_result> swingby_checks(const solution& sol, std::size_t k, const knot_sides& s,
+std::vector<check_result> swingby_checks(const knot& kn, std::size_t k, const knot_sides& s,
                                          const mission_settings& settings)
 {
-    const auto& kn = sol.knots[k];
     const auto prefix = fmt::format("swingby:{}", k);
     std::vector<check_result> out{position_check(prefix, s, settings), time_check(prefix, s, settings)};
     const auto* body = find_body(settings, kn.body);
@@ -173,12 +172,12 @@ std::vector<check_result> continuous_checks(std::size_t k, const knot_sides& s, 
             time_check(prefix, s, settings)};
 }
 
-std::vector<check_result> impulse_checks(const solution& sol, std::size_t k, const knot_sides& s,
+std::vector<check_result> impulse_checks(const knot& kn, std::size_t k, const knot_sides& s,
                                          const mission_settings& settings)
 {
     const auto prefix = fmt::format("impulse:{}", k);
     std::vector<check_result> out{position_check(prefix, s, settings), time_check(prefix, s, settings)};
-    const auto& dv = sol.knots[k].delta_v;
+    const auto& dv = kn.delta_v;
     const std::string name = prefix + ":delta_v";
     if (!dv) {
         check_result r;
@@ -207,10 +206,9 @@ std::vector<check_result> impulse_checks(const solution& sol, std::size_t k, con
     return out;
 }
 
-std::vector<check_result> stay_checks(const solution& sol, std::size_t k, const knot_sides& s,
+std::vector<check_result> stay_checks(const knot& kn, std::size_t k, const knot_sides& s,
                                       const mission_settings& settings)
 {
-    const auto& kn = sol.knots[k];
     const auto prefix = fmt::format("stay:{}", k);
     std::vector<check_result> out;
     const auto* body = find_body(settings, kn.body);
@@ -241,6 +239,20 @@ std::string polar_state_problem(const solution& sol, std::size_t phase_index)
     return {};
 }
 
+std::vector<check_result> checks_of(const knot& kn, std::size_t k, const knot_sides& s,
+                                    const mission_settings& settings, const std::string& name_suffix)
+{
+    std::vector<check_result> out;
+    switch (kn.kind) {
+    case knot_kind::swingby: out = swingby_checks(kn, k, s, settings); break;
+    case knot_kind::continuous: out = continuous_checks(k, s, settings); break;
+    case knot_kind::impulse: out = impulse_checks(kn, k, s, settings); break;
+    case knot_kind::stay: out = stay_checks(kn, k, s, settings); break;
+    }
+    for (auto& r : out) r.name += name_suffix;
+    return out;
+}
+
 } // namespace
 
 double tu_to_months(double t) { return 12.0 * units::tu_to_years(t); }
@@ -257,14 +269,20 @@ std::vector<check_result> check_knot(const solution& sol, std::size_t k, const m
         return {inconclusive(fmt::format("{}:{}", to_string(kn.kind), k), 0.0, "", fmt::format("knot {}", k),
                              problem)};
     }
-    const auto s = sides_of(sol, k);
-    switch (kn.kind) {
-    case knot_kind::swingby: return swingby_checks(sol, k, s, settings);
-    case knot_kind::continuous: return continuous_checks(k, s, settings);
-    case knot_kind::impulse: return impulse_checks(sol, k, s, settings);
-    case knot_kind::stay: return stay_checks(sol, k, s, settings);
-    }
-    return {};
+    return checks_of(kn, k, sides_of(sol, k), settings, "");
+}
+
+std::vector<check_result> check_knot_sides(const knot& kn, std::size_t k, const Eigen::VectorXd& x_minus,
+                                           double t_minus, const Eigen::VectorXd& x_plus, double t_plus,
+                                           const mission_settings& settings, const std::string& name_suffix)
+{
+    knot_sides s{x_minus, x_plus, t_minus, t_plus, fmt::format("knot {}: end of phase {} -> start of phase {}", k, k, k + 1)};
+    if (x_minus.size() < polar_columns || x_plus.size() < polar_columns)
+        return {inconclusive(fmt::format("{}:{}{}", to_string(kn.kind), k, name_suffix), 0.0, "", s.where,
+                             fmt::format("states of {} and {} components, the planar polar state r, theta, u, v "
+                                         "needs {}",
+                                         x_minus.size(), x_plus.size(), polar_columns))};
+    return checks_of(kn, k, s, settings, name_suffix);
 }
 
 check_result check_launch_delta_v(const solution& sol, const mission_settings& settings)

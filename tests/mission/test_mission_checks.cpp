@@ -149,6 +149,29 @@ TEST(mission_checks, position_jump_fails_position_only)
     EXPECT_NEAR(find(results, "swingby:0:position").value, 2.0 * a_mars * std::sin(jump / 2.0), 1e-15);
 }
 
+TEST(mission_checks, knot_sides_given_as_states_carry_the_suffix)
+{
+    // The unequal-V_inf swingby again, its two sides handed over as vectors (as
+    // a chained propagation would): the same figures, names with ":propagated".
+    const auto sol = two_arc_swingby(vinf_minus, 1.001 * rotated(vinf_minus, turn_for(1.27)));
+    const Eigen::VectorXd minus = sol.phases[0].states.row(sol.phases[0].nodes() - 1).transpose();
+    const Eigen::VectorXd plus = sol.phases[1].states.row(0).transpose();
+    const auto results = check_knot_sides(sol.knots[0], 0, minus, sol.phases[0].tf(), plus, sol.phases[1].t0(),
+                                          default_mission_settings(), ":propagated");
+    const auto reference = check_knot(sol, 0, default_mission_settings());
+    ASSERT_EQ(results.size(), reference.size());
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        EXPECT_EQ(results[i].name, reference[i].name + ":propagated");
+        EXPECT_EQ(results[i].status, reference[i].status) << results[i].name;
+        EXPECT_EQ(results[i].value, reference[i].value) << results[i].name;
+    }
+    EXPECT_EQ(with_status(results, check_status::fail), std::set<std::string>{"swingby:0:vinf:propagated"});
+    const auto short_state = check_knot_sides(sol.knots[0], 0, minus.head(2), 0.0, plus, 0.0,
+                                              default_mission_settings(), ":propagated");
+    ASSERT_EQ(short_state.size(), 1U);
+    EXPECT_EQ(short_state[0].status, check_status::inconclusive);
+}
+
 TEST(mission_checks, unknown_or_missing_body_is_inconclusive_with_the_reason)
 {
     for (const char* body : {"venus", ""}) {

@@ -22,10 +22,17 @@
 ///   (how far phase k + 1 starts before phase k ends, TU; a gap is allowed);
 /// - `launch_delta_v`: |V_0 - V_launch_body| at phase 0 node 0, km/s, when
 ///   mission_settings::launch_delta_v_max_km_s is set.
+///
+/// A side with fewer than 4 state columns gives one inconclusive result named
+/// `<kind>:<k>` instead. value is the figure, threshold the tolerance (or the
+/// periapsis limit), unit as above, where "knot k: phase k node N-1 -> phase
+/// k+1 node 0", detail the numbers on both sides.
 
 #include "ocpaudit/checks/check_result.hpp"
 #include "ocpaudit/core/solution.hpp"
 #include "ocpaudit/mission/mission_settings.hpp"
+
+#include <Eigen/Core>
 
 #include <string>
 #include <vector>
@@ -36,6 +43,16 @@ namespace ocpaudit {
 /// @throws std::out_of_range for a @p k with no knot (a programming error).
 [[nodiscard]] std::vector<check_result> check_knot(const solution& sol, std::size_t k,
                                                    const mission_settings& settings);
+
+/// The same checks from the two sides' states, e.g. a propagated arrival
+/// @p x_minus (end of phase k, time @p t_minus) against the file's departure
+/// @p x_plus (start of phase k + 1): names as check_knot's with @p name_suffix
+/// appended (e.g. "swingby:0:vinf:propagated").
+[[nodiscard]] std::vector<check_result> check_knot_sides(const knot& kn, std::size_t k,
+                                                         const Eigen::VectorXd& x_minus, double t_minus,
+                                                         const Eigen::VectorXd& x_plus, double t_plus,
+                                                         const mission_settings& settings,
+                                                         const std::string& name_suffix = "");
 
 /// `launch_delta_v`; skipped when the settings set no limit.
 [[nodiscard]] check_result check_launch_delta_v(const solution& sol, const mission_settings& settings);
