@@ -229,14 +229,19 @@ std::vector<check_result> stay_checks(const knot& kn, std::size_t k, const knot_
     return out;
 }
 
-std::string polar_state_problem(const solution& sol, std::size_t phase_index)
+std::string state_problem(const solution& sol, std::size_t phase_index, Eigen::Index columns)
 {
     const auto& ph = sol.phases[phase_index];
-    if (ph.states.rows() == 0) return fmt::format("phase {} has no node", phase_index);
-    if (ph.states.cols() < polar_columns)
+    if (ph.states.rows() == 0 || ph.nodes() == 0) return fmt::format("phase {} has no node", phase_index);
+    if (ph.states.cols() < columns)
         return fmt::format("phase {} has {} state columns, the planar polar state r, theta, u, v needs {}",
                            phase_index, ph.states.cols(), polar_columns);
     return {};
+}
+
+std::string polar_state_problem(const solution& sol, std::size_t phase_index)
+{
+    return state_problem(sol, phase_index, polar_columns);
 }
 
 std::vector<check_result> checks_of(const knot& kn, std::size_t k, const knot_sides& s,
@@ -263,8 +268,11 @@ std::vector<check_result> check_knot(const solution& sol, std::size_t k, const m
         throw std::out_of_range(fmt::format("check_knot: knot {} of a solution with {} knots and {} phases", k,
                                             sol.knots.size(), sol.phases.size()));
     const auto& kn = sol.knots[k];
-    auto problem = polar_state_problem(sol, k);
-    if (problem.empty()) problem = polar_state_problem(sol, k + 1);
+    // NOTE: a continuous knot compares whole states, whatever the model; the
+    // other kinds read r, theta, u, v.
+    const Eigen::Index needed = kn.kind == knot_kind::continuous ? 1 : polar_columns;
+    auto problem = state_problem(sol, k, needed);
+    if (problem.empty()) problem = state_problem(sol, k + 1, needed);
     if (!problem.empty()) {
         return {inconclusive(fmt::format("{}:{}", to_string(kn.kind), k), 0.0, "", fmt::format("knot {}", k),
                              problem)};
@@ -277,7 +285,8 @@ std::vector<check_result> check_knot_sides(const knot& kn, std::size_t k, const 
                                            const mission_settings& settings, const std::string& name_suffix)
 {
     knot_sides s{x_minus, x_plus, t_minus, t_plus, fmt::format("knot {}: end of phase {} -> start of phase {}", k, k, k + 1)};
-    if (x_minus.size() < polar_columns || x_plus.size() < polar_columns)
+    const Eigen::Index needed = kn.kind == knot_kind::continuous ? 1 : polar_columns;
+    if (x_minus.size() < needed || x_plus.size() < needed)
         return {inconclusive(fmt::format("{}:{}{}", to_string(kn.kind), k, name_suffix), 0.0, "", s.where,
                              fmt::format("states of {} and {} components, the planar polar state r, theta, u, v "
                                          "needs {}",

@@ -305,15 +305,20 @@ TEST(mission_checks, launch_delta_v_against_its_limit)
     EXPECT_EQ(check_launch_delta_v(sol, settings).status, check_status::inconclusive);
 }
 
-TEST(mission_checks, too_few_state_columns_is_inconclusive)
+TEST(mission_checks, too_few_state_columns_is_inconclusive_except_for_continuous_knots)
 {
-    auto sol = circular_two_phase(knot_kind::continuous);
+    auto sol = circular_two_phase(knot_kind::stay);
     for (auto& ph : sol.phases) ph.states = ph.states.leftCols(3).eval();
     const auto results = check_mission(sol, default_mission_settings());
     ASSERT_EQ(results.size(), 1U);
+    EXPECT_EQ(results[0].name, "stay:0");
     EXPECT_EQ(results[0].status, check_status::inconclusive);
     EXPECT_NE(results[0].detail.find("3 state columns"), std::string::npos);
     EXPECT_THROW((void)check_knot(sol, 1, default_mission_settings()), std::out_of_range);
+    // A continuous knot compares whole states of any model.
+    sol.knots[0] = knot{knot_kind::continuous, "", std::nullopt};
+    EXPECT_EQ(with_status(check_mission(sol, default_mission_settings()), check_status::pass),
+              (std::set<std::string>{"continuous:0:state", "continuous:0:time"}));
 }
 
 } // namespace

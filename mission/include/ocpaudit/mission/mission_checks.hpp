@@ -23,10 +23,11 @@
 /// - `launch_delta_v`: |V_0 - V_launch_body| at phase 0 node 0, km/s, when
 ///   mission_settings::launch_delta_v_max_km_s is set.
 ///
-/// A side with fewer than 4 state columns gives one inconclusive result named
-/// `<kind>:<k>` instead. value is the figure, threshold the tolerance (or the
-/// periapsis limit), unit as above, where "knot k: phase k node N-1 -> phase
-/// k+1 node 0", detail the numbers on both sides.
+/// A side with fewer than 4 state columns (a continuous knot: none) gives one
+/// inconclusive result named `<kind>:<k>` instead. value is the figure,
+/// threshold the tolerance (or the periapsis limit), unit as above, where
+/// "knot k: phase k node N-1 -> phase k+1 node 0", detail the numbers on both
+/// sides.
 
 #include "ocpaudit/checks/check_result.hpp"
 #include "ocpaudit/core/solution.hpp"
