@@ -31,8 +31,8 @@ add_subdirectory(core)
 add_subdirectory(importers)
 add_subdirectory(propagator)
 add_subdirectory(checks)
-add_subdirectory(reports)
 add_subdirectory(mission)
+add_subdirectory(reports)
 add_subdirectory(app)
 
 # Directory holding the CEO's shared material (solution-format.md, samples/,

@@ -6,6 +6,7 @@
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/model_registry.hpp"
 #include "ocpaudit/importers/solution_reader.hpp"
+#include "ocpaudit/mission/mission_audit.hpp"
 #include "ocpaudit/reports/json_report.hpp"
 #include "ocpaudit/reports/text_report.hpp"
 #include "ocpaudit/version.hpp"
@@ -163,6 +164,16 @@ int run_check(const check_options& o)
         ctx.sol = &sol;
         const auto m = make_model(sol.model, sol.parameters);
         audit_report report = run_audit(sol, *m, settings);
+        // Knots, swingbys and the chained propagation: for every multi-phase
+        // solution, and for a case that declares mission limits (e.g. launch).
+        std::optional<mission_audit> mission;
+        if (sol.phases.size() > 1 || (the_case && the_case->has_mission_section)) {
+            mission = run_mission_audit(sol, *m, settings.integrators.front(), report.interpolant,
+                                        the_case ? the_case->mission : default_mission_settings());
+            for (const auto& c : mission->checks) report.checks.push_back(c);
+            report.verdict = overall_verdict(report.checks);
+            ctx.mission = &*mission;
+        }
         if (the_case) {
             for (auto& c : check_case(*the_case, sol, report.propagated_final_state())) report.checks.push_back(std::move(c));
             report.verdict = overall_verdict(report.checks);
@@ -173,6 +184,7 @@ int run_check(const check_options& o)
     } catch (const input_error& e) {
         std::cerr << "ocpaudit: input error: " << e.what() << '\n';
         ctx.sol = nullptr;
+        ctx.mission = nullptr;
         if (!o.json_out.empty()) {
             try {
                 write_file(o.json_out, json_error_report(e.what(), ctx));

@@ -48,6 +48,57 @@ json solution_summary(const solution& sol)
             {"parameters", sol.parameters}, {"phases", phases}};
 }
 
+json vector(const Eigen::VectorXd& v)
+{
+    json a = json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(number(v(i)));
+    return a;
+}
+
+json optional_number(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
+
+json mission_json(const mission_audit& mission)
+{
+    json encounters = json::array();
+    for (const auto& e : mission.encounters)
+        encounters.push_back({{"knot", e.knot}, {"body", e.body}, {"vinf_km_s", number(e.vinf_km_s)},
+                              {"vinf_minus_km_s", number(e.vinf_minus_km_s)}, {"vinf_plus_km_s", number(e.vinf_plus_km_s)},
+                              {"periapsis_body_radii", number(e.periapsis_body_radii)},
+                              {"turn_angle_deg", number(e.turn_angle_deg)},
+                              {"time_to_body_months", number(e.time_to_body_months)}, {"detail", e.detail}});
+    json chained = json::array();
+    for (const auto& c : mission.chained) {
+        json misses = json::array();
+        for (const auto& m : c.misses)
+            misses.push_back({{"knot", m.knot}, {"body", m.body}, {"success", m.success}, {"message", m.message},
+                              {"knot_time", number(m.knot_time)}, {"distance_du", number(m.distance_du)},
+                              {"distance_km", number(m.distance_km)},
+                              {"distance_body_radii", optional_number(m.distance_body_radii)},
+                              {"closest_approach_time", number(m.closest_approach_time)},
+                              {"closest_approach_km", number(m.closest_approach_km)},
+                              {"closest_approach_body_radii", optional_number(m.closest_approach_body_radii)}});
+        json knots = json::array();
+        for (const auto& k : c.result.knots)
+            knots.push_back({{"kind", to_string(k.kind)}, {"body", k.body}, {"rule", k.rule}, {"applied", k.applied},
+                             {"jump_error", vector(k.jump_error)}, {"turn_angle", number(k.turn_angle)},
+                             {"time_gap", number(k.time_gap)}});
+        chained.push_back({{"mode", to_string(c.mode)}, {"applicable", c.applicable}, {"success", c.result.success},
+                           {"message", c.message}, {"final_error", number(c.final_error)}, {"misses", misses},
+                           {"knots", knots}, {"steps", c.result.stats.steps}, {"rhs_calls", c.result.stats.rhs_calls}});
+    }
+    json out{{"encounters", encounters}, {"chained", chained}};
+    if (mission.attribution) {
+        const auto& a = *mission.attribution;
+        json phases = json::array(), knots = json::array();
+        for (const auto& v : a.phase_contributions) phases.push_back(vector(v));
+        for (const auto& v : a.knot_contributions) knots.push_back(vector(v));
+        out["attribution"] = {{"success", a.success}, {"message", a.message}, {"actual", vector(a.actual)},
+                              {"predicted", vector(a.predicted)}, {"phase_contributions", phases},
+                              {"knot_contributions", knots}};
+    }
+    return out;
+}
+
 } // namespace
 
 std::string json_report(const audit_report& report, const report_context& context)
@@ -77,6 +128,7 @@ std::string json_report(const audit_report& report, const report_context& contex
              {"propagations", props},
              {"provenance", provenance(context)}};
     if (context.sol) out["solution"] = solution_summary(*context.sol);
+    if (context.mission) out["mission"] = mission_json(*context.mission);
     return out.dump(2) + "\n";
 }
 

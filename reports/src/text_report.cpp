@@ -80,6 +80,53 @@ void write_mse_table(std::ostream& out, const audit_report& report)
     fmt::print(out, "  (units: DU, rad, DU/TU; 1 DU = {:.6g} km, 1 DU/TU = {:.4f} km/s)\n", km, units::vu_km_s());
 }
 
+std::string opt_figure(const std::optional<double>& v) { return v ? fmt::format("{:.4g}", *v) : "-"; }
+
+void write_mission(std::ostream& out, const mission_audit& mission)
+{
+    if (!mission.encounters.empty()) {
+        fmt::print(out, "\nEncounters (thesis Table 5 form)\n  {:>4} {:<8} {:>12} {:>14} {:>10} {:>14}  {}\n", "knot",
+                   "body", "V_inf km/s", "r_p (radii)", "turn deg", "time (months)", "note");
+        for (const auto& e : mission.encounters)
+            fmt::print(out, "  {:>4} {:<8} {:>12.4f} {:>14.4f} {:>10.3f} {:>14.3f}  {}\n", e.knot, e.body, e.vinf_km_s,
+                       e.periapsis_body_radii, e.turn_angle_deg, e.time_to_body_months, e.detail);
+    }
+    for (const auto& c : mission.chained) {
+        fmt::print(out, "\nChained propagation, jumps by {}: one initial state through every knot\n", to_string(c.mode));
+        if (!c.applicable) {
+            fmt::print(out, "  not applicable: {}\n", c.message);
+            continue;
+        }
+        if (!c.message.empty()) fmt::print(out, "  failed: {}\n", c.message);
+        fmt::print(out, "  {:>4} {:<8} {:>11} {:>11} {:>9} {:>12} {:>12} {:>9}  {}\n", "knot", "body", "miss DU",
+                   "miss km", "radii", "closest t", "closest km", "radii", "rule");
+        for (std::size_t k = 0; k < c.misses.size(); ++k) {
+            const auto& m = c.misses[k];
+            const std::string rule = k < c.result.knots.size() ? c.result.knots[k].rule : "";
+            if (!m.success) {
+                fmt::print(out, "  {:>4} {:<8} failed: {}\n", m.knot, m.body, m.message);
+                continue;
+            }
+            fmt::print(out, "  {:>4} {:<8} {:>11} {:>11.4g} {:>9} {:>12.6f} {:>12.4g} {:>9}  {}\n", m.knot, m.body,
+                       figure(m.distance_du), m.distance_km, opt_figure(m.distance_body_radii), m.closest_approach_time,
+                       m.closest_approach_km, opt_figure(m.closest_approach_body_radii), rule);
+        }
+        fmt::print(out, "  final drift: max |propagated - node| at the last node = {}\n", figure(c.final_error));
+    }
+    if (mission.attribution && mission.attribution->success) {
+        const auto& a = *mission.attribution;
+        fmt::print(out, "\nAttribution of the chained final miss (state-transition matrices, first order)\n");
+        fmt::print(out, "  actual |miss|_inf {}   predicted {}\n", figure(a.actual.cwiseAbs().maxCoeff()),
+                   figure(a.predicted.cwiseAbs().maxCoeff()));
+        for (std::size_t k = 0; k < a.phase_contributions.size(); ++k)
+            fmt::print(out, "  phase {} own error        {}\n", k, figure(a.phase_contributions[k].cwiseAbs().maxCoeff()));
+        for (std::size_t k = 0; k < a.knot_contributions.size(); ++k)
+            fmt::print(out, "  knot {} jump error        {}\n", k, figure(a.knot_contributions[k].cwiseAbs().maxCoeff()));
+    } else if (mission.attribution) {
+        fmt::print(out, "\nAttribution of the chained final miss: not available: {}\n", mission.attribution->message);
+    }
+}
+
 } // namespace
 
 void write_text_report(std::ostream& out, const audit_report& report, const report_context& context)
@@ -87,6 +134,7 @@ void write_text_report(std::ostream& out, const audit_report& report, const repo
     write_header(out, context);
     write_checks(out, report);
     write_mse_table(out, report);
+    if (context.mission) write_mission(out, *context.mission);
     fmt::print(out, "\nVerdict: {}\n", upper(to_string(report.verdict)));
 }
 

@@ -4,3 +4,10 @@ target_compile_definitions(test_cli PRIVATE OCPAUDIT_EXE="$<TARGET_FILE:ocpaudit
   OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCPAUDIT_SHARED_DIR="${OCPAUDIT_SHARED_DIR}")
 add_dependencies(test_cli ocpaudit)
 gtest_discover_tests(test_cli PROPERTIES TIMEOUT 120)
+
+add_executable(test_cli_mission test_cli_mission.cpp)
+target_link_libraries(test_cli_mission PRIVATE ocpaudit::importers ocpaudit::mission Boost::headers
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_cli_mission PRIVATE OCPAUDIT_EXE="$<TARGET_FILE:ocpaudit>")
+add_dependencies(test_cli_mission ocpaudit)
+gtest_discover_tests(test_cli_mission PROPERTIES TIMEOUT 120)

@@ -5,6 +5,7 @@
 
 #include "ocpaudit/checks/audit.hpp"
 #include "ocpaudit/core/solution.hpp"
+#include "ocpaudit/mission/mission_audit.hpp"
 
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@ struct report_context {
     std::string case_file;          ///< empty without --case
     const solution* sol = nullptr;
     const audit_settings* settings = nullptr;
+    const mission_audit* mission = nullptr; ///< knots, encounters, chained propagation
 };
 
 /// SHA-256 of a file's bytes, lower-case hex (OpenSSL EVP).

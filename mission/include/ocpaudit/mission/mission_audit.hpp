@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// The multi-phase part of an audit: the knot and swingby checks, thesis Table 5,
+/// and the chained propagation in both jump modes with the miss at every
+/// encounter and the attribution of the final miss (issue 4). The restart mode
+/// (each phase from its own first node) is run_audit's per-phase feasibility.
+
+#include "ocpaudit/checks/check_result.hpp"
+#include "ocpaudit/core/model.hpp"
+#include "ocpaudit/core/solution.hpp"
+#include "ocpaudit/mission/mission_checks.hpp"
+#include "ocpaudit/mission/mission_settings.hpp"
+#include "ocpaudit/propagator/chained_propagation.hpp"
+#include "ocpaudit/propagator/state_transition.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ocpaudit {
+
+/// One chained propagation of the whole mission.
+struct chained_record {
+    jump_mode mode = jump_mode::file_delta_v;
+    bool applicable = true;           ///< false when the model or knots do not allow the mode
+    std::string message;              ///< why not applicable, or the propagation's failure
+    chained_result result;
+    std::vector<encounter_miss> misses;
+    /// max |propagated - node| over the last phase's last node states: how far the whole mission drifts.
+    double final_error = 0.0;
+};
+
+struct mission_audit {
+    std::vector<check_result> checks;           ///< check_mission: knots, swingbys, launch
+    std::vector<encounter_summary> encounters;  ///< thesis Table 5 rows
+    std::vector<chained_record> chained;        ///< file_delta_v, then physical_turn (multi-phase only)
+    std::optional<miss_attribution> attribution; ///< of the file_delta_v chain's final miss
+};
+
+/// Runs the knot and mission checks and, for two or more phases, both chained
+/// propagations with @p integrator and @p kind controls.
+[[nodiscard]] mission_audit run_mission_audit(const solution& sol, const model& m, const integrator_settings& integrator,
+                                              interpolant_kind kind, const mission_settings& settings);
+
+} // namespace ocpaudit
