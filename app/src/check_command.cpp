@@ -175,7 +175,15 @@ int run_check(const check_options& o)
             ctx.mission = &*mission;
         }
         if (the_case) {
-            for (auto& c : check_case(*the_case, sol, report.propagated_final_state())) report.checks.push_back(std::move(c));
+            // NOTE: the propagated final state of a multi-phase solution is the
+            // chained one (one initial state through every knot, the file's jumps):
+            // the restart mode's last phase starts from its own first node.
+            Eigen::VectorXd final_state = report.propagated_final_state();
+            if (mission && !mission->chained.empty() && mission->chained.front().result.success) {
+                const Eigen::MatrixXd& last = mission->chained.front().result.phases.back().states;
+                final_state = last.row(last.rows() - 1).transpose();
+            }
+            for (auto& c : check_case(*the_case, sol, final_state)) report.checks.push_back(std::move(c));
             report.verdict = overall_verdict(report.checks);
         }
         write_text_report(std::cout, report, ctx);

@@ -86,7 +86,12 @@ json mission_json(const mission_audit& mission)
                            {"message", c.message}, {"final_error", number(c.final_error)}, {"misses", misses},
                            {"knots", knots}, {"steps", c.result.stats.steps}, {"rhs_calls", c.result.stats.rhs_calls}});
     }
-    json out{{"encounters", encounters}, {"chained", chained}};
+    json cyclic = json::array();
+    for (const auto& r : mission.cyclic)
+        cyclic.push_back({{"name", r.name}, {"unit", r.unit}, {"initial", number(r.initial)},
+                          {"final_solution", number(r.final_solution)}, {"final_propagated", number(r.final_propagated)},
+                          {"error", number(r.error)}, {"percent", number(r.percent)}});
+    json out{{"encounters", encounters}, {"chained", chained}, {"cyclic", cyclic}};
     if (mission.attribution) {
         const auto& a = *mission.attribution;
         json phases = json::array(), knots = json::array();

@@ -113,6 +113,14 @@ void write_mission(std::ostream& out, const mission_audit& mission)
         }
         fmt::print(out, "  final drift: max |propagated - node| at the last node = {}\n", figure(c.final_error));
     }
+    if (!mission.cyclic.empty()) {
+        fmt::print(out, "\nCyclic errors of the chained propagation (thesis Table 6 form)\n  {:<3} {:<5} {:>14} {:>14} {:>14} {:>12} {:>9}\n",
+                   "", "unit", "initial", "final (file)", "final (prop.)", "error", "% error");
+        for (const auto& r : mission.cyclic)
+            fmt::print(out, "  {:<3} {:<5} {:>14.8g} {:>14.8g} {:>14.8g} {:>12.4e} {:>9}\n", r.name, r.unit, r.initial,
+                       r.final_solution, r.final_propagated, r.error,
+                       std::isnan(r.percent) ? "-" : fmt::format("{:.4f}", r.percent));
+    }
     if (mission.attribution && mission.attribution->success) {
         const auto& a = *mission.attribution;
         fmt::print(out, "\nAttribution of the chained final miss (state-transition matrices, first order)\n");

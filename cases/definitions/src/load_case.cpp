@@ -169,7 +169,7 @@ void read_mission(const case_reader& rd, const json& j, mission_settings& m)
 {
     const std::string pointer = "/mission";
     rd.object(j, pointer);
-    rd.keys(j, pointer, {}, {"periapsis", "launch_delta_v_max_km_s", "launch_body", "tolerances", "note"});
+    rd.keys(j, pointer, {}, {"periapsis", "launch_delta_v_max_km_s", "launch_body", "tolerances", "cyclic", "note"});
     std::vector<std::string> known;
     for (const auto& [name, b] : m.bodies) known.push_back(name);
     const auto body_name = [&](const std::string& name, const std::string& where) {
@@ -204,6 +204,11 @@ void read_mission(const case_reader& rd, const json& j, mission_settings& m)
         if (tj.contains("time")) m.time_tolerance = rd.positive(tj["time"], tp + "/time");
         if (tj.contains("state")) m.state_tolerance = rd.positive(tj["state"], tp + "/state");
         if (tj.contains("vinf")) m.vinf_tolerance = rd.positive(tj["vinf"], tp + "/vinf");
+    }
+    if (j.contains("cyclic")) {
+        if (!j["cyclic"].is_boolean())
+            rd.fail(pointer + "/cyclic", j["cyclic"].dump(), "true or false");
+        m.cyclic = j["cyclic"].get<bool>();
     }
     if (j.contains("note")) m.note = rd.string(j["note"], pointer + "/note");
 }

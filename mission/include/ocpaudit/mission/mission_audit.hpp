@@ -30,11 +30,29 @@ struct chained_record {
     double final_error = 0.0;
 };
 
+/// One row of the cyclic-error table (thesis Table 6 form): a quantity at the
+/// start of the cycle, at its end in the solution and in the chained propagation.
+struct cyclic_row {
+    std::string name;   ///< "r", "z", "V", "y"
+    std::string unit;   ///< "DU", "deg", "km/s", "deg"
+    double initial = 0.0;
+    double final_solution = 0.0;
+    double final_propagated = 0.0;
+    double error = 0.0;     ///< final_propagated - initial
+    double percent = 0.0;   ///< 100 error / |initial|; NaN where initial is 0 (the lead angle)
+};
+
 struct mission_audit {
     std::vector<check_result> checks;           ///< check_mission: knots, swingbys, launch
     std::vector<encounter_summary> encounters;  ///< thesis Table 5 rows
     std::vector<chained_record> chained;        ///< file_delta_v, then physical_turn (multi-phase only)
     std::optional<miss_attribution> attribution; ///< of the file_delta_v chain's final miss
+    /// mission_settings::cyclic only, from the file_delta_v chain. NOTE: the
+    /// definitions used: r the radius; V = |(u, v)|; zenith angle y = atan2(v, u),
+    /// the velocity's angle from the local vertical; lead angle z = theta -
+    /// theta_body(t), the launch body's angle advanced at its mean motion from
+    /// the first node (so z = 0 there), wrapped to (-180, 180] deg.
+    std::vector<cyclic_row> cyclic;
 };
 
 /// Runs the knot and mission checks and, for two or more phases, both chained

@@ -51,6 +51,9 @@ struct mission_settings {
     double time_tolerance = default_knot_time_tolerance;         ///< TU
     double state_tolerance = default_knot_state_tolerance;       ///< canonical
     double vinf_tolerance = default_vinf_tolerance;              ///< VU
+    /// The mission is a cycler: report the cyclic errors of the chained
+    /// propagation in the form of thesis Table 6 (mission_audit::cyclic).
+    bool cyclic = false;
     std::string note; ///< the reason for the limits (a case file's /mission/note)
 };
 
