@@ -82,10 +82,24 @@ Eigen::VectorXd barycentric_weights(const Eigen::VectorXd& nodes)
     const Eigen::Index n = nodes.size();
     const double a = nodes(0), b = nodes(n - 1);
     const double scale = (b > a) ? 2.0 / (b - a) : 1.0;
-    Eigen::VectorXd w = Eigen::VectorXd::Ones(n);
-    for (Eigen::Index j = 0; j < n; ++j)
-        for (Eigen::Index k = 0; k < n; ++k)
-            if (k != j) w(j) /= (nodes(j) - nodes(k)) * scale;
+    // NOTE: the products prod_k (x_j - x_k) over- or underflow beyond ~700 LGL
+    // nodes, so they are summed as logarithms and the weights scaled to a
+    // largest magnitude of 1: the barycentric formula is unchanged by a common factor.
+    Eigen::VectorXd log_w(n);
+    Eigen::VectorXi negative = Eigen::VectorXi::Zero(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+        double sum = 0.0;
+        for (Eigen::Index k = 0; k < n; ++k) {
+            if (k == j) continue;
+            const double d = (nodes(j) - nodes(k)) * scale;
+            sum -= std::log(std::abs(d));
+            negative(j) ^= d < 0.0 ? 1 : 0;
+        }
+        log_w(j) = sum;
+    }
+    const double top = log_w.maxCoeff();
+    Eigen::VectorXd w(n);
+    for (Eigen::Index j = 0; j < n; ++j) w(j) = (negative(j) ? -1.0 : 1.0) * std::exp(log_w(j) - top);
     return w;
 }
 

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -130,14 +132,41 @@ TEST(lgl, times_map_onto_interval)
 
 TEST(lgl, barycentric_weights_match_definition)
 {
-    // w_j = 1 / prod_{k != j} (x_j - x_k) on [-1, 1] nodes (the scale is then 1).
+    // w_j = c / prod_{k != j} (x_j - x_k) on [-1, 1] nodes, one c > 0 for all j.
     const Eigen::VectorXd x = ocpaudit::lgl_nodes(9);
     const Eigen::VectorXd w = ocpaudit::barycentric_weights(x);
+    std::vector<double> c(9);
     for (int j = 0; j < 9; ++j) {
         double p = 1.0;
         for (int k = 0; k < 9; ++k)
             if (k != j) p *= x(j) - x(k);
-        EXPECT_NEAR(w(j) * p, 1.0, 32 * eps) << "weight " << j;
+        c[j] = w(j) * p;
+    }
+    EXPECT_GT(c[0], 0.0);
+    for (int j = 0; j < 9; ++j) EXPECT_NEAR(c[j] / c[0], 1.0, 32 * eps) << "weight " << j;
+    EXPECT_DOUBLE_EQ(w.cwiseAbs().maxCoeff(), 1.0);
+}
+
+TEST(lgl, barycentric_weights_stay_finite_and_exact_for_thousands_of_nodes)
+{
+    // The plain products overflow past ~700 LGL nodes (1000 nodes: 437 infinite weights).
+    for (int n : {1000, 3000}) {
+        const Eigen::VectorXd x = ocpaudit::lgl_nodes(n);
+        const Eigen::VectorXd w = ocpaudit::barycentric_weights(x);
+        ASSERT_TRUE(w.allFinite()) << n;
+        ASSERT_GT(w.cwiseAbs().minCoeff(), 0.0) << n;
+        // Second barycentric form on p(x) = x^3 - 2x + 1, exact for any n > 3.
+        for (double t : {-0.9371, 0.123456, 0.77}) {
+            double num = 0.0, den = 0.0;
+            for (int j = 0; j < n; ++j) {
+                const double c = w(j) / (t - x(j));
+                num += c * (x(j) * x(j) * x(j) - 2.0 * x(j) + 1.0);
+                den += c;
+            }
+            // NOTE: the second form's error grows with the Lebesgue constant,
+            // O(log n) for LGL nodes; 1e-11 is ~50000 ulps of the O(1) values.
+            EXPECT_NEAR(num / den, t * t * t - 2.0 * t + 1.0, 1e-11) << "n = " << n << ", t = " << t;
+        }
     }
 }
 

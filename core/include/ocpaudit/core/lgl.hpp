@@ -18,8 +18,9 @@ namespace ocpaudit {
 /// Legendre polynomial P_k(x).
 [[nodiscard]] double legendre(int k, double x);
 
-/// Barycentric weights w_j = 1 / prod_{k != j} (x_j - x_k), computed on the
-/// nodes mapped to [-1, 1] (the scale cancels in the barycentric formula).
+/// Barycentric weights w_j proportional to 1 / prod_{k != j} (x_j - x_k), on the
+/// nodes mapped to [-1, 1] and scaled to a largest |w_j| of 1 (a common factor
+/// cancels in the barycentric formula); finite for any number of distinct nodes.
 [[nodiscard]] Eigen::VectorXd barycentric_weights(const Eigen::VectorXd& nodes);
 
 } // namespace ocpaudit
