@@ -143,6 +143,11 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
                   "Seconds the sandboxed HDF5 reader may take before the file is refused.")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    c->add_option("--max-nodes", o.max_nodes,
+                  "Largest number of nodes per phase; a larger file is refused as an input error (the audit's "
+                  "global interpolants cost O(N) per evaluation and O(N^2) to build).")
+        ->capture_default_str()
+        ->check(CLI::Range(2L, 1'000'000L));
     return c;
 }
 
@@ -160,6 +165,7 @@ int run_check(const check_options& o)
         ctx.input_sha256 = sha256_file(o.file);
         read_limits limits;
         limits.timeout_seconds = o.read_timeout;
+        limits.max_nodes = o.max_nodes;
         const solution sol = read_solution(o.file, limits);
         ctx.sol = &sol;
         const auto m = make_model(sol.model, sol.parameters);

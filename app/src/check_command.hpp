@@ -25,6 +25,10 @@ struct check_options {
     bool full_matrix = false;
     int samples_per_interval = 16;
     double read_timeout = 20.0;
+    /// NOTE: a phase's global Lagrange interpolant costs O(N) per evaluation and
+    /// O(N^2) to set up, so a file of 10^6 nodes would not hang the reader but the
+    /// audit; 5000 is ten times the largest pseudospectral phase in common use.
+    long max_nodes = 5000;
 };
 
 /// Adds the `check` subcommand and its options to @p app.

@@ -60,7 +60,7 @@ TEST_F(cli, help_explains_every_option_and_threshold)
     const auto r = run("check --help");
     EXPECT_EQ(r.status, 0);
     for (const char* opt : {"--json", "--case", "--interpolant", "--integrators", "--compare", "--full-matrix", "--rtol",
-                            "--atol", "--max-step", "--step-over-nodes", "--samples", "--threshold", "--read-timeout"})
+                            "--atol", "--max-step", "--step-over-nodes", "--samples", "--threshold", "--read-timeout", "--max-nodes"})
         EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
     for (const char* name : {"feasibility=", "integrator_agreement=", "control_bounds=", "hamiltonian_spread=",
                              "hamiltonian_zero=", "hamiltonian_file=", "second_order=", "steering_law=", "adjoint="})
@@ -158,6 +158,26 @@ TEST_F(cli, bad_input_exits_2_naming_the_file_and_writes_an_error_report)
     EXPECT_NE(j.at("error").get<std::string>().find("not_hdf5.h5"), std::string::npos);
 
     EXPECT_EQ(run("check '" + source(flyby16) + "' --json '" + (m_dir / "no/such/dir/r.json").string() + "'").status, 2);
+}
+
+TEST_F(cli, phases_beyond_the_node_limit_are_refused_before_the_audit)
+{
+    ocpaudit::solution sol = ocpaudit::read_solution_in_process(source(flyby16));
+    ocpaudit::phase& ph = sol.phases[0];
+    const Eigen::Index n = 5001;
+    ph.time = Eigen::VectorXd::LinSpaced(n, 0.0, 1.0);
+    ph.states = Eigen::MatrixXd::Ones(n, 4);
+    ph.controls = Eigen::MatrixXd::Zero(n, 1);
+    ph.costates.reset();
+    ph.hamiltonian.reset();
+    const auto file = m_dir / "big.h5";
+    ocpaudit::write_solution(file.string(), sol);
+    const auto r = run("check '" + file.string() + "'");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("at most 5000 nodes"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("big.h5"), std::string::npos) << r.err;
+    EXPECT_EQ(run("check '" + file.string() + "' --max-nodes 5001 --integrators odeint-rkf78 --compare linear").status, 1)
+        << "read when allowed; the constant states are not a trajectory, so feasibility fails";
 }
 
 TEST_F(cli, steering_without_costates_is_an_input_error)
