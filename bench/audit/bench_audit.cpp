@@ -19,14 +19,17 @@ void run(benchmark::State& state, audit_settings settings)
     const solution sol = testing::flyby_extremal(static_cast<int>(state.range(0)));
     const auto m = make_model(sol.model, sol.parameters);
     long rhs = 0;
+    std::size_t propagations = 0;
     for (auto _ : state) {
         const audit_report r = run_audit(sol, *m, settings);
         benchmark::DoNotOptimize(r.verdict);
         rhs = 0;
         for (const auto& p : r.propagations) rhs += p.stats.rhs_calls;
+        propagations = r.propagations.size();
     }
+    // NOTE: the adjoint propagation is not in r.propagations (nor in rhs_calls).
     state.counters["rhs_calls"] = static_cast<double>(rhs);
-    state.counters["propagations"] = static_cast<double>(settings.integrators.size() + settings.compared_interpolants.size() - 1);
+    state.counters["propagations"] = static_cast<double>(propagations);
 }
 
 void whole_audit(benchmark::State& state) { run(state, default_audit_settings()); }
