@@ -15,3 +15,46 @@ target_link_libraries(ocpaudit_optimizer
 
 add_executable(ocpaudit_optimize tools/optimize_main.cpp)
 target_link_libraries(ocpaudit_optimize PRIVATE ocpaudit::optimizer ocpaudit::importers CLI11::CLI11 fmt::fmt)
+
+if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
+  # Reproduction of the committed ps_* files: rerun the optimizer into the build
+  # tree (fixture setup), then compare number by number (times, states, controls,
+  # costates, hamiltonian) with the committed file.
+  # NOTE: 1e-5 absolute. On this build the rerun is bit-identical (difference 0).
+  # IPOPT stops at its tolerance, not at a unique point: perturbing the iteration
+  # path on the 16-node cases (tol 1e-11 instead of 1e-10, L-BFGS history 29
+  # instead of 30) moved the states by <= 1e-11, the controls by <= 2.3e-9 and the
+  # multiplier-derived costates and H by <= 5.3e-7 (|lambda| up to 48). 1e-5 sits
+  # 20x above that and far below the 1e-2 distance of these files from the
+  # indirect extremals, which is what the audit judges.
+  set(ocpaudit_optimizer_tolerance 1e-5)
+  # problem | nodes | committed file | timeout (s) | labels
+  # NOTE: the 40-node flyby takes ~20 s (1247 IPOPT iterations) on this machine,
+  # so it is labelled slow as well; the others take under 2 s.
+  set(ocpaudit_optimizer_files
+    "earth-mars-flyby|16|earth_mars_flyby/ps_flyby_16.h5|60|optimizer"
+    "earth-mars-rendezvous|16|earth_mars_rendezvous/ps_rendezvous_16.h5|60|optimizer"
+    "earth-mars-rendezvous|40|earth_mars_rendezvous/ps_rendezvous_40.h5|60|optimizer"
+    "earth-mars-flyby|40|earth_mars_flyby/ps_flyby_40.h5|180|optimizer\\;slow")
+  set(rerun_dir ${CMAKE_CURRENT_BINARY_DIR}/rerun)
+  file(MAKE_DIRECTORY ${rerun_dir})
+  foreach(entry IN LISTS ocpaudit_optimizer_files)
+    string(REPLACE "|" ";" fields "${entry}")
+    list(GET fields 0 problem)
+    list(GET fields 1 nodes)
+    list(GET fields 2 file)
+    list(GET fields 3 timeout)
+    list(GET fields 4 labels)
+    get_filename_component(stem ${file} NAME_WE)
+    set(rerun ${rerun_dir}/${stem}.h5)
+    add_test(NAME optimizer.rerun.${stem}
+      COMMAND ocpaudit_optimize ${problem} --nodes ${nodes} --output ${rerun})
+    add_test(NAME optimizer.reproduce.${stem}
+      COMMAND ocpaudit_compare_solutions ${PROJECT_SOURCE_DIR}/cases/${file} ${rerun}
+              --tolerance ${ocpaudit_optimizer_tolerance})
+    set_tests_properties(optimizer.rerun.${stem} PROPERTIES
+      LABELS "${labels}" TIMEOUT ${timeout} FIXTURES_SETUP optimizer_${stem})
+    set_tests_properties(optimizer.reproduce.${stem} PROPERTIES
+      LABELS "${labels}" TIMEOUT 60 FIXTURES_REQUIRED optimizer_${stem})
+  endforeach()
+endif()
