@@ -21,7 +21,8 @@ check_result check_adjoint(const solution& sol, const model& m, interpolant_kind
     for (std::size_t p = 0; p < sol.phases.size(); ++p) {
         const auto& ph = sol.phases[p];
         const auto controls = make_control_interpolant(kind, ph, m);
-        const phase_propagation prop = propagate_with_adjoint(m, ph, *controls, integ);
+        const std::vector<double> bounds = restart_step_bounds(sol, p, integ.settings());
+        const phase_propagation prop = propagate_with_adjoint(m, ph, *controls, integ, bounds);
         if (!prop.success)
             return {name, check_status::inconclusive, nan, threshold, unit, fmt::format("phase {}", p),
                     fmt::format("the adjoint propagation failed ({}): {}", to_string(integ.settings().kind),

@@ -44,7 +44,9 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
             const auto controls = make_control_interpolant(kind, ph, m);
             const bool all = kind == report.interpolant || settings.full_matrix;
             for (std::size_t i = 0; i < (all ? integrators.size() : 1); ++i) {
-                report.propagations.push_back(propagate_record(m, ph, static_cast<int>(p), *controls, *integrators[i]));
+                const std::vector<double> bounds = restart_step_bounds(sol, p, integrators[i]->settings());
+                report.propagations.push_back(
+                    propagate_record(m, ph, static_cast<int>(p), *controls, *integrators[i], bounds));
                 if (kind == report.interpolant) primary.push_back(report.propagations.back());
             }
         }

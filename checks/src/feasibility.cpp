@@ -1,4 +1,5 @@
 #include "ocpaudit/checks/checks.hpp"
+#include "ocpaudit/propagator/chained_propagation.hpp"
 #include "ocpaudit/propagator/propagate.hpp"
 
 #include <fmt/format.h>
@@ -9,14 +10,20 @@
 
 namespace ocpaudit {
 
+std::vector<double> restart_step_bounds(const solution& sol, std::size_t index, const integrator_settings& settings)
+{
+    if (sol.phases.size() < 2) return {};
+    return knot_aware_max_steps(sol.phases[index], index > 0, index + 1 < sol.phases.size(), settings, chain_settings{});
+}
+
 propagation_record propagate_record(const model& m, const phase& ph, int index, const control_interpolant& controls,
-                                    const integrator& integ)
+                                    const integrator& integ, std::span<const double> max_steps)
 {
     propagation_record rec;
     rec.phase = index;
     rec.integrator = integ.settings();
     rec.interpolant = controls.kind();
-    const phase_propagation prop = propagate_states(m, ph, controls, integ);
+    const phase_propagation prop = propagate_states(m, ph, controls, integ, max_steps);
     rec.success = prop.success;
     rec.message = prop.message;
     rec.states = prop.states;

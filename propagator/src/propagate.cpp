@@ -2,6 +2,8 @@
 
 #include "control_interpolants.hpp"
 
+#include "ocpaudit/propagator/chained_propagation.hpp"
+
 #include "ocpaudit/core/input_error.hpp"
 
 #include <fmt/format.h>
@@ -36,10 +38,12 @@ void check_shape(const model& m, const phase& ph, bool with_costates)
     }
 }
 
-phase_propagation run(const phase& ph, const integrator& integ, const rhs_function& rhs, const std::vector<double>& y0)
+phase_propagation run(const phase& ph, const integrator& integ, const rhs_function& rhs, const std::vector<double>& y0,
+                      std::span<const double> max_steps)
 {
     const std::vector<double> times(ph.time.data(), ph.time.data() + ph.time.size());
-    integration_result r = integ.integrate(rhs, y0, times);
+    integration_result r = max_steps.empty() ? integ.integrate(rhs, y0, times)
+                                             : integrate_with_step_bounds(rhs, y0, times, max_steps, integ.settings());
     phase_propagation out;
     out.success = r.success;
     out.message = std::move(r.message);
@@ -51,7 +55,7 @@ phase_propagation run(const phase& ph, const integrator& integ, const rhs_functi
 } // namespace
 
 phase_propagation propagate_states(const model& m, const phase& ph, const control_interpolant& u,
-                                   const integrator& integ)
+                                   const integrator& integ, std::span<const double> max_steps)
 {
     check_shape(m, ph, false);
     const auto nu = static_cast<std::size_t>(m.nu());
@@ -63,11 +67,11 @@ phase_propagation propagate_states(const model& m, const phase& ph, const contro
     };
     std::vector<double> y0(static_cast<std::size_t>(m.nx()));
     for (Eigen::Index j = 0; j < m.nx(); ++j) y0[static_cast<std::size_t>(j)] = ph.states(0, j);
-    return run(ph, integ, rhs, y0);
+    return run(ph, integ, rhs, y0, max_steps);
 }
 
 phase_propagation propagate_with_adjoint(const model& m, const phase& ph, const control_interpolant& u,
-                                         const integrator& integ)
+                                         const integrator& integ, std::span<const double> max_steps)
 {
     check_shape(m, ph, true);
     const auto nx = static_cast<std::size_t>(m.nx());
@@ -85,7 +89,7 @@ phase_propagation propagate_with_adjoint(const model& m, const phase& ph, const 
         y0[j] = ph.states(0, static_cast<Eigen::Index>(j));
         y0[nx + j] = (*ph.costates)(0, static_cast<Eigen::Index>(j));
     }
-    return run(ph, integ, rhs, y0);
+    return run(ph, integ, rhs, y0, max_steps);
 }
 
 } // namespace ocpaudit

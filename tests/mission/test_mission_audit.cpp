@@ -7,6 +7,8 @@
 #include "ocpaudit/cases/load_case.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/checks/audit.hpp"
+#include "ocpaudit/checks/checks.hpp"
 #include "ocpaudit/mission/mission_audit.hpp"
 
 #include <gtest/gtest.h>
@@ -72,6 +74,31 @@ TEST(mission_audit, a_slower_orbit_falls_behind_earth_by_the_mean_motion_differe
 TEST(mission_audit, cyclic_table_only_when_the_mission_is_a_cycler)
 {
     EXPECT_TRUE(audit_of(two_phase_circle(1.0, two_pi), false).cyclic.empty());
+}
+
+TEST(restart_mode, steps_near_a_knot_follow_the_local_node_spacing)
+{
+    // Phase 0 of the exact swingby ends at the knot: its last 3 node intervals
+    // are bounded by a quarter of their spacing (knot_aware_max_steps), so the
+    // restart propagation takes more steps there than unbounded, with the same result.
+    const Eigen::Vector2d vinf(0.05, -0.06);
+    const solution sol = test::two_arc_swingby(vinf, test::rotated(vinf, 0.4));
+    const auto m = make_model(sol.model, sol.parameters);
+    const auto integ = make_integrator({.kind = integrator_kind::odeint_rkf78});
+    const auto controls = make_control_interpolant(interpolant_kind::lagrange, sol.phases[0], *m);
+    const std::vector<double> bounds = restart_step_bounds(sol, 0, integ->settings());
+    ASSERT_EQ(bounds.size(), static_cast<std::size_t>(sol.phases[0].nodes() - 1));
+    EXPECT_EQ(bounds.front(), 0.0) << "the phase's start is no knot";
+    const double last_spacing = sol.phases[0].time(sol.phases[0].nodes() - 1) - sol.phases[0].time(sol.phases[0].nodes() - 2);
+    EXPECT_DOUBLE_EQ(bounds.back(), last_spacing / 4.0);
+    const propagation_record plain = propagate_record(*m, sol.phases[0], 0, *controls, *integ);
+    const propagation_record bounded = propagate_record(*m, sol.phases[0], 0, *controls, *integ, bounds);
+    EXPECT_GT(bounded.stats.steps, plain.stats.steps);
+    EXPECT_LT(bounded.max_error.maxCoeff(), 1e-10) << "exact conic arcs, rtol 1e-11";
+    solution single = sol;
+    single.phases.resize(1);
+    single.knots.clear();
+    EXPECT_TRUE(restart_step_bounds(single, 0, integ->settings()).empty()) << "a single phase has no knot";
 }
 
 TEST(mission_audit, case_file_cyclic_flag_is_a_boolean)

@@ -8,9 +8,17 @@
 
 namespace ocpaudit {
 
-/// Re-propagates phase @p index with @p kind controls and measures the errors.
+/// Re-propagates phase @p index with @p controls and measures the errors.
+/// @p max_steps: per node interval, as restart_step_bounds() gives (empty: none).
 [[nodiscard]] propagation_record propagate_record(const model& m, const phase& ph, int index,
-                                                  const control_interpolant& controls, const integrator& integ);
+                                                  const control_interpolant& controls, const integrator& integ,
+                                                  std::span<const double> max_steps = {});
+
+/// The restart mode's step bounds for phase @p index of @p sol: empty for a
+/// single phase; otherwise knot_aware_max_steps() next to the phase's knots
+/// (the step near a knot follows the local node spacing, thesis III.E).
+[[nodiscard]] std::vector<double> restart_step_bounds(const solution& sol, std::size_t index,
+                                                      const integrator_settings& settings);
 
 /// "feasibility": propagated versus node states, over the records made with the
 /// primary interpolant (one per integrator and phase). Inconclusive when the

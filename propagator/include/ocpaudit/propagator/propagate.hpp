@@ -19,8 +19,11 @@ struct phase_propagation {
 /// x' = f(x, u(t, x)) from the first node's state to every node time.
 /// A failed integration is success = false with the integrator's message.
 /// @throws input_error when the phase's shape does not fit @p m.
+/// @p max_steps: empty, or a step bound per node interval (N - 1 entries, 0:
+/// none), e.g. knot_aware_max_steps() of chained_propagation.hpp; each run of
+/// equal bounds is one integrator call with that max_step.
 [[nodiscard]] phase_propagation propagate_states(const model& m, const phase& ph, const control_interpolant& u,
-                                                 const integrator& integ);
+                                                 const integrator& integ, std::span<const double> max_steps = {});
 
 /// [x; lambda]' = [f; -dH/dx] from the first node's state and costates, to every
 /// node time. Result states are N x 2 nx (states then costates). The control
@@ -28,6 +31,7 @@ struct phase_propagation {
 /// the node costates' interpolant, not the propagated costates).
 /// @throws input_error when the phase has no costates or its shape does not fit @p m.
 [[nodiscard]] phase_propagation propagate_with_adjoint(const model& m, const phase& ph,
-                                                       const control_interpolant& u, const integrator& integ);
+                                                       const control_interpolant& u, const integrator& integ,
+                                                       std::span<const double> max_steps = {});
 
 } // namespace ocpaudit
