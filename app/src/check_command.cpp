@@ -157,10 +157,13 @@ int run_check(const check_options& o)
     ctx.version = version;
     ctx.input_file = o.file;
     ctx.case_file = o.case_file;
+    // NOTE: outside the try block, so the error report of the catch below can
+    // still print the settings (a local of the try block is gone by then).
+    audit_settings settings;
     try {
         std::optional<case_definition> the_case;
         if (!o.case_file.empty()) the_case = load_case(o.case_file);
-        const audit_settings settings = make_settings(o, the_case ? the_case->thresholds : std::map<std::string, double>{});
+        settings = make_settings(o, the_case ? the_case->thresholds : std::map<std::string, double>{});
         ctx.settings = &settings;
         ctx.input_sha256 = sha256_file(o.file);
         read_limits limits;
