@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ocpaudit {
 
@@ -23,13 +24,18 @@ Eigen::VectorXd node_hamiltonians(const phase& ph, const model& m, double F)
         h(i) = m.hamiltonian(x.of(ph.states, i, nx), u.of(ph.controls, i, nu), l.of(*ph.costates, i, nx), F);
     return h;
 }
+
+/// max(|F|, max |lambda . f|) from a phase's node Hamiltonians h = F + lambda . f.
+double scale_of(const Eigen::VectorXd& h, double F)
+{
+    const double lf = (h.array() - F).abs().maxCoeff();
+    return std::max({std::abs(F), lf, std::numeric_limits<double>::min()});
+}
 } // namespace
 
 double hamiltonian_scale(const phase& ph, const model& m, double running_cost)
 {
-    const Eigen::VectorXd h = node_hamiltonians(ph, m, running_cost);
-    const double lf = (h.array() - running_cost).abs().maxCoeff();
-    return std::max({std::abs(running_cost), lf, std::numeric_limits<double>::min()});
+    return scale_of(node_hamiltonians(ph, m, running_cost), running_cost);
 }
 
 check_result check_hamiltonian_spread(const solution& sol, const model& m, double threshold)
@@ -44,7 +50,7 @@ check_result check_hamiltonian_spread(const solution& sol, const model& m, doubl
         const auto& ph = sol.phases[p];
         const Eigen::VectorXd h = node_hamiltonians(ph, m, F);
         Eigen::Index lo = 0, hi = 0;
-        const double spread = (h.maxCoeff(&hi) - h.minCoeff(&lo)) / hamiltonian_scale(ph, m, F);
+        const double spread = (h.maxCoeff(&hi) - h.minCoeff(&lo)) / scale_of(h, F);
         if (worst.take(spread, static_cast<int>(p), static_cast<int>(hi)))
             where = fmt::format("phase {}, max H {:.6g} at node {}, min H {:.6g} at node {}", p, h(hi), hi, h(lo), lo);
     }
@@ -64,7 +70,7 @@ check_result check_hamiltonian_zero(const solution& sol, const model& m, double 
     for (std::size_t p = 0; p < sol.phases.size(); ++p) {
         const auto& ph = sol.phases[p];
         const Eigen::VectorXd h = node_hamiltonians(ph, m, F);
-        const double scale = hamiltonian_scale(ph, m, F);
+        const double scale = scale_of(h, F);
         for (Eigen::Index i = 0; i < h.size(); ++i) {
             if (worst.take(std::abs(h(i)) / scale, static_cast<int>(p), static_cast<int>(i))) h_at = h(i);
         }
@@ -85,21 +91,22 @@ check_result check_hamiltonian_file(const solution& sol, const model& m, double 
     const double F = running_cost(sol.cost);
     // NOTE: the format allows a producer to report lambda . f alone (H - F);
     // the convention closer to the file's values over all phases is the one judged.
+    std::vector<Eigen::VectorXd> hs;
+    std::vector<double> scales;
     double err_full = 0.0, err_lf = 0.0;
     for (const auto& ph : sol.phases) {
-        const Eigen::VectorXd h = node_hamiltonians(ph, m, F);
-        const double scale = hamiltonian_scale(ph, m, F);
-        err_full = std::max(err_full, (*ph.hamiltonian - h).cwiseAbs().maxCoeff() / scale);
-        err_lf = std::max(err_lf, (ph.hamiltonian->array() - (h.array() - F)).abs().maxCoeff() / scale);
+        hs.push_back(node_hamiltonians(ph, m, F));
+        scales.push_back(scale_of(hs.back(), F));
+        err_full = std::max(err_full, (*ph.hamiltonian - hs.back()).cwiseAbs().maxCoeff() / scales.back());
+        err_lf = std::max(err_lf, (ph.hamiltonian->array() - (hs.back().array() - F)).abs().maxCoeff() / scales.back());
     }
     const bool lf = F != 0.0 && err_lf < err_full;
+    const double offset = lf ? F : 0.0;
     extreme worst(true);
     for (std::size_t p = 0; p < sol.phases.size(); ++p) {
-        const auto& ph = sol.phases[p];
-        const Eigen::VectorXd h = node_hamiltonians(ph, m, F).array() - (lf ? F : 0.0);
-        const double scale = hamiltonian_scale(ph, m, F);
-        for (Eigen::Index i = 0; i < h.size(); ++i)
-            worst.take(std::abs((*ph.hamiltonian)(i) - h(i)) / scale, static_cast<int>(p), static_cast<int>(i));
+        const Eigen::VectorXd& file = *sol.phases[p].hamiltonian;
+        for (Eigen::Index i = 0; i < file.size(); ++i)
+            worst.take(std::abs(file(i) - (hs[p](i) - offset)) / scales[p], static_cast<int>(p), static_cast<int>(i));
     }
     return {name, judge_at_most(worst.value, threshold), worst.value, threshold, scale_unit,
             fmt::format("phase {}, node {}", worst.phase, worst.node),
