@@ -62,39 +62,23 @@ Eigen::VectorXd not_a_knot_slopes(const Eigen::VectorXd& x, const Eigen::VectorX
     return s;
 }
 
-class cubic_spline_interpolant final : public control_interpolant {
-public:
-    explicit cubic_spline_interpolant(const phase& ph) : m_t0(ph.t0()), m_tf(ph.tf())
-    {
-        const std::vector<double> times(ph.time.data(), ph.time.data() + ph.time.size());
-        m_components.reserve(static_cast<std::size_t>(ph.controls.cols()));
-        for (Eigen::Index k = 0; k < ph.controls.cols(); ++k) {
-            const Eigen::VectorXd values = ph.controls.col(k);
-            const Eigen::VectorXd slopes = not_a_knot_slopes(ph.time, values);
-            std::vector<double> x = times;
-            std::vector<double> y(values.data(), values.data() + values.size());
-            std::vector<double> dydx(slopes.data(), slopes.data() + slopes.size());
-            m_components.emplace_back(std::move(x), std::move(y), std::move(dydx));
-        }
-    }
-    [[nodiscard]] interpolant_kind kind() const override { return interpolant_kind::cubic_spline; }
-    void evaluate(double t, std::span<const double> /*x*/, std::span<double> u) const override
-    {
-        t = clamp_time(t, m_t0, m_tf);
-        for (std::size_t k = 0; k < m_components.size(); ++k) u[k] = m_components[k](t);
-    }
-
-private:
-    std::vector<hermite_type> m_components; ///< one per control component
-    double m_t0;
-    double m_tf;
-};
-
 } // namespace
 
 std::unique_ptr<control_interpolant> make_cubic_spline_interpolant(const phase& ph)
 {
-    return std::make_unique<cubic_spline_interpolant>(ph);
+    const std::vector<double> times(ph.time.data(), ph.time.data() + ph.time.size());
+    std::vector<hermite_type> components;
+    components.reserve(static_cast<std::size_t>(ph.controls.cols()));
+    for (Eigen::Index k = 0; k < ph.controls.cols(); ++k) {
+        const Eigen::VectorXd values = ph.controls.col(k);
+        const Eigen::VectorXd slopes = not_a_knot_slopes(ph.time, values);
+        std::vector<double> x = times;
+        std::vector<double> y(values.data(), values.data() + values.size());
+        std::vector<double> dydx(slopes.data(), slopes.data() + slopes.size());
+        components.emplace_back(std::move(x), std::move(y), std::move(dydx));
+    }
+    return std::make_unique<per_component_interpolant<hermite_type>>(interpolant_kind::cubic_spline, ph,
+                                                                     std::move(components));
 }
 
 } // namespace ocpaudit::detail
