@@ -70,13 +70,14 @@ mission_audit run_mission_audit(const solution& sol, const model& m, const integ
     if (sol.phases.size() < 2) return out;
     out.encounters = encounter_table(sol, settings);
     const phase_interpolants controls = make_phase_interpolants(kind, sol, m);
+    const std::map<std::string, double> body_radii = radii_km(settings);
     for (auto mode : {jump_mode::file_delta_v, jump_mode::physical_turn}) {
         chained_record rec;
         rec.mode = mode;
         const chain_settings chain = chain_for(settings, mode);
         try {
             rec.result = propagate_chained(m, sol, controls.view, integrator, chain);
-            rec.misses = encounter_misses(m, sol, controls.view, integrator, chain, rec.result, radii_km(settings));
+            rec.misses = encounter_misses(m, sol, controls.view, integrator, chain, rec.result, body_radii);
         } catch (const input_error& e) {
             // NOTE: physical turns and encounter geometry need a planar polar
             // state; for another model the mode is reported as not applicable.
