@@ -39,7 +39,8 @@ set(ocpaudit_corrupted_variants
 # Seconds a single ocpaudit run may take (six integrators, five interpolants).
 set(ocpaudit_case_timeout 60)
 
-set(ocpaudit_case_names earth_mars_flyby earth_mars_rendezvous mars_earth_rendezvous)
+set(ocpaudit_case_names earth_mars_flyby earth_mars_rendezvous mars_earth_rendezvous
+  earth_mars_earth_rendezvous earth_mars_earth_stay earth_mars_flyby_elliptic earth_mars_rendezvous_elliptic)
 
 if(NOT (TARGET ocpaudit AND TARGET ocpaudit_case_runner))
   message(STATUS "cases: ocpaudit or ocpaudit_case_runner not built; no case tests")

@@ -5,7 +5,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(ocpaudit_optimizer STATIC
-  src/ps_transfer.cpp
+  src/costate_closure.cpp
+  src/ps_problems.cpp
+  src/ps_segments.cpp
   src/pseudospectral.cpp)
 add_library(ocpaudit::optimizer ALIAS ocpaudit_optimizer)
 target_include_directories(ocpaudit_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -22,33 +24,37 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # costates, hamiltonian) with the committed file.
   # NOTE: 1e-5 absolute. On this build the rerun is bit-identical (difference 0).
   # IPOPT stops at its tolerance, not at a unique point: perturbing the iteration
-  # path on the 16-node cases (tol 1e-11 instead of 1e-10, L-BFGS history 29
-  # instead of 30) moved the states by <= 1e-11, the controls by <= 2.3e-9 and the
-  # multiplier-derived costates and H by <= 5.3e-7 (|lambda| up to 48). 1e-5 sits
-  # 20x above that and far below the 1e-2 distance of these files from the
-  # indirect extremals, which is what the audit judges.
+  # path of the 16-node cases (tol 1e-11 instead of 1e-10) moves states, controls,
+  # costates and H by far less; 1e-5 sits far below the distance of a degraded
+  # solution from these files (a local optimum of the rendezvous is 1e-2 away,
+  # costates without closure 1e-1 to 1e4), which is what the audit judges.
   set(ocpaudit_optimizer_tolerance 1e-5)
-  # problem | nodes | committed file | timeout (s) | labels
-  # NOTE: the 40-node flyby takes ~20 s (1247 IPOPT iterations) on this machine,
-  # so it is labelled slow as well; the others take under 2 s.
+  # problem | optimizer options | committed file | timeout (s) | labels
+  # NOTE: every run takes under 3 s on this machine (README.md has the figures).
   set(ocpaudit_optimizer_files
-    "earth-mars-flyby|16|earth_mars_flyby/ps_flyby_16.h5|60|optimizer"
-    "earth-mars-rendezvous|16|earth_mars_rendezvous/ps_rendezvous_16.h5|60|optimizer"
-    "earth-mars-rendezvous|40|earth_mars_rendezvous/ps_rendezvous_40.h5|60|optimizer"
-    "earth-mars-flyby|40|earth_mars_flyby/ps_flyby_40.h5|180|optimizer\\;slow")
+    "earth-mars-flyby|--nodes 16|earth_mars_flyby/ps_flyby_16.h5|60|optimizer"
+    "earth-mars-flyby|--nodes 40|earth_mars_flyby/ps_flyby_40.h5|60|optimizer"
+    "earth-mars-rendezvous|--nodes 16|earth_mars_rendezvous/ps_rendezvous_16.h5|60|optimizer"
+    "earth-mars-rendezvous|--nodes 40|earth_mars_rendezvous/ps_rendezvous_40.h5|60|optimizer"
+    "earth-mars-rendezvous|--nodes 30 --segments 2 --knot-from-nodes 40|earth_mars_rendezvous/ps_rendezvous_2x30.h5|60|optimizer"
+    "earth-mars-earth-rendezvous|--nodes 60|earth_mars_earth_rendezvous/ps_double_rendezvous_60.h5|120|optimizer"
+    "earth-mars-earth-stay|--nodes 60|earth_mars_earth_stay/ps_stay_60.h5|120|optimizer"
+    "earth-mars-flyby-elliptic|--nodes 40|earth_mars_flyby_elliptic/ps_flyby_elliptic_40.h5|60|optimizer"
+    "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer")
   set(rerun_dir ${CMAKE_CURRENT_BINARY_DIR}/rerun)
   file(MAKE_DIRECTORY ${rerun_dir})
   foreach(entry IN LISTS ocpaudit_optimizer_files)
     string(REPLACE "|" ";" fields "${entry}")
     list(GET fields 0 problem)
-    list(GET fields 1 nodes)
+    list(GET fields 1 options)
     list(GET fields 2 file)
     list(GET fields 3 timeout)
     list(GET fields 4 labels)
+    separate_arguments(options UNIX_COMMAND "${options}")
     get_filename_component(stem ${file} NAME_WE)
     set(rerun ${rerun_dir}/${stem}.h5)
     add_test(NAME optimizer.rerun.${stem}
-      COMMAND ocpaudit_optimize ${problem} --nodes ${nodes} --output ${rerun})
+      COMMAND ocpaudit_optimize ${problem} ${options} --output ${rerun})
     add_test(NAME optimizer.reproduce.${stem}
       COMMAND ocpaudit_compare_solutions ${PROJECT_SOURCE_DIR}/cases/${file} ${rerun}
               --tolerance ${ocpaudit_optimizer_tolerance})

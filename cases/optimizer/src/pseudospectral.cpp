@@ -4,6 +4,8 @@
 #include "ocpaudit/core/lgl.hpp"
 #include "ocpaudit/core/model.hpp"
 #include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/optimizer/costate_closure.hpp"
+#include "ocpaudit/optimizer/ps_segments.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpIpoptData.hpp>
@@ -13,7 +15,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace ocpaudit::optimizer {
@@ -23,70 +28,124 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-// NOTE: tf is bounded only to keep IPOPT away from tf <= 0, where the scaled
-// dynamics degenerate; the optimal times (2.8 and 7.0 TU) are far inside.
-constexpr double tf_lower = 1e-2;
-constexpr double tf_upper = 1e3;
 // IPOPT's value for "no bound".
 constexpr double no_bound = 2e19;
+// NOTE: central differences of exact first derivatives for the Hessian blocks:
+// the step cbrt(eps) max(1, |z|) balances truncation (h^2 f''') and rounding
+// (eps / h); measured on the sail dynamics the blocks agree with fourth-order
+// differences to ~1e-10 relative, far below what Newton's local rate needs.
+const double hessian_step = std::cbrt(std::numeric_limits<double>::epsilon());
+// NOTE: a primal variable within this distance of a bound counts as active there:
+// its KKT row carries IPOPT's bound multiplier, which the closure does not model,
+// so the row is left out. IPOPT's interior point stays ~tol away from bounds that
+// are not active.
+constexpr double active_bound_distance = 1e-7;
 
-/// Node values of the dynamics and their derivatives, through the model interface.
-struct node_derivatives {
-    Eigen::MatrixXd f;      ///< N x nx
-    std::vector<Eigen::MatrixXd> dfdx; ///< per node, nx x nx
-    std::vector<Eigen::MatrixXd> dfdu; ///< per node, nx x nu
+struct phase_layout {
+    int n = 0;
+    Index offset = 0;      ///< first variable of the phase
+    Index defect_row = 0;  ///< first defect row
+    Eigen::VectorXd tau, w;
+    Eigen::MatrixXd d;
 };
 
-/// The transcribed NLP. Variable layout: X(k, j) at j N + k, U(k, c) at
-/// nx N + c N + k, tf last. Constraint layout: defect (state j, node k) at
-/// j N + k, then the nx initial conditions, then the fixed final components.
+/// The transcribed NLP. Variables per phase: X(k, j) at offset + j N + k, U(k, c)
+/// at offset + nx N + c N + k, t0 and tf after them; the free parameters last.
+/// Rows: the defects of each phase (state j, node k at defect_row + j N + k), then
+/// the problem's events, then one duration row per phase.
 class ps_nlp final : public Ipopt::TNLP {
 public:
-    ps_nlp(const ps_transfer& transfer, const model& m, int nodes)
-        : m_transfer(transfer), m_model(m), m_n(nodes), m_nx(m.nx()), m_nu(m.nu()),
-          m_tau(lgl_nodes(nodes)), m_d(lgl_differentiation_matrix(nodes))
+    ps_nlp(const ps_problem& problem, const model& m, const ps_settings& settings, const ps_result* warm)
+        : m_problem(problem), m_model(m), m_settings(settings), m_warm(warm), m_nx(m.nx()), m_nu(m.nu()),
+          m_phases(static_cast<int>(problem.phases.size())), m_params(static_cast<int>(problem.free_parameters.size()))
     {
+        Index offset = 0, row = 0;
+        for (const auto& spec : problem.phases) {
+            phase_layout l;
+            l.n = spec.nodes > 0 ? spec.nodes : settings.nodes;
+            if (l.n < 3) throw_input_error(fmt::format("phase '{}'", spec.name), fmt::format("{} nodes", l.n),
+                                           "at least 3 LGL nodes");
+            l.offset = offset;
+            l.defect_row = row;
+            l.tau = lgl_nodes(l.n);
+            l.w = lgl_weights(l.n);
+            l.d = lgl_differentiation_matrix(l.n);
+            offset += (m_nx + m_nu) * l.n + 2;
+            row += m_nx * l.n;
+            m_layout.push_back(std::move(l));
+        }
+        m_param_offset = offset;
+        m_variables = offset + m_params;
+        m_event_row = row;
+        m_events = static_cast<Index>(problem.constraints.size()) + m_phases;
+        m_constraints = row + m_events;
+        m_nz = m_phases * (2 * m_nx + 2) + m_params;
+        for (int p = 0; p < m_phases; ++p) {
+            for (int j = 0; j < m_nx; ++j) m_z_index.push_back(xi(p, 0, j));
+            for (int j = 0; j < m_nx; ++j) m_z_index.push_back(xi(p, m_layout[p].n - 1, j));
+            m_z_index.push_back(t0i(p));
+            m_z_index.push_back(tfi(p));
+        }
+        for (int i = 0; i < m_params; ++i) m_z_index.push_back(m_param_offset + i);
+        build_hessian_structure();
     }
 
-    [[nodiscard]] Index xi(int k, int j) const { return j * m_n + k; }
-    [[nodiscard]] Index ui(int k, int c) const { return m_nx * m_n + c * m_n + k; }
-    [[nodiscard]] Index tfi() const { return (m_nx + m_nu) * m_n; }
-    [[nodiscard]] Index variables() const { return tfi() + 1; }
-    [[nodiscard]] Index constraints() const
+    [[nodiscard]] Index xi(int p, int k, int j) const { return m_layout[p].offset + j * m_layout[p].n + k; }
+    [[nodiscard]] Index ui(int p, int k, int c) const
     {
-        return m_nx * m_n + m_nx + static_cast<Index>(m_transfer.final_fixed.size());
+        return m_layout[p].offset + m_nx * m_layout[p].n + c * m_layout[p].n + k;
     }
-    [[nodiscard]] Index defect_nonzeros() const { return m_n + (m_nx - 1) + m_nu + 1; }
+    [[nodiscard]] Index t0i(int p) const { return m_layout[p].offset + (m_nx + m_nu) * m_layout[p].n; }
+    [[nodiscard]] Index tfi(int p) const { return t0i(p) + 1; }
+    [[nodiscard]] Index variables() const { return m_variables; }
+    [[nodiscard]] Index constraints() const { return m_constraints; }
+    [[nodiscard]] const phase_layout& layout(int p) const { return m_layout[p]; }
+    [[nodiscard]] Index event_row() const { return m_event_row; }
+    [[nodiscard]] Index param_offset() const { return m_param_offset; }
 
     bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override
     {
-        n = variables();
-        m = constraints();
-        nnz_jac_g = m_nx * m_n * defect_nonzeros() + m_nx + static_cast<Index>(m_transfer.final_fixed.size());
-        nnz_h_lag = 0; // limited-memory Hessian
+        n = m_variables;
+        m = m_constraints;
+        nnz_jac_g = 0;
+        for (const auto& l : m_layout) nnz_jac_g += m_nx * l.n * (l.n + (m_nx - 1) + m_nu + 2);
+        nnz_jac_g += m_events * m_nz;
+        nnz_h_lag = static_cast<Index>(m_hessian_entries.size());
         style = C_STYLE;
         return true;
     }
 
-    bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override
+    bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index /*m*/, Number* g_l, Number* g_u) override
     {
         std::fill(x_l, x_l + n, -no_bound);
         std::fill(x_u, x_u + n, no_bound);
         std::vector<double> lo(static_cast<std::size_t>(m_nu)), hi(static_cast<std::size_t>(m_nu));
         m_model.control_bounds(lo, hi);
-        for (int c = 0; c < m_nu; ++c)
-            for (int k = 0; k < m_n; ++k) {
-                x_l[ui(k, c)] = lo[static_cast<std::size_t>(c)];
-                x_u[ui(k, c)] = hi[static_cast<std::size_t>(c)];
-            }
-        x_l[tfi()] = tf_lower;
-        x_u[tfi()] = tf_upper;
-        std::fill(g_l, g_l + m, 0.0);
-        std::fill(g_u, g_u + m, 0.0);
-        Index row = m_nx * m_n;
-        for (int j = 0; j < m_nx; ++j, ++row) g_l[row] = g_u[row] = m_transfer.x0(j);
-        for (const auto& [j, value] : m_transfer.final_fixed) {
-            g_l[row] = g_u[row] = value;
+        for (int p = 0; p < m_phases; ++p) {
+            for (int c = 0; c < m_nu; ++c)
+                for (int k = 0; k < m_layout[p].n; ++k) {
+                    x_l[ui(p, k, c)] = lo[static_cast<std::size_t>(c)];
+                    x_u[ui(p, k, c)] = hi[static_cast<std::size_t>(c)];
+                }
+            const auto& spec = m_problem.phases[static_cast<std::size_t>(p)];
+            x_l[t0i(p)] = spec.t0_lower;
+            x_u[t0i(p)] = spec.t0_upper;
+        }
+        for (int i = 0; i < m_params; ++i) {
+            x_l[m_param_offset + i] = m_problem.free_parameters[static_cast<std::size_t>(i)].lower;
+            x_u[m_param_offset + i] = m_problem.free_parameters[static_cast<std::size_t>(i)].upper;
+        }
+        std::fill(g_l, g_l + m_event_row, 0.0);
+        std::fill(g_u, g_u + m_event_row, 0.0);
+        Index row = m_event_row;
+        for (const auto& c : m_problem.constraints) {
+            g_l[row] = c.lower;
+            g_u[row] = c.upper;
+            ++row;
+        }
+        for (const auto& spec : m_problem.phases) {
+            g_l[row] = spec.duration_lower;
+            g_u[row] = spec.duration_upper;
             ++row;
         }
         return true;
@@ -96,42 +155,62 @@ public:
                             Index /*m*/, bool init_lambda, Number* /*lambda*/) override
     {
         if (!init_x || init_z || init_lambda) return false;
-        for (int k = 0; k < m_n; ++k) {
-            const double s = 0.5 * (m_tau(k) + 1.0);
-            for (int j = 0; j < m_nx; ++j)
-                x[xi(k, j)] = m_transfer.x0(j) + s * (m_transfer.guess_xf(j) - m_transfer.x0(j));
-            for (int c = 0; c < m_nu; ++c) x[ui(k, c)] = m_transfer.guess_control(c);
+        for (int p = 0; p < m_phases; ++p) {
+            const auto& spec = m_problem.phases[static_cast<std::size_t>(p)];
+            const auto& l = m_layout[p];
+            if (m_warm != nullptr) {
+                warm_phase(p, x);
+                continue;
+            }
+            for (int k = 0; k < l.n; ++k) {
+                const double s = 0.5 * (l.tau(k) + 1.0);
+                for (int j = 0; j < m_nx; ++j) x[xi(p, k, j)] = spec.guess_x0(j) + s * (spec.guess_xf(j) - spec.guess_x0(j));
+                for (int c = 0; c < m_nu; ++c) x[ui(p, k, c)] = spec.guess_control(c);
+            }
+            x[t0i(p)] = spec.guess_t0;
+            x[tfi(p)] = spec.guess_tf;
         }
-        x[tfi()] = m_transfer.guess_tf;
+        for (int i = 0; i < m_params; ++i)
+            x[m_param_offset + i] = m_warm != nullptr && m_warm->parameters.size() == m_params
+                                        ? m_warm->parameters(i)
+                                        : m_problem.free_parameters[static_cast<std::size_t>(i)].guess;
         return true;
     }
 
     bool eval_f(Index /*n*/, const Number* x, bool /*new_x*/, Number& obj_value) override
     {
-        obj_value = x[tfi()];
+        obj_value = objective_ad(x).value();
         return true;
     }
 
-    bool eval_grad_f(Index n, const Number* /*x*/, bool /*new_x*/, Number* grad_f) override
+    bool eval_grad_f(Index n, const Number* x, bool /*new_x*/, Number* grad_f) override
     {
         std::fill(grad_f, grad_f + n, 0.0);
-        grad_f[tfi()] = 1.0;
+        const auto o = objective_ad(x);
+        for (Index i = 0; i < m_nz; ++i)
+            if (o.derivatives().size() == m_nz) grad_f[m_z_index[static_cast<std::size_t>(i)]] += o.derivatives()(i);
         return true;
     }
 
     bool eval_g(Index /*n*/, const Number* x, bool /*new_x*/, Index /*m*/, Number* g) override
     {
-        const auto nd = derivatives(x, false);
-        const double half_tf = 0.5 * x[tfi()];
-        for (int j = 0; j < m_nx; ++j)
-            for (int k = 0; k < m_n; ++k) {
-                double dx = 0.0;
-                for (int i = 0; i < m_n; ++i) dx += m_d(k, i) * x[xi(i, j)];
-                g[j * m_n + k] = dx - half_tf * nd.f(k, j);
+        std::vector<double> xk(static_cast<std::size_t>(m_nx)), uk(static_cast<std::size_t>(m_nu)),
+            fk(static_cast<std::size_t>(m_nx));
+        for (int p = 0; p < m_phases; ++p) {
+            const auto& l = m_layout[p];
+            const double half = 0.5 * (x[tfi(p)] - x[t0i(p)]);
+            for (int k = 0; k < l.n; ++k) {
+                node_values(p, k, x, xk, uk);
+                m_model.dynamics(xk, uk, fk);
+                for (int j = 0; j < m_nx; ++j) {
+                    double dx = 0.0;
+                    for (int i = 0; i < l.n; ++i) dx += l.d(k, i) * x[xi(p, i, j)];
+                    g[l.defect_row + j * l.n + k] = dx - half * fk[static_cast<std::size_t>(j)];
+                }
             }
-        Index row = m_nx * m_n;
-        for (int j = 0; j < m_nx; ++j) g[row++] = x[xi(0, j)];
-        for (const auto& [j, value] : m_transfer.final_fixed) g[row++] = x[xi(m_n - 1, j)];
+        }
+        const auto e = events_ad(x);
+        for (std::size_t i = 0; i < e.size(); ++i) g[m_event_row + static_cast<Index>(i)] = e[i].value();
         return true;
     }
 
@@ -139,9 +218,6 @@ public:
                     Index* j_col, Number* values) override
     {
         const bool structure = values == nullptr;
-        node_derivatives nd;
-        if (!structure) nd = derivatives(x, true);
-        const double half_tf = structure ? 0.0 : 0.5 * x[tfi()];
         Index e = 0;
         auto put = [&](Index row, Index col, double v) {
             if (structure) {
@@ -152,76 +228,243 @@ public:
             }
             ++e;
         };
-        for (int j = 0; j < m_nx; ++j)
-            for (int k = 0; k < m_n; ++k) {
-                const Index row = j * m_n + k;
-                for (int i = 0; i < m_n; ++i)
-                    put(row, xi(i, j), structure ? 0.0 : m_d(k, i) - (i == k ? half_tf * nd.dfdx[k](j, j) : 0.0));
-                for (int s = 0; s < m_nx; ++s)
-                    if (s != j) put(row, xi(k, s), structure ? 0.0 : -half_tf * nd.dfdx[k](j, s));
-                for (int c = 0; c < m_nu; ++c) put(row, ui(k, c), structure ? 0.0 : -half_tf * nd.dfdu[k](j, c));
-                put(row, tfi(), structure ? 0.0 : -0.5 * nd.f(k, j));
+        Eigen::MatrixXd a(m_nx, m_nx), b(m_nx, m_nu);
+        Eigen::VectorXd f(m_nx);
+        for (int p = 0; p < m_phases; ++p) {
+            const auto& l = m_layout[p];
+            const double half = structure ? 0.0 : 0.5 * (x[tfi(p)] - x[t0i(p)]);
+            for (int k = 0; k < l.n; ++k) {
+                if (!structure) node_jacobian(p, k, x, f, a, b);
+                for (int j = 0; j < m_nx; ++j) {
+                    const Index row = l.defect_row + j * l.n + k;
+                    for (int i = 0; i < l.n; ++i)
+                        put(row, xi(p, i, j), structure ? 0.0 : l.d(k, i) - (i == k ? half * a(j, j) : 0.0));
+                    for (int s = 0; s < m_nx; ++s)
+                        if (s != j) put(row, xi(p, k, s), structure ? 0.0 : -half * a(j, s));
+                    for (int c = 0; c < m_nu; ++c) put(row, ui(p, k, c), structure ? 0.0 : -half * b(j, c));
+                    put(row, t0i(p), structure ? 0.0 : 0.5 * f(j));
+                    put(row, tfi(p), structure ? 0.0 : -0.5 * f(j));
+                }
             }
-        Index row = m_nx * m_n;
-        for (int j = 0; j < m_nx; ++j) put(row++, xi(0, j), 1.0);
-        for (const auto& [j, value] : m_transfer.final_fixed) put(row++, xi(m_n - 1, j), 1.0);
+        }
+        std::vector<ad_scalar> ev;
+        if (!structure) ev = events_ad(x);
+        for (Index r = 0; r < m_events; ++r)
+            for (Index i = 0; i < m_nz; ++i) {
+                double v = 0.0;
+                if (!structure && ev[static_cast<std::size_t>(r)].derivatives().size() == m_nz)
+                    v = ev[static_cast<std::size_t>(r)].derivatives()(i);
+                put(m_event_row + r, m_z_index[static_cast<std::size_t>(i)], v);
+            }
         return true;
     }
 
-    void finalize_solution(Ipopt::SolverReturn /*status*/, Index n, const Number* x, const Number* /*z_L*/,
-                           const Number* /*z_U*/, Index m, const Number* /*g*/, const Number* lambda,
+    bool eval_h(Index /*n*/, const Number* x, bool /*new_x*/, Number obj_factor, Index /*m*/, const Number* lambda,
+                bool /*new_lambda*/, Index /*nele_hess*/, Index* i_row, Index* j_col, Number* values) override
+    {
+        if (values == nullptr) {
+            for (std::size_t e = 0; e < m_hessian_entries.size(); ++e) {
+                i_row[e] = m_hessian_entries[e].first;
+                j_col[e] = m_hessian_entries[e].second;
+            }
+            return true;
+        }
+        std::fill(values, values + m_hessian_entries.size(), 0.0);
+        auto add = [&](Index r, Index c, double v) {
+            if (r < c) std::swap(r, c);
+            values[m_hessian_index.at({r, c})] += v;
+        };
+        // Defects: -(Delta/2) nu_k . f(z_k), z_k = (x_k, u_k), Delta = tf - t0.
+        const int nzk = m_nx + m_nu;
+        Eigen::MatrixXd a(m_nx, m_nx), b(m_nx, m_nu), hk(nzk, nzk);
+        Eigen::VectorXd f(m_nx), nu(m_nx);
+        std::vector<double> xs(x, x + m_variables);
+        for (int p = 0; p < m_phases; ++p) {
+            const auto& l = m_layout[p];
+            const double half = 0.5 * (x[tfi(p)] - x[t0i(p)]);
+            for (int k = 0; k < l.n; ++k) {
+                for (int j = 0; j < m_nx; ++j) nu(j) = lambda[l.defect_row + j * l.n + k];
+                const auto index = [&](int i) { return i < m_nx ? xi(p, k, i) : ui(p, k, i - m_nx); };
+                const auto gradient = [&](const std::vector<double>& at) {
+                    node_jacobian(p, k, at.data(), f, a, b);
+                    Eigen::VectorXd g(nzk);
+                    g << a.transpose() * nu, b.transpose() * nu;
+                    return g;
+                };
+                const Eigen::VectorXd g0 = gradient(xs);
+                for (int i = 0; i < nzk; ++i) {
+                    const auto v = static_cast<std::size_t>(index(i));
+                    const double z = xs[v], h = hessian_step * std::max(1.0, std::abs(z));
+                    xs[v] = z + h;
+                    const Eigen::VectorXd gp = gradient(xs);
+                    xs[v] = z - h;
+                    const Eigen::VectorXd gm = gradient(xs);
+                    xs[v] = z;
+                    hk.col(i) = (gp - gm) / (2.0 * h);
+                }
+                for (int i = 0; i < nzk; ++i) {
+                    for (int c = 0; c <= i; ++c) add(index(i), index(c), -half * 0.5 * (hk(i, c) + hk(c, i)));
+                    add(tfi(p), index(i), -0.5 * g0(i));
+                    add(t0i(p), index(i), 0.5 * g0(i));
+                }
+            }
+        }
+        // Objective and events: differences of their AutoDiff gradients in z.
+        const auto boundary_gradient = [&](const std::vector<double>& at) {
+            Eigen::VectorXd g = Eigen::VectorXd::Zero(m_nz);
+            const auto o = objective_ad(at.data());
+            if (o.derivatives().size() == m_nz) g += obj_factor * o.derivatives();
+            const auto ev = events_ad(at.data());
+            for (std::size_t r = 0; r < ev.size(); ++r)
+                if (ev[r].derivatives().size() == m_nz)
+                    g += lambda[m_event_row + static_cast<Index>(r)] * ev[r].derivatives();
+            return g;
+        };
+        Eigen::MatrixXd hz(m_nz, m_nz);
+        for (Index i = 0; i < m_nz; ++i) {
+            const auto v = static_cast<std::size_t>(m_z_index[static_cast<std::size_t>(i)]);
+            const double z = xs[v], h = hessian_step * std::max(1.0, std::abs(z));
+            xs[v] = z + h;
+            const Eigen::VectorXd gp = boundary_gradient(xs);
+            xs[v] = z - h;
+            const Eigen::VectorXd gm = boundary_gradient(xs);
+            xs[v] = z;
+            hz.col(i) = (gp - gm) / (2.0 * h);
+        }
+        for (Index i = 0; i < m_nz; ++i)
+            for (Index c = 0; c <= i; ++c) {
+                const double v = 0.5 * (hz(i, c) + hz(c, i));
+                if (v != 0.0)
+                    add(m_z_index[static_cast<std::size_t>(i)], m_z_index[static_cast<std::size_t>(c)], v);
+            }
+        return true;
+    }
+
+    void finalize_solution(Ipopt::SolverReturn /*status*/, Index n, const Number* x, const Number* z_l,
+                           const Number* z_u, Index m, const Number* /*g*/, const Number* lambda,
                            Number /*obj_value*/, const Ipopt::IpoptData* ip_data,
                            Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override
     {
         m_x.assign(x, x + n);
+        m_z_lower.assign(z_l, z_l + n);
+        m_z_upper.assign(z_u, z_u + n);
         m_lambda.assign(lambda, lambda + m);
         m_iterations = ip_data != nullptr ? ip_data->iter_count() : 0;
     }
 
-    [[nodiscard]] node_derivatives derivatives(const Number* x, bool with_jacobians) const
+    void node_values(int p, int k, const Number* x, std::vector<double>& xk, std::vector<double>& uk) const
     {
-        node_derivatives nd;
-        nd.f.resize(m_n, m_nx);
+        for (int j = 0; j < m_nx; ++j) xk[static_cast<std::size_t>(j)] = x[xi(p, k, j)];
+        for (int c = 0; c < m_nu; ++c) uk[static_cast<std::size_t>(c)] = x[ui(p, k, c)];
+    }
+
+    /// f, df/dx and df/du at node k of phase p, through the model interface.
+    void node_jacobian(int p, int k, const Number* x, Eigen::VectorXd& f, Eigen::MatrixXd& a, Eigen::MatrixXd& b) const
+    {
         std::vector<double> xk(static_cast<std::size_t>(m_nx)), uk(static_cast<std::size_t>(m_nu)),
             fk(static_cast<std::size_t>(m_nx)), jac(static_cast<std::size_t>(m_nx * m_nx)),
             unit(static_cast<std::size_t>(m_nx)), grad(static_cast<std::size_t>(m_nu));
-        for (int k = 0; k < m_n; ++k) {
-            for (int j = 0; j < m_nx; ++j) xk[static_cast<std::size_t>(j)] = x[xi(k, j)];
-            for (int c = 0; c < m_nu; ++c) uk[static_cast<std::size_t>(c)] = x[ui(k, c)];
-            m_model.dynamics(xk, uk, fk);
-            for (int j = 0; j < m_nx; ++j) nd.f(k, j) = fk[static_cast<std::size_t>(j)];
-            if (!with_jacobians) continue;
-            Eigen::MatrixXd a(m_nx, m_nx), b(m_nx, m_nu);
-            if (!m_model.dynamics_jacobian(xk, uk, jac))
-                throw_input_error(fmt::format("model '{}'", m_model.id()), "no analytic dynamics_jacobian",
-                                  "a model with exact df/dx (the optimizer uses exact first derivatives)");
-            for (int i = 0; i < m_nx; ++i)
-                for (int j = 0; j < m_nx; ++j) a(i, j) = jac[static_cast<std::size_t>(i * m_nx + j)];
-            // NOTE: df_i/du is dH/du with lambda = e_i (H is linear in lambda), so the
-            // model's exact control gradient gives the control columns.
-            for (int i = 0; i < m_nx; ++i) {
-                std::fill(unit.begin(), unit.end(), 0.0);
-                unit[static_cast<std::size_t>(i)] = 1.0;
-                m_model.hamiltonian_gradient_u(xk, uk, unit, grad);
-                for (int c = 0; c < m_nu; ++c) b(i, c) = grad[static_cast<std::size_t>(c)];
-            }
-            nd.dfdx.push_back(std::move(a));
-            nd.dfdu.push_back(std::move(b));
+        node_values(p, k, x, xk, uk);
+        m_model.dynamics(xk, uk, fk);
+        for (int j = 0; j < m_nx; ++j) f(j) = fk[static_cast<std::size_t>(j)];
+        if (!m_model.dynamics_jacobian(xk, uk, jac))
+            throw_input_error(fmt::format("model '{}'", m_model.id()), "no analytic dynamics_jacobian",
+                              "a model with exact df/dx (the optimizer uses exact first derivatives)");
+        for (int i = 0; i < m_nx; ++i)
+            for (int j = 0; j < m_nx; ++j) a(i, j) = jac[static_cast<std::size_t>(i * m_nx + j)];
+        // NOTE: df_i/du is dH/du with lambda = e_i and no running cost (H is linear
+        // in lambda), so the model's exact control gradient gives the control columns.
+        for (int i = 0; i < m_nx; ++i) {
+            std::fill(unit.begin(), unit.end(), 0.0);
+            unit[static_cast<std::size_t>(i)] = 1.0;
+            m_model.hamiltonian_gradient_u(xk, uk, unit, grad);
+            for (int c = 0; c < m_nu; ++c) b(i, c) = grad[static_cast<std::size_t>(c)];
         }
-        return nd;
+    }
+
+    [[nodiscard]] std::vector<ad_scalar> boundary_ad(const Number* x) const
+    {
+        std::vector<ad_scalar> z(static_cast<std::size_t>(m_nz));
+        for (Index i = 0; i < m_nz; ++i)
+            z[static_cast<std::size_t>(i)] = ad_scalar(x[m_z_index[static_cast<std::size_t>(i)]], m_nz, i);
+        return z;
+    }
+
+    [[nodiscard]] ad_scalar objective_ad(const Number* x) const
+    {
+        const auto z = boundary_ad(x);
+        return m_problem.objective(ad_boundary(z, m_phases, m_nx));
+    }
+
+    /// The problem's events, then tf - t0 of every phase.
+    [[nodiscard]] std::vector<ad_scalar> events_ad(const Number* x) const
+    {
+        const auto z = boundary_ad(x);
+        const ad_boundary bz(z, m_phases, m_nx);
+        auto e = m_problem.events ? m_problem.events(bz) : std::vector<ad_scalar>{};
+        if (e.size() != m_problem.constraints.size())
+            throw_input_error(fmt::format("problem '{}'", m_problem.name), fmt::format("{} event values", e.size()),
+                              fmt::format("{} (one per constraint)", m_problem.constraints.size()));
+        for (int p = 0; p < m_phases; ++p) e.push_back(bz.tf(p) - bz.t0(p));
+        return e;
     }
 
     [[nodiscard]] const std::vector<double>& x() const { return m_x; }
     [[nodiscard]] const std::vector<double>& multipliers() const { return m_lambda; }
+    [[nodiscard]] const std::vector<double>& bound_multipliers_lower() const { return m_z_lower; }
+    [[nodiscard]] const std::vector<double>& bound_multipliers_upper() const { return m_z_upper; }
     [[nodiscard]] int iterations() const { return m_iterations; }
+    [[nodiscard]] const std::vector<Index>& z_index() const { return m_z_index; }
 
 private:
-    const ps_transfer& m_transfer;
+    void build_hessian_structure()
+    {
+        std::vector<std::pair<Index, Index>> entries;
+        const int nzk = m_nx + m_nu;
+        for (int p = 0; p < m_phases; ++p)
+            for (int k = 0; k < m_layout[p].n; ++k) {
+                const auto index = [&](int i) { return i < m_nx ? xi(p, k, i) : ui(p, k, i - m_nx); };
+                for (int i = 0; i < nzk; ++i) {
+                    for (int c = 0; c <= i; ++c) entries.emplace_back(index(i), index(c));
+                    entries.emplace_back(tfi(p), index(i));
+                    entries.emplace_back(t0i(p), index(i));
+                }
+            }
+        for (Index i = 0; i < m_nz; ++i)
+            for (Index c = 0; c <= i; ++c)
+                entries.emplace_back(m_z_index[static_cast<std::size_t>(i)], m_z_index[static_cast<std::size_t>(c)]);
+        for (auto [r, c] : entries) {
+            if (r < c) std::swap(r, c);
+            if (m_hessian_index.emplace(std::make_pair(r, c), static_cast<Index>(m_hessian_entries.size())).second)
+                m_hessian_entries.emplace_back(r, c);
+        }
+    }
+
+    void warm_phase(int p, Number* x) const
+    {
+        const auto& l = m_layout[p];
+        const auto& old = m_warm->phases[static_cast<std::size_t>(p)];
+        const double t0 = old.time(0), tf = old.time(old.time.size() - 1);
+        const auto guess = interpolate_phase(old, lgl_times(l.n, t0, tf));
+        for (int k = 0; k < l.n; ++k) {
+            for (int j = 0; j < m_nx; ++j) x[xi(p, k, j)] = guess.states(k, j);
+            for (int c = 0; c < m_nu; ++c) x[ui(p, k, c)] = guess.controls(k, c);
+        }
+        x[t0i(p)] = t0;
+        x[tfi(p)] = tf;
+    }
+
+    const ps_problem& m_problem;
     const model& m_model;
-    int m_n, m_nx, m_nu;
-    Eigen::VectorXd m_tau;
-    Eigen::MatrixXd m_d;
-    std::vector<double> m_x, m_lambda;
+    const ps_settings& m_settings;
+    const ps_result* m_warm;
+    int m_nx, m_nu, m_phases, m_params;
+    std::vector<phase_layout> m_layout;
+    Index m_param_offset = 0, m_variables = 0, m_event_row = 0, m_events = 0, m_constraints = 0, m_nz = 0;
+    std::vector<Index> m_z_index;
+    std::vector<std::pair<Index, Index>> m_hessian_entries;
+    std::map<std::pair<Index, Index>, Index> m_hessian_index;
+    std::vector<double> m_x, m_z_lower, m_z_upper, m_lambda;
     int m_iterations = 0;
 };
 
@@ -240,33 +483,101 @@ std::string status_text(Ipopt::ApplicationReturnStatus s)
     }
 }
 
+/// The closure system of the NLP at its solution (see costate_closure.hpp).
+closure_system closure_of(ps_nlp& nlp, int phases, int nx, int nu)
+{
+    const auto& x = nlp.x();
+    const Index n = nlp.variables(), m = nlp.constraints();
+    Index nnz = 0, nnz_h = 0, mm = 0, nn = 0;
+    Ipopt::TNLP::IndexStyleEnum style{};
+    nlp.get_nlp_info(nn, mm, nnz, nnz_h, style);
+    std::vector<Index> rows(static_cast<std::size_t>(nnz)), cols(static_cast<std::size_t>(nnz));
+    std::vector<double> vals(static_cast<std::size_t>(nnz));
+    nlp.eval_jac_g(n, x.data(), true, m, nnz, rows.data(), cols.data(), nullptr);
+    nlp.eval_jac_g(n, x.data(), true, m, nnz, nullptr, nullptr, vals.data());
+    std::vector<Eigen::Triplet<double>> triplets;
+    for (std::size_t e = 0; e < vals.size(); ++e)
+        if (vals[e] != 0.0) triplets.emplace_back(rows[e], cols[e], vals[e]);
+    closure_system sys;
+    sys.nx = nx;
+    sys.jacobian.resize(m, n);
+    sys.jacobian.setFromTriplets(triplets.begin(), triplets.end());
+    sys.objective_gradient.resize(n);
+    nlp.eval_grad_f(n, x.data(), true, sys.objective_gradient.data());
+    std::vector<double> xl(static_cast<std::size_t>(n)), xu(static_cast<std::size_t>(n)),
+        gl(static_cast<std::size_t>(m)), gu(static_cast<std::size_t>(m));
+    nlp.get_bounds_info(n, xl.data(), xu.data(), m, gl.data(), gu.data());
+    sys.free_variable.resize(static_cast<std::size_t>(n));
+    for (std::size_t v = 0; v < static_cast<std::size_t>(n); ++v)
+        sys.free_variable[v] = x[v] - xl[v] > active_bound_distance && xu[v] - x[v] > active_bound_distance;
+    Eigen::VectorXd f(nx);
+    Eigen::MatrixXd a(nx, nx), b(nx, nu);
+    for (int p = 0; p < phases; ++p) {
+        const auto& l = nlp.layout(p);
+        closure_phase ph;
+        ph.nodes = l.n;
+        ph.defect_row = static_cast<int>(l.defect_row);
+        ph.duration = x[static_cast<std::size_t>(nlp.tfi(p))] - x[static_cast<std::size_t>(nlp.t0i(p))];
+        ph.weights = l.w;
+        ph.differentiation = l.d;
+        nlp.node_jacobian(p, 0, x.data(), f, a, b);
+        ph.dfdx_first = a;
+        nlp.node_jacobian(p, l.n - 1, x.data(), f, a, b);
+        ph.dfdx_last = a;
+        sys.phases.push_back(std::move(ph));
+    }
+    // NOTE: only equality and active inequality events carry a multiplier; an
+    // inactive one has mu = 0 (complementarity) and is left out, or its column
+    // could absorb any KKT row it enters (a duration bound would absorb d/dtf).
+    std::vector<double> g(static_cast<std::size_t>(m));
+    nlp.eval_g(n, x.data(), true, m, g.data());
+    for (Index r = nlp.event_row(); r < m; ++r) {
+        const auto i = static_cast<std::size_t>(r);
+        if (gl[i] == gu[i] || g[i] - gl[i] < active_bound_distance || gu[i] - g[i] < active_bound_distance)
+            sys.event_rows.push_back(static_cast<int>(r));
+    }
+    sys.multipliers = Eigen::Map<const Eigen::VectorXd>(nlp.multipliers().data(), m);
+    return sys;
+}
+
 } // namespace
 
 std::string producer_text(const ps_settings& s, const std::string& status)
 {
     return fmt::format(
-        "ocpaudit_optimize {}: Legendre pseudospectral (DIDO-style LGL collocation, defects D X - (tf/2) f = 0), "
-        "{} LGL nodes, IPOPT 3.11 (MUMPS, exact sparse Jacobian, hessian_approximation limited-memory, "
-        "limited_memory_max_history {}, tol {:g}, constr_viol_tol {:g}, IPOPT status {}); "
-        "costates by the covector mapping lambda_k = -nu_k / w_k",
-        "0.1", s.nodes, s.lbfgs_history, s.tolerance, s.constraint_tolerance, status);
+        "ocpaudit_optimize {}: Legendre pseudospectral (DIDO-style LGL collocation per phase, defects "
+        "D X - ((tf - t0)/2) f = 0), {} LGL nodes per phase, IPOPT 3.11 (MUMPS, exact sparse Jacobian, {}, "
+        "tol {:g}, constr_viol_tol {:g}, IPOPT status {}); costates by the covector mapping lambda_k = -nu_k / w_k{}",
+        "0.2", s.nodes,
+        s.newton_hessian ? "Hessian of the Lagrangian by central differences of the exact Jacobian"
+                         : fmt::format("hessian_approximation limited-memory, history {}", s.lbfgs_history),
+        s.tolerance, s.constraint_tolerance, status,
+        s.costates == costate_estimate::closure ? " with the closure conditions (least squares over the KKT rows)"
+                                                : " (no closure conditions)");
 }
 
-ps_result solve_pseudospectral(const ps_transfer& transfer, const ps_settings& settings)
+ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& settings, const ps_result* warm_start)
 {
-    if (settings.nodes < 3)
-        throw_input_error("nodes", std::to_string(settings.nodes), "at least 3 LGL nodes");
-    const auto m = make_model(transfer.model, transfer.parameters);
-    if (transfer.x0.size() != m->nx() || transfer.guess_xf.size() != m->nx() ||
-        transfer.guess_control.size() != m->nu())
-        throw_input_error(fmt::format("transfer '{}'", transfer.name), "initial state, guess or control sizes",
-                          fmt::format("{} states and {} controls", m->nx(), m->nu()));
+    if (settings.nodes < 3) throw_input_error("nodes", std::to_string(settings.nodes), "at least 3 LGL nodes");
+    if (problem.phases.empty()) throw_input_error(fmt::format("problem '{}'", problem.name), "no phase", "one or more");
+    if (problem.knots.size() + 1 != problem.phases.size())
+        throw_input_error(fmt::format("problem '{}'", problem.name), fmt::format("{} knots", problem.knots.size()),
+                          fmt::format("{} (phases - 1)", problem.phases.size() - 1));
+    const auto m = make_model(problem.model, problem.parameters);
+    const int nx = m->nx(), nu = m->nu();
+    for (const auto& ph : problem.phases)
+        if (ph.guess_x0.size() != nx || ph.guess_xf.size() != nx || ph.guess_control.size() != nu)
+            throw_input_error(fmt::format("problem '{}', phase '{}'", problem.name, ph.name), "guess sizes",
+                              fmt::format("{} states and {} controls", nx, nu));
+    if (warm_start != nullptr && warm_start->phases.size() != problem.phases.size())
+        throw_input_error("warm start", fmt::format("{} phases", warm_start->phases.size()),
+                          fmt::format("{} phases", problem.phases.size()));
 
-    Ipopt::SmartPtr<ps_nlp> nlp = new ps_nlp(transfer, *m, settings.nodes);
+    Ipopt::SmartPtr<ps_nlp> nlp = new ps_nlp(problem, *m, settings, warm_start);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->Options()->SetStringValue("sb", "yes");
     app->Options()->SetIntegerValue("print_level", settings.print_level);
-    app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+    app->Options()->SetStringValue("hessian_approximation", settings.newton_hessian ? "exact" : "limited-memory");
     app->Options()->SetNumericValue("tol", settings.tolerance);
     app->Options()->SetNumericValue("constr_viol_tol", settings.constraint_tolerance);
     app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
@@ -285,55 +596,82 @@ ps_result solve_pseudospectral(const ps_transfer& transfer, const ps_settings& s
     out.iterations = nlp->iterations();
     if (nlp->x().empty()) return out;
 
-    const int n = settings.nodes, nx = m->nx(), nu = m->nu();
     const auto& x = nlp->x();
-    const auto& nu_g = nlp->multipliers();
-    out.tf = x[static_cast<std::size_t>(nlp->tfi())];
-    out.time = lgl_times(n, 0.0, out.tf);
-    out.states.resize(n, nx);
-    out.controls.resize(n, nu);
-    out.costates.resize(n, nx);
-    out.hamiltonian.resize(n);
-    const Eigen::VectorXd w = lgl_weights(n);
-    for (int k = 0; k < n; ++k) {
-        for (int j = 0; j < nx; ++j) {
-            out.states(k, j) = x[static_cast<std::size_t>(nlp->xi(k, j))];
-            // NOTE: IPOPT's Lagrangian is tf + nu^T g. Stationarity in tf gives
-            // 1 = (1/2) sum_jk nu_jk f_j(k); with nu = c W lambda and H = 1 + lambda.f = 0
-            // (sum w_k = 2) this is 1 = -c, so c = -1 for the defect D X - (tf/2) f.
-            out.costates(k, j) = -nu_g[static_cast<std::size_t>(j * n + k)] / w(k);
+    const int phases = static_cast<int>(problem.phases.size());
+    const auto closure = close_costates(closure_of(*nlp, phases, nx, nu));
+    out.closure_residual_multipliers = closure.raw_closure_residual;
+    out.closure_residual = settings.costates == costate_estimate::closure ? closure.closure_residual
+                                                                          : closure.raw_closure_residual;
+    const double f_run = running_cost(problem.cost);
+    for (int p = 0; p < phases; ++p) {
+        const auto& l = nlp->layout(p);
+        ps_phase_result r;
+        const double t0 = x[static_cast<std::size_t>(nlp->t0i(p))], tf = x[static_cast<std::size_t>(nlp->tfi(p))];
+        r.time = lgl_times(l.n, t0, tf);
+        r.states.resize(l.n, nx);
+        r.controls.resize(l.n, nu);
+        for (int k = 0; k < l.n; ++k) {
+            for (int j = 0; j < nx; ++j) r.states(k, j) = x[static_cast<std::size_t>(nlp->xi(p, k, j))];
+            for (int c = 0; c < nu; ++c) r.controls(k, c) = x[static_cast<std::size_t>(nlp->ui(p, k, c))];
         }
-        for (int c = 0; c < nu; ++c) out.controls(k, c) = x[static_cast<std::size_t>(nlp->ui(k, c))];
+        r.raw_costates = closure.raw_costates[static_cast<std::size_t>(p)];
+        r.costates = settings.costates == costate_estimate::closure ? closure.costates[static_cast<std::size_t>(p)]
+                                                                    : r.raw_costates;
+        r.hamiltonian.resize(l.n);
+        for (int k = 0; k < l.n; ++k) {
+            const Eigen::VectorXd xs = r.states.row(k).transpose(), us = r.controls.row(k).transpose(),
+                                  ls = r.costates.row(k).transpose();
+            r.hamiltonian(k) = m->hamiltonian({xs.data(), static_cast<std::size_t>(nx)},
+                                              {us.data(), static_cast<std::size_t>(nu)},
+                                              {ls.data(), static_cast<std::size_t>(nx)}, f_run);
+        }
+        out.phases.push_back(std::move(r));
     }
-    for (int k = 0; k < n; ++k) {
-        const Eigen::VectorXd xs = out.states.row(k).transpose(), us = out.controls.row(k).transpose(),
-                              ls = out.costates.row(k).transpose();
-        out.hamiltonian(k) = m->hamiltonian({xs.data(), static_cast<std::size_t>(nx)},
-                                            {us.data(), static_cast<std::size_t>(nu)},
-                                            {ls.data(), static_cast<std::size_t>(nx)}, running_cost(cost_kind::minimum_time));
-    }
+    out.parameters.resize(static_cast<Eigen::Index>(problem.free_parameters.size()));
+    for (Eigen::Index i = 0; i < out.parameters.size(); ++i)
+        out.parameters(i) = x[static_cast<std::size_t>(nlp->param_offset() + i)];
+    nlp->eval_f(nlp->variables(), x.data(), true, out.objective);
     std::vector<double> g(static_cast<std::size_t>(nlp->constraints()));
     nlp->eval_g(nlp->variables(), x.data(), true, nlp->constraints(), g.data());
     std::vector<double> gl(g.size()), gu(g.size()), xl(x.size()), xu(x.size());
     nlp->get_bounds_info(nlp->variables(), xl.data(), xu.data(), nlp->constraints(), gl.data(), gu.data());
-    for (std::size_t i = 0; i < g.size(); ++i) out.max_defect = std::max(out.max_defect, std::abs(g[i] - gl[i]));
+    for (std::size_t i = 0; i < g.size(); ++i)
+        out.max_violation = std::max({out.max_violation, gl[i] - g[i], g[i] - gu[i]});
+    out.events.resize(static_cast<Eigen::Index>(problem.constraints.size()));
+    for (Eigen::Index i = 0; i < out.events.size(); ++i)
+        out.events(i) = g[static_cast<std::size_t>(nlp->event_row() + i)];
     return out;
 }
 
-solution to_solution(const ps_transfer& transfer, const ps_settings& settings, const ps_result& result)
+solution to_solution(const ps_problem& problem, const ps_settings& settings, const ps_result& result)
 {
     solution sol;
-    sol.model = transfer.model;
-    sol.cost = cost_kind::minimum_time;
+    sol.model = problem.model;
+    sol.cost = problem.cost;
     sol.producer = producer_text(settings, result.status);
-    sol.parameters = transfer.parameters;
-    phase ph;
-    ph.time = result.time;
-    ph.states = result.states;
-    ph.controls = result.controls;
-    ph.costates = result.costates;
-    ph.hamiltonian = result.hamiltonian;
-    sol.phases.push_back(std::move(ph));
+    sol.parameters = problem.parameters;
+    for (std::size_t p = 0; p < result.phases.size(); ++p) {
+        const auto& r = result.phases[p];
+        phase ph;
+        ph.name = problem.phases[p].name;
+        ph.time = r.time;
+        ph.states = r.states;
+        ph.controls = r.controls;
+        ph.costates = r.costates;
+        ph.hamiltonian = r.hamiltonian;
+        sol.phases.push_back(std::move(ph));
+    }
+    for (std::size_t k = 0; k < problem.knots.size(); ++k) {
+        knot kn = problem.knots[k];
+        // NOTE: the solver's own jump, x(k+1, first node) - x(k, last node), as the
+        // format defines delta_v; a stay's theta advance is part of it.
+        if (kn.kind != knot_kind::continuous) {
+            const auto& a = result.phases[k].states;
+            const auto& b = result.phases[k + 1].states;
+            kn.delta_v = (b.row(0) - a.row(a.rows() - 1)).transpose();
+        }
+        sol.knots.push_back(std::move(kn));
+    }
     return sol;
 }
 

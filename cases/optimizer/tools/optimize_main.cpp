@@ -1,52 +1,111 @@
-// ocpaudit_optimize <problem> --nodes N --output FILE [--tol T] [--print-level L]
-// Solves a minimum-time transfer by the Legendre pseudospectral method with IPOPT
-// and writes the solution (format version 1) with covector-mapped costates.
+// ocpaudit_optimize <problem> --nodes N --output FILE [options]
+// Solves one of the thesis problems by the Legendre pseudospectral method with
+// IPOPT and writes the solution (format version 1) with covector-mapped costates.
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/units.hpp"
 #include "ocpaudit/importers/solution_writer.hpp"
+#include "ocpaudit/optimizer/ps_problems.hpp"
+#include "ocpaudit/optimizer/ps_segments.hpp"
 #include "ocpaudit/optimizer/pseudospectral.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <cmath>
 #include <exception>
-#include <limits>
+#include <map>
+
+namespace {
+
+void print_result(const ocpaudit::optimizer::ps_problem& problem, const ocpaudit::optimizer::ps_result& r,
+                  int nodes)
+{
+    namespace units = ocpaudit::units;
+    fmt::print("{} N={}: {} after {} iterations in {:.3f} s, objective {:.10f} TU ({:.6f} years)\n", problem.name,
+               nodes, r.status, r.iterations, r.seconds, r.objective, units::tu_to_years(r.objective));
+    for (std::size_t p = 0; p < r.phases.size(); ++p) {
+        const auto& ph = r.phases[p];
+        const auto last = ph.time.size() - 1;
+        const auto& l0 = ph.costates.row(0);
+        fmt::print("  phase {} '{}': t in [{:.10f}, {:.10f}] TU ({:.4f} d), theta {:.6f} -> {:.6f} rad\n", p,
+                   problem.phases[p].name, ph.time(0), ph.time(last), units::tu_days() * (ph.time(last) - ph.time(0)),
+                   ph.states(0, 1), ph.states(last, 1));
+        fmt::print("    lambda(t0) = ({:.6f}, {:.6f}, {:.6f}, {:.6f}), H in [{:.3e}, {:.3e}]\n", l0(0), l0(1), l0(2),
+                   l0(3), ph.hamiltonian.minCoeff(), ph.hamiltonian.maxCoeff());
+    }
+    fmt::print("  max constraint violation {:.2e}; closure residual {:.2e} (multiplier estimate {:.2e})\n",
+               r.max_violation, r.closure_residual, r.closure_residual_multipliers);
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
     namespace opt = ocpaudit::optimizer;
-    CLI::App app{"Legendre pseudospectral optimizer (IPOPT) for the bundled minimum-time transfers"};
-    std::string problem, output;
+    CLI::App app{"Legendre pseudospectral optimizer (IPOPT) for the bundled thesis problems"};
+    std::string problem_name, output;
     opt::ps_settings settings;
-    app.add_option("problem", problem, fmt::format("One of {}", fmt::join(opt::transfer_names(), ", ")))->required();
-    app.add_option("--nodes", settings.nodes, "LGL nodes")->check(CLI::Range(3, 400));
+    int warm_nodes = 0;
+    int segments = 1;
+    int knot_nodes = 0;
+    std::vector<double> knot_times;
+    bool lbfgs = false;
+    std::string costates = "closure";
+    app.add_option("problem", problem_name, fmt::format("One of {}", fmt::join(opt::problem_names(), ", ")))
+        ->required();
+    app.add_option("--nodes", settings.nodes, "LGL nodes per phase")->check(CLI::Range(3, 400));
     app.add_option("--output", output, "Solution file to write")->required();
+    app.add_option("--warm-start-nodes", warm_nodes,
+                   "Solve first with this many nodes and start from that solution (continuation)")
+        ->check(CLI::Range(3, 400));
+    app.add_option("--segments", segments,
+                   "Split every phase into this many segments joined by continuous knots at free times")
+        ->check(CLI::Range(1, 50));
+    app.add_option("--knot-from-nodes", knot_nodes,
+                   "With --segments S: solve one segment with this many nodes first and put the knots where "
+                   "the control variation is equidistributed (pseudospectral knotting)")
+        ->check(CLI::Range(3, 400));
+    app.add_option("--knot-time", knot_times, "With --knot-from-nodes: these knot times (TU, S - 1 of them, single-phase problems)");
     app.add_option("--tol", settings.tolerance, "IPOPT tol")->check(CLI::PositiveNumber);
     app.add_option("--constr-viol-tol", settings.constraint_tolerance, "IPOPT constr_viol_tol")
         ->check(CLI::PositiveNumber);
+    app.add_flag("--limited-memory", lbfgs, "IPOPT's limited-memory Hessian instead of the Newton Hessian");
     app.add_option("--lbfgs-history", settings.lbfgs_history, "IPOPT limited_memory_max_history")
         ->check(CLI::Range(1, 1000));
+    app.add_option("--costates", costates, "closure (default) or multipliers (lambda = -nu/w alone)")
+        ->check(CLI::IsMember({"closure", "multipliers"}));
+    app.add_option("--max-iterations", settings.max_iterations, "IPOPT max_iter")->check(CLI::Range(1, 100000));
     app.add_option("--print-level", settings.print_level, "IPOPT print_level")->check(CLI::Range(0, 12));
-    double guess_alpha = std::numeric_limits<double>::quiet_NaN();
-    app.add_option("--guess-alpha", guess_alpha, "Constant control guess (rad); default: the problem's");
     CLI11_PARSE(app, argc, argv);
+    settings.newton_hessian = !lbfgs;
+    settings.costates = costates == "closure" ? opt::costate_estimate::closure : opt::costate_estimate::multipliers;
     try {
-        auto transfer = opt::transfer_by_name(problem);
-        if (!std::isnan(guess_alpha)) transfer.guess_control.setConstant(guess_alpha);
-        const auto r = opt::solve_pseudospectral(transfer, settings);
-        fmt::print("{} N={}: {} after {} iterations in {:.3f} s\n", problem, settings.nodes, r.status, r.iterations,
-                   r.seconds);
-        if (r.time.size() == 0) return 1;
-        const auto& l0 = r.costates.row(0);
-        fmt::print("tf = {:.10f} TU = {:.6f} years, theta(tf) = {:.6f} rad, max constraint violation {:.2e}\n", r.tf,
-                   ocpaudit::units::tu_to_years(r.tf), r.states(r.states.rows() - 1, 1), r.max_defect);
-        fmt::print("lambda(0) = ({:.6f}, {:.6f}, {:.6f}, {:.6f}), H in [{:.3e}, {:.3e}]\n", l0(0), l0(1), l0(2),
-                   l0(3), r.hamiltonian.minCoeff(), r.hamiltonian.maxCoeff());
-        if (!r.converged) return 1;
-        ocpaudit::write_solution(output, opt::to_solution(transfer, settings, r));
+        const auto base = opt::problem_by_name(problem_name);
+        const auto problem = opt::segmented(base, segments);
+        opt::ps_result warm;
+        const bool warm_started = warm_nodes > 0 || knot_nodes > 0;
+        if (knot_nodes > 0) {
+            auto coarse_settings = settings;
+            coarse_settings.nodes = knot_nodes;
+            const auto coarse = opt::solve_pseudospectral(base, coarse_settings);
+            print_result(base, coarse, knot_nodes);
+            if (!coarse.converged) return 1;
+            std::vector<std::vector<double>> knots;
+            for (const auto& ph : coarse.phases)
+                knots.push_back(knot_times.empty() ? opt::equidistributed_knots(ph, segments) : knot_times);
+            warm = opt::split_result(coarse, knots, settings.nodes);
+        } else if (warm_nodes > 0) {
+            auto coarse = settings;
+            coarse.nodes = warm_nodes;
+            warm = opt::solve_pseudospectral(problem, coarse);
+            print_result(problem, warm, warm_nodes);
+            if (!warm.converged) return 1;
+        }
+        const auto r = opt::solve_pseudospectral(problem, settings, warm_started ? &warm : nullptr);
+        print_result(problem, r, settings.nodes);
+        if (!r.converged || r.phases.empty()) return 1;
+        ocpaudit::write_solution(output, opt::to_solution(problem, settings, r));
         return 0;
     } catch (const ocpaudit::input_error& e) {
         fmt::print(stderr, "error: {}\n", e.what());

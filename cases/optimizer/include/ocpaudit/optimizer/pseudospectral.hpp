@@ -1,59 +1,84 @@
 #pragma once
 /// @file
 /// Legendre pseudospectral transcription (DIDO style, Stevens 2002; Fahroo and
-/// Ross 2001) of a single-phase minimum-time problem, solved with IPOPT, and the
-/// covector mapping that turns the NLP multipliers into costates.
+/// Ross 2001) of a multi-phase problem, solved with IPOPT, and the costates from
+/// the NLP multipliers by the covector mapping with the closure conditions.
 ///
-/// Unknowns: states X (N x nx) and controls U (N x nu) at the N LGL nodes of
-/// [0, tf], and tf. Constraints: the defects D X - (tf / 2) f(X, U) = 0 at every
-/// node, the fixed initial state and the fixed final components. Cost: tf.
+/// Unknowns per phase p: states X (N x nx) and controls U (N x nu) at the N LGL
+/// nodes of [t0, tf], t0 and tf; then the free parameters. Constraints: the
+/// defects D X - ((tf - t0) / 2) f(X, U) = 0 at every node, the problem's events
+/// and tf - t0 within the phase's duration bounds.
 
 #include "ocpaudit/core/solution.hpp"
-#include "ocpaudit/optimizer/ps_transfer.hpp"
+#include "ocpaudit/optimizer/ps_problem.hpp"
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace ocpaudit::optimizer {
 
+enum class costate_estimate {
+    /// lambda_k = -nu_k / w_k alone: the LGL covector mapping without closure.
+    multipliers,
+    /// The covector mapping with the closure conditions (see costate_closure.hpp).
+    closure
+};
+
 struct ps_settings {
-    int nodes = 16;
+    int nodes = 16;                 ///< per phase, unless the phase sets its own
     /// IPOPT `tol` (scaled NLP error).
     double tolerance = 1e-10;
     /// IPOPT `constr_viol_tol` (absolute constraint violation, canonical units).
     double constraint_tolerance = 1e-12;
     int max_iterations = 3000;
-    /// IPOPT `limited_memory_max_history`.
-    // NOTE: 30, not IPOPT's 6: measured on the flyby, 16 nodes converge in 95
-    // iterations instead of 635, and 40 nodes reach tf to 9e-5 instead of
-    // stopping at 3000 iterations with the constraints violated by 5e-4.
+    /// true: the exact-Jacobian Newton Hessian (see pseudospectral.cpp);
+    /// false: IPOPT's limited-memory quasi-Newton Hessian.
+    bool newton_hessian = true;
+    /// IPOPT `limited_memory_max_history` when newton_hessian is false.
     int lbfgs_history = 30;
-    int print_level = 0; ///< IPOPT print_level (0 = silent, 5 = per iteration)
+    costate_estimate costates = costate_estimate::closure;
+    int print_level = 0;            ///< IPOPT print_level (0 = silent, 5 = per iteration)
+};
+
+struct ps_phase_result {
+    Eigen::VectorXd time;            ///< N LGL times on [t0, tf]
+    Eigen::MatrixXd states;          ///< N x nx
+    Eigen::MatrixXd controls;        ///< N x nu
+    Eigen::MatrixXd costates;        ///< N x nx, by the settings' costate_estimate
+    Eigen::MatrixXd raw_costates;    ///< N x nx, lambda_k = -nu_k / w_k
+    Eigen::VectorXd hamiltonian;     ///< F + lambda . f at the nodes, with `costates`
 };
 
 struct ps_result {
-    bool converged = false;        ///< Solve_Succeeded or Solved_To_Acceptable_Level
-    std::string status;            ///< IPOPT's return status
+    bool converged = false;          ///< Solve_Succeeded or Solved_To_Acceptable_Level
+    std::string status;              ///< IPOPT's return status
     int iterations = 0;
-    double seconds = 0.0;          ///< wall time of IpoptApplication::OptimizeTNLP
-    double tf = 0.0;
-    Eigen::VectorXd time;          ///< N LGL times on [0, tf]
-    Eigen::MatrixXd states;        ///< N x nx
-    Eigen::MatrixXd controls;      ///< N x nu
-    /// Covector mapping lambda_k = -nu_k / w_k (see pseudospectral.cpp), N x nx.
-    Eigen::MatrixXd costates;
-    Eigen::VectorXd hamiltonian;   ///< 1 + lambda . f at the nodes
-    double max_defect = 0.0;       ///< largest |defect| or boundary violation at the solution
+    double seconds = 0.0;            ///< wall time of the IPOPT solve
+    double objective = 0.0;
+    std::vector<ps_phase_result> phases;
+    Eigen::VectorXd parameters;      ///< the free parameters at the solution
+    Eigen::VectorXd events;          ///< the problem's event values at the solution
+    double max_violation = 0.0;      ///< largest defect or event bound violation
+    /// Largest residual of the costate closure conditions (the costate equation
+    /// collocated at the phase ends), for the multiplier estimate and the estimate
+    /// written; canonical costate units per unit of normalised time.
+    double closure_residual_multipliers = 0.0;
+    double closure_residual = 0.0;
 };
 
-/// Solves @p transfer. A failed solve is a result (converged = false), never thrown.
+/// Solves @p problem; with @p warm_start, the guess is that result interpolated to
+/// the new nodes (a continuation in the number of nodes). A failed solve is a
+/// result (converged = false), never thrown.
 /// @throws input_error for a model without an analytic dynamics_jacobian or bad sizes.
-[[nodiscard]] ps_result solve_pseudospectral(const ps_transfer& transfer, const ps_settings& settings);
+[[nodiscard]] ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& settings,
+                                             const ps_result* warm_start = nullptr);
 
-/// The result as a version-1 solution (one phase, costates, hamiltonian, @producer).
-[[nodiscard]] solution to_solution(const ps_transfer& transfer, const ps_settings& settings,
-                                   const ps_result& result);
+/// The result as a version-1 solution (phases, knots with delta_v, costates,
+/// hamiltonian, @producer).
+[[nodiscard]] solution to_solution(const ps_problem& problem, const ps_settings& settings, const ps_result& result);
 
 /// The @producer text: optimizer, transcription and IPOPT settings (no timings,
 /// so regenerated files are comparable).

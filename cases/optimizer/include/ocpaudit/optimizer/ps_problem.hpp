@@ -1,0 +1,84 @@
+#pragma once
+/// @file
+/// A multi-phase optimal-control problem as the pseudospectral optimizer takes it:
+/// phases of one model joined by knots, free parameters, and event constraints and
+/// an objective written once as functions of the boundary vector (exact gradients
+/// by Eigen's forward-mode AutoDiff).
+///
+/// Boundary vector z: for each phase p, x(t0) (nx), x(tf) (nx), t0, tf; then the
+/// free parameters. The dynamics f(x, u) come from the model interface.
+
+#include "ocpaudit/core/solution.hpp"
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace ocpaudit::optimizer {
+
+using ad_scalar = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+
+/// Read-only named access to a boundary vector.
+class ad_boundary {
+public:
+    ad_boundary(const std::vector<ad_scalar>& z, int phases, int nx) : m_z(z), m_phases(phases), m_nx(nx) {}
+    [[nodiscard]] const ad_scalar& x0(int p, int j) const { return m_z[static_cast<std::size_t>(p * stride() + j)]; }
+    [[nodiscard]] const ad_scalar& xf(int p, int j) const
+    {
+        return m_z[static_cast<std::size_t>(p * stride() + m_nx + j)];
+    }
+    [[nodiscard]] const ad_scalar& t0(int p) const { return m_z[static_cast<std::size_t>(p * stride() + 2 * m_nx)]; }
+    [[nodiscard]] const ad_scalar& tf(int p) const
+    {
+        return m_z[static_cast<std::size_t>(p * stride() + 2 * m_nx + 1)];
+    }
+    [[nodiscard]] const ad_scalar& parameter(int i) const
+    {
+        return m_z[static_cast<std::size_t>(m_phases * stride() + i)];
+    }
+    [[nodiscard]] int stride() const { return 2 * m_nx + 2; }
+
+private:
+    const std::vector<ad_scalar>& m_z;
+    int m_phases, m_nx;
+};
+
+struct ps_phase {
+    std::string name;
+    int nodes = 0;                    ///< 0: ps_settings::nodes
+    double t0_lower = 0.0, t0_upper = 0.0;
+    double duration_lower = 1e-2, duration_upper = 1e3;
+    /// Guess: states linear in time from guess_x0 to guess_xf, constant control.
+    Eigen::VectorXd guess_x0, guess_xf, guess_control;
+    double guess_t0 = 0.0, guess_tf = 1.0;
+};
+
+struct ps_parameter {
+    std::string name;
+    double lower = 0.0, upper = 0.0, guess = 0.0;
+};
+
+struct ps_constraint {
+    std::string name;
+    double lower = 0.0, upper = 0.0;
+};
+
+struct ps_problem {
+    std::string name;                         ///< e.g. "earth-mars-flyby"
+    std::string description;
+    std::string model;                        ///< model id for make_model
+    std::map<std::string, double> parameters; ///< model parameters (beta, mu)
+    cost_kind cost = cost_kind::minimum_time; ///< what the file declares
+    std::vector<ps_phase> phases;
+    std::vector<knot> knots;                  ///< kind and body; delta_v is filled from the solution
+    std::vector<ps_parameter> free_parameters;
+    std::vector<ps_constraint> constraints;   ///< names and bounds of events()'s entries
+    std::function<std::vector<ad_scalar>(const ad_boundary&)> events;
+    std::function<ad_scalar(const ad_boundary&)> objective;
+};
+
+} // namespace ocpaudit::optimizer

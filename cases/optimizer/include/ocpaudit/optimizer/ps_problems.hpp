@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// The thesis problems (Stevens 2002) the pseudospectral optimizer solves, beta =
+/// 0.17, canonical units (DU = 1 AU, mu = 1), Earth on its circular orbit r = 1.
+/// Every guess is honest: states linear in time between rough boundary values and a
+/// constant control, never a known answer.
+
+#include "ocpaudit/optimizer/ps_problem.hpp"
+
+#include <string>
+#include <vector>
+
+namespace ocpaudit::optimizer {
+
+/// Earth-Mars flyby in minimum time (Table 2): x0 = (1, 0, 0, 1), r(tf) = 1.524.
+[[nodiscard]] ps_problem earth_mars_flyby();
+/// Earth-Mars rendezvous in minimum time: also u(tf) = 0, v(tf) = 1/sqrt(1.524).
+[[nodiscard]] ps_problem earth_mars_rendezvous();
+/// Earth-Mars-Earth double rendezvous in minimum total time (Table 4), no stay:
+/// two phases joined by a continuous knot at Mars's orbit, back on Earth's orbit at
+/// Earth's angle one revolution behind (theta(tf) = tf - 2 pi).
+[[nodiscard]] ps_problem earth_mars_earth_rendezvous();
+/// The double rendezvous with a stay at Mars (a stay knot riding with Mars, theta
+/// advancing at Mars's mean motion), minimising the transit time (the two legs).
+[[nodiscard]] ps_problem earth_mars_earth_stay();
+/// Flyby of an elliptic coplanar Mars (a = 1.524, e = 0.0935, perihelion on the x
+/// axis): r(tf) on Mars's orbit at theta(tf); the departure angle theta(0) is free.
+[[nodiscard]] ps_problem earth_mars_flyby_elliptic();
+/// Rendezvous with the elliptic Mars: r, u, v of Mars's orbit at theta(tf).
+[[nodiscard]] ps_problem earth_mars_rendezvous_elliptic();
+
+/// By name. @throws input_error for an unknown name, listing the known ones.
+[[nodiscard]] ps_problem problem_by_name(const std::string& name);
+[[nodiscard]] std::vector<std::string> problem_names();
+
+} // namespace ocpaudit::optimizer

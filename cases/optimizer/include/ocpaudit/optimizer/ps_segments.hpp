@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// Pseudospectral knotting (Ross and Fahroo 2004): each phase of a problem split
+/// into segments joined by continuous knots whose times are free, so one global
+/// polynomial per segment need not follow a fast control swing across the whole
+/// phase. The events and the objective of the original problem see the first
+/// segment's start and the last segment's end of each phase.
+
+#include "ocpaudit/optimizer/ps_problem.hpp"
+#include "ocpaudit/optimizer/pseudospectral.hpp"
+
+#include <Eigen/Core>
+
+namespace ocpaudit::optimizer {
+
+/// @p problem with every phase split into @p segments (>= 1; 1 returns it unchanged).
+/// Segment s of phase p is phase p * segments + s; the guesses are the original's
+/// split in equal times; each segment lasts at least 1e-2 TU.
+/// @throws input_error for segments < 1.
+[[nodiscard]] ps_problem segmented(const ps_problem& problem, int segments);
+
+/// States and controls of @p phase (its LGL nodes) at @p times by barycentric
+/// Lagrange interpolation; rows of the returned phase follow @p times.
+[[nodiscard]] ps_phase_result interpolate_phase(const ps_phase_result& phase, const Eigen::VectorXd& times);
+
+/// Knots a coarse solution suggests for @p segments segments (Ross and Fahroo's
+/// knotting, placed by equidistribution): the times at which the control's
+/// cumulative variation sum |u_{k+1} - u_k| (linear between nodes) reaches 1/S,
+/// 2/S, ... of its total, so the segments share the control's variation and a fast
+/// swing gets segments of its own. segments - 1 ascending times inside the phase.
+[[nodiscard]] std::vector<double> equidistributed_knots(const ps_phase_result& phase, int segments);
+
+/// A warm start for segmented(problem, S) (S - 1 = every knots[p].size()) from a one-segment
+/// solution @p coarse: phase p split at the times knots[p] (ascending, inside it),
+/// @p nodes LGL nodes per segment, values interpolated from the coarse phase.
+[[nodiscard]] ps_result split_result(const ps_result& coarse, const std::vector<std::vector<double>>& knots,
+                                     int nodes);
+
+} // namespace ocpaudit::optimizer

@@ -1,0 +1,227 @@
+#include "ocpaudit/optimizer/ps_problems.hpp"
+
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/sail2d_polar.hpp"
+#include "ocpaudit/core/units.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <utility>
+
+namespace ocpaudit::optimizer {
+
+namespace {
+
+constexpr double beta_thesis = 0.17;
+constexpr double a_earth = 1.0;
+constexpr double a_mars = 1.524;
+// Thesis, elliptic coplanar model: Mars's eccentricity.
+constexpr double e_mars = 0.0935;
+constexpr double two_pi = 2.0 * units::pi;
+constexpr int r_ = 0, theta_ = 1, u_ = 2, v_ = 3;
+
+double circular_speed(double a) { return 1.0 / std::sqrt(a); }
+double mean_motion(double a) { return std::pow(a, -1.5); }
+
+ps_problem sail_problem(std::string name, std::string description)
+{
+    ps_problem pr;
+    pr.name = std::move(name);
+    pr.description = std::move(description);
+    pr.model = sail2d_polar::model_id;
+    pr.parameters = {{"beta", beta_thesis}, {"mu", 1.0}};
+    pr.cost = cost_kind::minimum_time;
+    return pr;
+}
+
+/// A phase guess: states linear from x0 to xf, constant alpha, times [t0, tf].
+ps_phase guess_phase(std::string name, Eigen::Vector4d x0, Eigen::Vector4d xf, double alpha, double t0, double tf)
+{
+    ps_phase ph;
+    ph.name = std::move(name);
+    ph.guess_x0 = x0;
+    ph.guess_xf = xf;
+    ph.guess_control = Eigen::VectorXd::Constant(1, alpha);
+    ph.guess_t0 = t0;
+    ph.guess_tf = tf;
+    return ph;
+}
+
+void add(ps_problem& pr, std::string name, double lower, double upper)
+{
+    pr.constraints.push_back({std::move(name), lower, upper});
+}
+
+Eigen::Vector4d circular_state(double a, double theta) { return {a, theta, 0.0, circular_speed(a)}; }
+
+// NOTE: an honest guess, not the answer: theta grows at the mean of the two
+// circular mean motions (1 and 0.53), alpha = 0.5 rad outbound, -0.5 inbound.
+double guess_rate() { return 0.5 * (mean_motion(a_earth) + mean_motion(a_mars)); }
+
+ps_problem earth_mars(std::string name, std::string description, double tf, bool rendezvous)
+{
+    auto pr = sail_problem(std::move(name), std::move(description));
+    pr.phases.push_back(guess_phase("transfer", circular_state(a_earth, 0.0),
+                                    circular_state(a_mars, guess_rate() * tf), 0.5, 0.0, tf));
+    add(pr, "r_0", a_earth, a_earth);
+    add(pr, "theta_0", 0.0, 0.0);
+    add(pr, "u_0", 0.0, 0.0);
+    add(pr, "v_0", circular_speed(a_earth), circular_speed(a_earth));
+    add(pr, "r_f", a_mars, a_mars);
+    if (rendezvous) {
+        add(pr, "u_f", 0.0, 0.0);
+        add(pr, "v_f", circular_speed(a_mars), circular_speed(a_mars));
+    }
+    pr.events = [rendezvous](const ad_boundary& z) {
+        std::vector<ad_scalar> e{z.x0(0, r_), z.x0(0, theta_), z.x0(0, u_), z.x0(0, v_), z.xf(0, r_)};
+        if (rendezvous) {
+            e.push_back(z.xf(0, u_));
+            e.push_back(z.xf(0, v_));
+        }
+        return e;
+    };
+    pr.objective = [](const ad_boundary& z) { return ad_scalar(z.tf(0) - z.t0(0)); };
+    return pr;
+}
+
+/// Double rendezvous, with (stay) or without a stay at Mars.
+ps_problem earth_mars_earth(bool stay)
+{
+    auto pr = sail_problem(
+        stay ? "earth-mars-earth-stay" : "earth-mars-earth-rendezvous",
+        stay ? "Earth-Mars-Earth double rendezvous with a stay at Mars, minimum transit time"
+             : "Earth-Mars-Earth double rendezvous in minimum total time, no stay (Table 4)");
+    // NOTE: guesses: each leg 7.5 TU sweeping 4.4 rad, a 2 TU stay; the return
+    // ends one revolution behind Earth (theta(tf) = tf - 2 pi).
+    const double leg = 7.5, sweep = 4.4, wait = stay ? 2.0 : 0.0;
+    const double theta_m = sweep, theta_back = sweep + mean_motion(a_mars) * wait;
+    pr.phases.push_back(guess_phase("outbound", circular_state(a_earth, 0.0), circular_state(a_mars, theta_m), 0.5,
+                                    0.0, leg));
+    auto back = guess_phase("inbound", circular_state(a_mars, theta_back),
+                            circular_state(a_earth, theta_back + sweep), -0.5, leg + wait, 2.0 * leg + wait);
+    back.t0_lower = 0.0;
+    back.t0_upper = 1e3;
+    pr.phases.push_back(std::move(back));
+    knot k;
+    k.kind = stay ? knot_kind::stay : knot_kind::continuous;
+    k.body = "mars";
+    pr.knots.push_back(k);
+
+    add(pr, "r_0_p0", a_earth, a_earth);
+    add(pr, "theta_0_p0", 0.0, 0.0);
+    add(pr, "u_0_p0", 0.0, 0.0);
+    add(pr, "v_0_p0", circular_speed(a_earth), circular_speed(a_earth));
+    add(pr, "r_f_p0", a_mars, a_mars);
+    add(pr, "u_f_p0", 0.0, 0.0);
+    add(pr, "v_f_p0", circular_speed(a_mars), circular_speed(a_mars));
+    for (const char* s : {"r", "theta", "u", "v"}) add(pr, fmt::format("knot_{}", s), 0.0, 0.0);
+    if (stay)
+        add(pr, "stay", 0.0, 1e3);
+    else
+        add(pr, "knot_t", 0.0, 0.0);
+    add(pr, "r_f_p1", a_earth, a_earth);
+    add(pr, "u_f_p1", 0.0, 0.0);
+    add(pr, "v_f_p1", circular_speed(a_earth), circular_speed(a_earth));
+    add(pr, "earth_phase_f_p1", -two_pi, -two_pi);
+    const double n_mars = mean_motion(a_mars), n_earth = mean_motion(a_earth);
+    pr.events = [stay, n_mars, n_earth](const ad_boundary& z) {
+        const ad_scalar wait = z.t0(1) - z.tf(0);
+        std::vector<ad_scalar> e{z.x0(0, r_), z.x0(0, theta_), z.x0(0, u_), z.x0(0, v_),
+                                 z.xf(0, r_), z.xf(0, u_),     z.xf(0, v_)};
+        e.push_back(z.x0(1, r_) - z.xf(0, r_));
+        // NOTE: at a stay the spacecraft rides with Mars: theta advances at Mars's
+        // mean motion for the stay's duration (zero without a stay).
+        e.push_back(z.x0(1, theta_) - z.xf(0, theta_) - (stay ? n_mars * wait : ad_scalar(0.0)));
+        e.push_back(z.x0(1, u_) - z.xf(0, u_));
+        e.push_back(z.x0(1, v_) - z.xf(0, v_));
+        e.push_back(wait);
+        e.push_back(z.xf(1, r_));
+        e.push_back(z.xf(1, u_));
+        e.push_back(z.xf(1, v_));
+        // Earth at tf: theta_E = theta(0) + n_E tf, one revolution ahead.
+        e.push_back(z.xf(1, theta_) - n_earth * z.tf(1));
+        return e;
+    };
+    if (stay)
+        pr.objective = [](const ad_boundary& z) { return ad_scalar((z.tf(0) - z.t0(0)) + (z.tf(1) - z.t0(1))); };
+    else
+        pr.objective = [](const ad_boundary& z) { return ad_scalar(z.tf(1) - z.t0(0)); };
+    return pr;
+}
+
+ps_problem elliptic(bool rendezvous)
+{
+    auto pr = sail_problem(rendezvous ? "earth-mars-rendezvous-elliptic" : "earth-mars-flyby-elliptic",
+                           rendezvous ? "Minimum-time rendezvous with an elliptic coplanar Mars (e = 0.0935)"
+                                      : "Minimum-time flyby of an elliptic coplanar Mars (e = 0.0935)");
+    // NOTE: perihelion of Mars on the x axis; the departure angle is free, so
+    // the guess starts 2.2 rad (flyby) or 4 rad (rendezvous) before perihelion.
+    const double tf = rendezvous ? 6.5 : 2.5, sweep = rendezvous ? 4.0 : 2.2;
+    auto ph = guess_phase("transfer", circular_state(a_earth, -sweep),
+                          circular_state(a_mars * (1.0 - e_mars), 0.0), 0.5, 0.0, tf);
+    pr.phases.push_back(std::move(ph));
+    add(pr, "r_0", a_earth, a_earth);
+    add(pr, "u_0", 0.0, 0.0);
+    add(pr, "v_0", circular_speed(a_earth), circular_speed(a_earth));
+    add(pr, "theta_0_range", -units::pi - sweep, units::pi - sweep);
+    add(pr, "r_f_orbit", 0.0, 0.0);
+    if (rendezvous) {
+        add(pr, "u_f_orbit", 0.0, 0.0);
+        add(pr, "v_f_orbit", 0.0, 0.0);
+    }
+    const double p = a_mars * (1.0 - e_mars * e_mars), vp = 1.0 / std::sqrt(p);
+    pr.events = [rendezvous, p, vp](const ad_boundary& z) {
+        using std::cos;
+        using std::sin;
+        const ad_scalar& th = z.xf(0, theta_);
+        std::vector<ad_scalar> e{z.x0(0, r_), z.x0(0, u_), z.x0(0, v_), z.x0(0, theta_)};
+        // Orbit equation r (1 + e cos theta) = p.
+        e.push_back(z.xf(0, r_) * (1.0 + e_mars * cos(th)) - p);
+        if (rendezvous) {
+            e.push_back(z.xf(0, u_) - vp * e_mars * sin(th));
+            e.push_back(z.xf(0, v_) - vp * (1.0 + e_mars * cos(th)));
+        }
+        return e;
+    };
+    pr.objective = [](const ad_boundary& z) { return ad_scalar(z.tf(0) - z.t0(0)); };
+    return pr;
+}
+
+} // namespace
+
+ps_problem earth_mars_flyby()
+{
+    return earth_mars("earth-mars-flyby", "Earth-Mars flyby in minimum time, circular coplanar orbits", 3.0, false);
+}
+
+ps_problem earth_mars_rendezvous()
+{
+    return earth_mars("earth-mars-rendezvous", "Earth-Mars rendezvous in minimum time, circular coplanar orbits",
+                      7.0, true);
+}
+
+ps_problem earth_mars_earth_rendezvous() { return earth_mars_earth(false); }
+ps_problem earth_mars_earth_stay() { return earth_mars_earth(true); }
+ps_problem earth_mars_flyby_elliptic() { return elliptic(false); }
+ps_problem earth_mars_rendezvous_elliptic() { return elliptic(true); }
+
+std::vector<std::string> problem_names()
+{
+    return {"earth-mars-flyby",          "earth-mars-rendezvous",          "earth-mars-earth-rendezvous",
+            "earth-mars-earth-stay",     "earth-mars-flyby-elliptic",      "earth-mars-rendezvous-elliptic"};
+}
+
+ps_problem problem_by_name(const std::string& name)
+{
+    if (name == "earth-mars-flyby") return earth_mars_flyby();
+    if (name == "earth-mars-rendezvous") return earth_mars_rendezvous();
+    if (name == "earth-mars-earth-rendezvous") return earth_mars_earth_rendezvous();
+    if (name == "earth-mars-earth-stay") return earth_mars_earth_stay();
+    if (name == "earth-mars-flyby-elliptic") return earth_mars_flyby_elliptic();
+    if (name == "earth-mars-rendezvous-elliptic") return earth_mars_rendezvous_elliptic();
+    throw_input_error("problem", fmt::format("'{}'", name), fmt::format("one of {}", fmt::join(problem_names(), ", ")));
+}
+
+} // namespace ocpaudit::optimizer

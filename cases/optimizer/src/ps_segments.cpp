@@ -1,0 +1,172 @@
+#include "ocpaudit/optimizer/ps_segments.hpp"
+
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/lgl.hpp"
+
+#include <fmt/format.h>
+
+#include <string>
+#include <utility>
+
+namespace ocpaudit::optimizer {
+
+ps_problem segmented(const ps_problem& problem, int segments)
+{
+    if (segments < 1) throw_input_error("segments", std::to_string(segments), "at least 1");
+    if (segments == 1) return problem;
+    const int phases = static_cast<int>(problem.phases.size());
+    const int nx = phases > 0 ? static_cast<int>(problem.phases[0].guess_x0.size()) : 0;
+    ps_problem out = problem;
+    out.phases.clear();
+    out.knots.clear();
+    for (int p = 0; p < phases; ++p) {
+        const auto& ph = problem.phases[static_cast<std::size_t>(p)];
+        for (int s = 0; s < segments; ++s) {
+            ps_phase seg = ph;
+            seg.name = fmt::format("{}.{}", ph.name, s);
+            const double a = static_cast<double>(s) / segments, b = static_cast<double>(s + 1) / segments;
+            seg.guess_x0 = ph.guess_x0 + a * (ph.guess_xf - ph.guess_x0);
+            seg.guess_xf = ph.guess_x0 + b * (ph.guess_xf - ph.guess_x0);
+            seg.guess_t0 = ph.guess_t0 + a * (ph.guess_tf - ph.guess_t0);
+            seg.guess_tf = ph.guess_t0 + b * (ph.guess_tf - ph.guess_t0);
+            // NOTE: the phase's duration bounds move to an event over the whole
+            // phase; a segment only has to keep a positive length.
+            seg.duration_lower = 1e-2;
+            if (s > 0) {
+                seg.t0_lower = ph.t0_lower;
+                seg.t0_upper = ph.t0_upper + ph.duration_upper;
+            }
+            out.phases.push_back(std::move(seg));
+            if (s + 1 < segments) out.knots.push_back(knot{knot_kind::continuous, {}, {}});
+        }
+        if (p + 1 < phases) out.knots.push_back(problem.knots[static_cast<std::size_t>(p)]);
+    }
+    for (int p = 0; p < phases; ++p) {
+        const auto& ph = problem.phases[static_cast<std::size_t>(p)];
+        out.constraints.push_back({fmt::format("duration_{}", ph.name), ph.duration_lower, ph.duration_upper});
+        for (int s = 0; s + 1 < segments; ++s) {
+            for (int j = 0; j < nx; ++j)
+                out.constraints.push_back({fmt::format("segment_{}_{}_x{}", ph.name, s, j), 0.0, 0.0});
+            out.constraints.push_back({fmt::format("segment_{}_{}_t", ph.name, s), 0.0, 0.0});
+        }
+    }
+    const int stride = 2 * nx + 2;
+    // The original boundary vector: phase p's start from its first segment, its end
+    // from its last, then the parameters.
+    const auto original = [phases, segments, nx, stride](const ad_boundary& z) {
+        std::vector<ad_scalar> zo;
+        zo.reserve(static_cast<std::size_t>(phases * stride));
+        for (int p = 0; p < phases; ++p) {
+            const int first = p * segments, last = first + segments - 1;
+            for (int j = 0; j < nx; ++j) zo.push_back(z.x0(first, j));
+            for (int j = 0; j < nx; ++j) zo.push_back(z.xf(last, j));
+            zo.push_back(z.t0(first));
+            zo.push_back(z.tf(last));
+        }
+        return zo;
+    };
+    const auto n_params = problem.free_parameters.size();
+    out.events = [events = problem.events, original, phases, segments, nx, n_params](const ad_boundary& z) {
+        auto zo = original(z);
+        for (std::size_t i = 0; i < n_params; ++i) zo.push_back(z.parameter(static_cast<int>(i)));
+        auto e = events ? events(ad_boundary(zo, phases, nx)) : std::vector<ad_scalar>{};
+        for (int p = 0; p < phases; ++p) {
+            const int first = p * segments, last = first + segments - 1;
+            e.push_back(z.tf(last) - z.t0(first));
+            for (int s = first; s < last; ++s) {
+                for (int j = 0; j < nx; ++j) e.push_back(z.x0(s + 1, j) - z.xf(s, j));
+                e.push_back(z.t0(s + 1) - z.tf(s));
+            }
+        }
+        return e;
+    };
+    out.objective = [objective = problem.objective, original, phases, nx, n_params](const ad_boundary& z) {
+        auto zo = original(z);
+        for (std::size_t i = 0; i < n_params; ++i) zo.push_back(z.parameter(static_cast<int>(i)));
+        return objective(ad_boundary(zo, phases, nx));
+    };
+    return out;
+}
+
+} // namespace ocpaudit::optimizer
+
+namespace ocpaudit::optimizer {
+
+ps_phase_result interpolate_phase(const ps_phase_result& phase, const Eigen::VectorXd& times)
+{
+    const auto n = phase.time.size();
+    const double t0 = phase.time(0), tf = phase.time(n - 1);
+    const Eigen::VectorXd tau = (2.0 * phase.time.array() - (t0 + tf)) / (tf - t0);
+    const Eigen::VectorXd bw = barycentric_weights(tau);
+    ps_phase_result out;
+    out.time = times;
+    out.states.resize(times.size(), phase.states.cols());
+    out.controls.resize(times.size(), phase.controls.cols());
+    for (Eigen::Index k = 0; k < times.size(); ++k) {
+        const double x = (2.0 * times(k) - (t0 + tf)) / (tf - t0);
+        Eigen::VectorXd c(n);
+        Eigen::Index exact = -1;
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const double d = x - tau(i);
+            if (d == 0.0) exact = i;
+            c(i) = d == 0.0 ? 0.0 : bw(i) / d;
+        }
+        if (exact >= 0) {
+            c.setZero();
+            c(exact) = 1.0;
+        } else {
+            c /= c.sum();
+        }
+        out.states.row(k) = c.transpose() * phase.states;
+        out.controls.row(k) = c.transpose() * phase.controls;
+    }
+    return out;
+}
+
+std::vector<double> equidistributed_knots(const ps_phase_result& phase, int segments)
+{
+    const Eigen::Index n = phase.controls.rows();
+    std::vector<double> cumulative{0.0};
+    for (Eigen::Index k = 0; k + 1 < n; ++k)
+        cumulative.push_back(cumulative.back() + (phase.controls.row(k + 1) - phase.controls.row(k)).norm());
+    std::vector<double> knots;
+    for (int s = 1; s < segments; ++s) {
+        const double level = cumulative.back() * s / segments;
+        Eigen::Index k = 0;
+        while (k + 2 < n && cumulative[static_cast<std::size_t>(k + 1)] < level) ++k;
+        const double c0 = cumulative[static_cast<std::size_t>(k)], c1 = cumulative[static_cast<std::size_t>(k + 1)];
+        const double f = c1 > c0 ? (level - c0) / (c1 - c0) : 0.5;
+        knots.push_back(phase.time(k) + f * (phase.time(k + 1) - phase.time(k)));
+    }
+    // NOTE: a control without variation (or equal levels) would give repeated
+    // knots; spread those evenly instead.
+    for (std::size_t i = 0; i < knots.size(); ++i)
+        if (!(knots[i] > (i == 0 ? phase.time(0) : knots[i - 1])) || !(knots[i] < phase.time(n - 1)))
+            for (std::size_t j = 0; j < knots.size(); ++j)
+                knots[j] = phase.time(0) + (phase.time(n - 1) - phase.time(0)) * static_cast<double>(j + 1) / segments;
+    return knots;
+}
+
+ps_result split_result(const ps_result& coarse, const std::vector<std::vector<double>>& knots, int nodes)
+{
+    if (knots.size() != coarse.phases.size())
+        throw_input_error("knots", fmt::format("{} phase lists", knots.size()),
+                          fmt::format("{} (one per phase)", coarse.phases.size()));
+    ps_result out = coarse;
+    out.phases.clear();
+    for (std::size_t p = 0; p < coarse.phases.size(); ++p) {
+        const auto& ph = coarse.phases[p];
+        std::vector<double> edges{ph.time(0)};
+        edges.insert(edges.end(), knots[p].begin(), knots[p].end());
+        edges.push_back(ph.time(ph.time.size() - 1));
+        for (std::size_t s = 0; s + 1 < edges.size(); ++s) {
+            if (!(edges[s + 1] > edges[s]))
+                throw_input_error(fmt::format("knots of phase {}", p), fmt::format("{} after {}", edges[s + 1], edges[s]),
+                                  "ascending times inside the phase");
+            out.phases.push_back(interpolate_phase(ph, lgl_times(nodes, edges[s], edges[s + 1])));
+        }
+    }
+    return out;
+}
+
+} // namespace ocpaudit::optimizer
