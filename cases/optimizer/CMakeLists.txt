@@ -64,3 +64,11 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
       LABELS "${labels}" TIMEOUT 60 FIXTURES_REQUIRED optimizer_${stem})
   endforeach()
 endif()
+
+if(OCPAUDIT_BUILD_TESTS)
+  add_executable(test_optimizer ${PROJECT_SOURCE_DIR}/tests/optimizer/test_pseudospectral.cpp)
+  target_link_libraries(test_optimizer PRIVATE ocpaudit::optimizer ocpaudit::importers GTest::gtest_main)
+  target_compile_definitions(test_optimizer PRIVATE OCPAUDIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+  gtest_discover_tests(test_optimizer PROPERTIES LABELS optimizer TIMEOUT 120)
+endif()
+

@@ -1,0 +1,171 @@
+// Oracles for the reference pseudospectral optimizer (cases/optimizer):
+// - the flyby's indirect extremal (cases/generator, KINSOL shooting at 1e-13) for tf
+//   and for the closed costates node by node (both on 40 LGL nodes);
+// - the closure conditions: the multiplier estimate violates them, the closed one not;
+// - decoupling: with a free stay at Mars and a transit-time cost, each leg of the
+//   double rendezvous is the single-leg minimum-time rendezvous (same nodes), and the
+//   stay is what Earth's phasing then requires:
+//   2 dtheta + n_M s = 2 T + s - 2 pi  =>  s = (2 dtheta - 2 T + 2 pi) / (1 - n_M);
+// - time reversal: the no-stay double rendezvous is symmetric (equal legs, states
+//   mirrored, controls antisymmetric, thesis Table 4);
+// - segmenting a smooth phase changes nothing (flyby, two segments).
+
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/lgl.hpp"
+#include "ocpaudit/importers/solution_reader.hpp"
+#include "ocpaudit/optimizer/ps_problems.hpp"
+#include "ocpaudit/optimizer/ps_segments.hpp"
+#include "ocpaudit/optimizer/pseudospectral.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace opt = ocpaudit::optimizer;
+
+namespace {
+
+// Indirect flyby extremal (cases/README.md): tf = 2.8493792176 TU.
+constexpr double flyby_tf = 2.8493792176;
+
+const opt::ps_result& flyby_40()
+{
+    static const auto r = [] {
+        opt::ps_settings s;
+        s.nodes = 40;
+        return opt::solve_pseudospectral(opt::earth_mars_flyby(), s);
+    }();
+    return r;
+}
+
+} // namespace
+
+TEST(pseudospectral, flyby_time_matches_the_indirect_extremal)
+{
+    const auto& r = flyby_40();
+    ASSERT_TRUE(r.converged) << r.status;
+    EXPECT_EQ(r.status, "Solve_Succeeded");
+    // NOTE: 1e-9: the file's tf is printed to 10 digits; the Newton solve converges
+    // to tol 1e-10 in ~20 iterations.
+    EXPECT_NEAR(r.phases[0].time(39), flyby_tf, 1e-9);
+    EXPECT_LT(r.max_violation, 1e-12);
+    EXPECT_LT(r.iterations, 100) << "the Newton Hessian converges in tens of iterations, not thousands";
+}
+
+// NOTE: measured against the indirect extremal, max |error| / max |lambda|: 16 nodes,
+// closed 1.0e-7, multipliers alone 4.4e-3; 40 nodes, closed 2.2e-11, multipliers 5.1e-8.
+// The bounds sit a decade above the closed figures and a decade below the raw ones.
+TEST(pseudospectral, closed_costates_match_the_indirect_extremal_and_raw_ones_do_not)
+{
+    struct row {
+        int nodes;
+        double closed_bound, raw_floor;
+    };
+    for (const row& c : {row{16, 1e-6, 4e-4}, row{40, 2e-10, 5e-9}}) {
+        opt::ps_settings s;
+        s.nodes = c.nodes;
+        const auto r = c.nodes == 40 ? flyby_40() : opt::solve_pseudospectral(opt::earth_mars_flyby(), s);
+        ASSERT_TRUE(r.converged) << r.status;
+        const auto ref = ocpaudit::read_solution_in_process(std::string(OCPAUDIT_CASES_DIR) +
+                                                            "/earth_mars_flyby/flyby_" + std::to_string(c.nodes) +
+                                                            ".h5");
+        const auto& lref = *ref.phases[0].costates;
+        ASSERT_EQ(r.phases[0].costates.rows(), lref.rows());
+        const double scale = lref.cwiseAbs().maxCoeff();
+        EXPECT_LT((r.phases[0].costates - lref).cwiseAbs().maxCoeff() / scale, c.closed_bound) << c.nodes;
+        EXPECT_GT((r.phases[0].raw_costates - lref).cwiseAbs().maxCoeff() / scale, c.raw_floor) << c.nodes;
+        EXPECT_LT(r.closure_residual, 1e-3 * r.closure_residual_multipliers) << c.nodes;
+    }
+    // H = 1 + lambda . f = 0 along a minimum-time extremal with free tf.
+    EXPECT_LT(flyby_40().phases[0].hamiltonian.cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(pseudospectral, multiplier_estimate_is_kept_when_asked)
+{
+    opt::ps_settings s;
+    s.nodes = 16;
+    s.costates = opt::costate_estimate::multipliers;
+    const auto r = opt::solve_pseudospectral(opt::earth_mars_flyby(), s);
+    ASSERT_TRUE(r.converged);
+    EXPECT_EQ((r.phases[0].costates - r.phases[0].raw_costates).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(pseudospectral, stay_legs_are_single_rendezvous_and_the_stay_is_the_phasing_one)
+{
+    opt::ps_settings s;
+    s.nodes = 40;
+    const auto single = opt::solve_pseudospectral(opt::earth_mars_rendezvous(), s);
+    const auto stay = opt::solve_pseudospectral(opt::earth_mars_earth_stay(), s);
+    ASSERT_TRUE(single.converged && stay.converged);
+    const double t_single = single.phases[0].time(39);
+    const auto& out = stay.phases[0];
+    const auto& back = stay.phases[1];
+    // NOTE: 1e-7: both are IPOPT optima at tol 1e-10 of the same discrete leg problem.
+    EXPECT_NEAR(out.time(39) - out.time(0), t_single, 1e-7);
+    EXPECT_NEAR(back.time(39) - back.time(0), t_single, 1e-7);
+    const double sweep = single.phases[0].states(39, 1);
+    const double n_mars = std::pow(1.524, -1.5);
+    const double s_expected = (2.0 * sweep - 2.0 * t_single + 2.0 * M_PI) / (1.0 - n_mars);
+    EXPECT_NEAR(back.time(0) - out.time(39), s_expected, 1e-6);
+    // Thesis estimate: 117 days (its DIDO run: 123).
+    EXPECT_NEAR((back.time(0) - out.time(39)) * 58.1324409, 117.0, 1.0);
+}
+
+TEST(pseudospectral, double_rendezvous_is_time_symmetric)
+{
+    opt::ps_settings s;
+    s.nodes = 20;
+    const auto r = opt::solve_pseudospectral(opt::earth_mars_earth_rendezvous(), s);
+    ASSERT_TRUE(r.converged) << r.status;
+    const auto& a = r.phases[0];
+    const auto& b = r.phases[1];
+    const int n = 20;
+    EXPECT_NEAR(a.time(n - 1) - a.time(0), b.time(n - 1) - b.time(0), 1e-7);
+    // Mirror: inbound node k is outbound node n-1-k with u reversed and alpha negated.
+    for (int k = 0; k < n; ++k) {
+        EXPECT_NEAR(b.states(k, 0), a.states(n - 1 - k, 0), 1e-6) << "r at node " << k;
+        EXPECT_NEAR(b.states(k, 2), -a.states(n - 1 - k, 2), 1e-6) << "u at node " << k;
+        EXPECT_NEAR(b.controls(k, 0), -a.controls(n - 1 - k, 0), 1e-5) << "alpha at node " << k;
+    }
+    // Thesis Table 4: 2.41 years in all.
+    EXPECT_NEAR(r.objective / (2.0 * M_PI), 2.41, 0.01);
+}
+
+TEST(pseudospectral, segmenting_a_smooth_phase_changes_nothing)
+{
+    opt::ps_settings s;
+    s.nodes = 20;
+    const auto r = opt::solve_pseudospectral(opt::segmented(opt::earth_mars_flyby(), 2), s);
+    ASSERT_TRUE(r.converged) << r.status;
+    ASSERT_EQ(r.phases.size(), 2u);
+    EXPECT_NEAR(r.phases[1].time(19), flyby_tf, 1e-8);
+    EXPECT_EQ(r.phases[1].time(0), r.phases[0].time(19)) << "continuous knot";
+}
+
+TEST(pseudospectral, equidistributed_knots_find_a_control_step)
+{
+    opt::ps_phase_result ph;
+    ph.time = ocpaudit::lgl_times(21, 0.0, 10.0);
+    ph.controls.resize(21, 1);
+    for (int k = 0; k < 21; ++k) ph.controls(k, 0) = ph.time(k) < 3.0 ? 0.0 : 1.0;
+    const auto knots = opt::equidistributed_knots(ph, 2);
+    ASSERT_EQ(knots.size(), 1u);
+    // The knot falls inside the node interval that holds the step.
+    int k = 0;
+    while (ph.time(k + 1) < 3.0) ++k;
+    EXPECT_GE(knots[0], ph.time(k));
+    EXPECT_LE(knots[0], ph.time(k + 1));
+}
+
+TEST(pseudospectral, unknown_problem_names_the_known_ones)
+{
+    try {
+        (void)opt::problem_by_name("earth-venus");
+        FAIL() << "no exception";
+    } catch (const ocpaudit::input_error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("earth-venus"), std::string::npos) << m;
+        EXPECT_NE(m.find("earth-mars-earth-stay"), std::string::npos) << m;
+    }
+}
