@@ -582,6 +582,10 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
     app->Options()->SetNumericValue("constr_viol_tol", settings.constraint_tolerance);
     app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
     app->Options()->SetIntegerValue("limited_memory_max_history", settings.lbfgs_history);
+    if (settings.derivative_test) {
+        app->Options()->SetStringValue("derivative_test", settings.newton_hessian ? "second-order" : "first-order");
+        app->Options()->SetNumericValue("derivative_test_tol", 1e-5);
+    }
 
     ps_result out;
     if (app->Initialize() != Ipopt::Solve_Succeeded) {

@@ -76,6 +76,8 @@ int main(int argc, char** argv)
     app.add_option("--costates", costates, "closure (default) or multipliers (lambda = -nu/w alone)")
         ->check(CLI::IsMember({"closure", "multipliers"}));
     app.add_option("--max-iterations", settings.max_iterations, "IPOPT max_iter")->check(CLI::Range(1, 100000));
+    app.add_flag("--derivative-test", settings.derivative_test,
+                 "Run IPOPT's derivative checker at the starting point (use with --print-level 4)");
     app.add_option("--print-level", settings.print_level, "IPOPT print_level")->check(CLI::Range(0, 12));
     CLI11_PARSE(app, argc, argv);
     settings.newton_hessian = !lbfgs;

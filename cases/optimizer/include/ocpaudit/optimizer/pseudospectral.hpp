@@ -41,6 +41,9 @@ struct ps_settings {
     int lbfgs_history = 30;
     costate_estimate costates = costate_estimate::closure;
     int print_level = 0;            ///< IPOPT print_level (0 = silent, 5 = per iteration)
+    /// IPOPT's derivative checker at the starting point (first and second order;
+    /// prints at print_level >= 4).
+    bool derivative_test = false;
 };
 
 struct ps_phase_result {
