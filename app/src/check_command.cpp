@@ -11,6 +11,7 @@
 #include "ocpaudit/reports/text_report.hpp"
 #include "ocpaudit/version.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -164,6 +165,10 @@ int run_check(const check_options& o)
         std::optional<case_definition> the_case;
         if (!o.case_file.empty()) the_case = load_case(o.case_file);
         settings = make_settings(o, the_case ? the_case->thresholds : std::map<std::string, double>{});
+        if (the_case)
+            settings.time_dependent_events =
+                std::any_of(the_case->events.begin(), the_case->events.end(),
+                            [](const event_constraint& c) { return depends_on_time(c); });
         ctx.settings = &settings;
         ctx.input_sha256 = sha256_file(o.file);
         read_limits limits;

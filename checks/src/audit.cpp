@@ -57,7 +57,7 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
     report.checks.push_back(
         check_control_bounds(sol, m, report.interpolant, settings.samples_per_interval, thr.control_bounds));
     report.checks.push_back(check_hamiltonian_spread(sol, m, thr.hamiltonian_spread));
-    report.checks.push_back(check_hamiltonian_zero(sol, m, thr.hamiltonian_zero));
+    report.checks.push_back(check_hamiltonian_zero(sol, m, thr.hamiltonian_zero, settings.time_dependent_events));
     report.checks.push_back(check_hamiltonian_file(sol, m, thr.hamiltonian_file));
     report.checks.push_back(check_second_order(sol, m, thr.second_order));
     report.checks.push_back(check_steering_law(sol, m, thr.steering_law_deg));

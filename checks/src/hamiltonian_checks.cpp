@@ -57,11 +57,16 @@ check_result check_hamiltonian_spread(const solution& sol, const model& m, doubl
     return {name, judge_at_most(worst.value, threshold), worst.value, threshold, scale_unit, where, ""};
 }
 
-check_result check_hamiltonian_zero(const solution& sol, const model& m, double threshold)
+check_result check_hamiltonian_zero(const solution& sol, const model& m, double threshold,
+                                    bool time_dependent_events)
 {
     const char* name = "hamiltonian_zero";
     if (sol.cost != cost_kind::minimum_time)
         return skipped(name, threshold, scale_unit, "applies to minimum time (free final time, F = 1) only");
+    if (time_dependent_events)
+        return skipped(name, threshold, scale_unit,
+                       "the event constraints depend on the times (e.g. phasing with a planet): transversality "
+                       "gives H(tf) = -nu . de/dtf, not 0");
     if (int p = phase_without_costates(sol); p >= 0)
         return skipped(name, threshold, scale_unit, fmt::format("phase {} has no costates", p));
     const double F = running_cost(sol.cost);

@@ -252,3 +252,20 @@ TEST(check_case, parameters_first_then_events)
 
 } // namespace
 } // namespace ocpaudit
+
+// A time in an event makes H(tf) = -nu . de/dtf (hamiltonian_zero is skipped then);
+// names that merely contain "t_f" or "t_0" are not times.
+TEST(event_constraint, depends_on_time_finds_time_variables_only)
+{
+    const auto with = [](std::string e) {
+        ocpaudit::event_constraint c;
+        c.expression = std::move(e);
+        return ocpaudit::depends_on_time(c);
+    };
+    EXPECT_TRUE(with("t_f"));
+    EXPECT_TRUE(with("cos(theta_f - n_earth * (t_f - t_0))"));
+    EXPECT_TRUE(with("t_0_p1 - t_f_p0"));
+    EXPECT_FALSE(with("theta_f - theta_0"));
+    EXPECT_FALSE(with("r_f * (1 + e_mars * cos(theta_f))"));
+    EXPECT_FALSE(with("t_f_orbit + at_f + t_fp1"));
+}

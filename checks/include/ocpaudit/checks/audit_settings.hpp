@@ -70,6 +70,10 @@ struct audit_settings {
     bool full_matrix = false;
     /// Samples inside each node interval where control bounds are checked.
     int samples_per_interval = 16;
+    /// The problem's event constraints depend on the phase times (a moving target:
+    /// phasing with a planet, a bound on tf). Transversality then gives
+    /// H(tf) = -nu . de/dtf rather than 0, and hamiltonian_zero is skipped.
+    bool time_dependent_events = false;
     audit_thresholds thresholds;
 };
 

@@ -35,7 +35,9 @@ namespace ocpaudit {
 /// "hamiltonian_spread": (max H - min H) / scale at the nodes, from the file's costates.
 [[nodiscard]] check_result check_hamiltonian_spread(const solution& sol, const model& m, double threshold);
 /// "hamiltonian_zero": max |H| / scale, for minimum time (free final time, F = 1).
-[[nodiscard]] check_result check_hamiltonian_zero(const solution& sol, const model& m, double threshold);
+/// Skipped when @p time_dependent_events (see audit_settings::time_dependent_events).
+[[nodiscard]] check_result check_hamiltonian_zero(const solution& sol, const model& m, double threshold,
+                                                  bool time_dependent_events = false);
 /// "hamiltonian_file": max |H_file - H| / scale, where the file has `hamiltonian`.
 /// A producer reporting lambda . f alone (H - F) is accepted and named in the detail.
 [[nodiscard]] check_result check_hamiltonian_file(const solution& sol, const model& m, double threshold);
