@@ -6,6 +6,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(ocpaudit_optimizer STATIC
   src/costate_closure.cpp
+  src/minimum_lightness.cpp
   src/ps_problems.cpp
   src/ps_segments.cpp
   src/pseudospectral.cpp)
@@ -13,6 +14,7 @@ add_library(ocpaudit::optimizer ALIAS ocpaudit_optimizer)
 target_include_directories(ocpaudit_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ocpaudit_optimizer
   PUBLIC ocpaudit::core
+  PRIVATE ocpaudit::mission
   PRIVATE PkgConfig::IPOPT fmt::fmt)
 
 add_executable(ocpaudit_optimize tools/optimize_main.cpp)
@@ -30,7 +32,7 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # costates without closure 1e-1 to 1e4), which is what the audit judges.
   set(ocpaudit_optimizer_tolerance 1e-5)
   # problem | optimizer options | committed file | timeout (s) | labels
-  # NOTE: every run takes under 3 s on this machine (README.md has the figures).
+  # NOTE: every run takes under 8 s on this machine (README.md has the figures).
   set(ocpaudit_optimizer_files
     "earth-mars-flyby|--nodes 16|earth_mars_flyby/ps_flyby_16.h5|60|optimizer"
     "earth-mars-flyby|--nodes 40|earth_mars_flyby/ps_flyby_40.h5|60|optimizer"
@@ -40,7 +42,8 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
     "earth-mars-earth-rendezvous|--nodes 60|earth_mars_earth_rendezvous/ps_double_rendezvous_60.h5|120|optimizer"
     "earth-mars-earth-stay|--nodes 60|earth_mars_earth_stay/ps_stay_60.h5|120|optimizer"
     "earth-mars-flyby-elliptic|--nodes 40|earth_mars_flyby_elliptic/ps_flyby_elliptic_40.h5|60|optimizer"
-    "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer")
+    "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer"
+    "synodic-cycler|--nodes 30 --segments 2 --knot-from-nodes 40|synodic_cycler/ps_cycler_2x30.h5|120|optimizer")
   set(rerun_dir ${CMAKE_CURRENT_BINARY_DIR}/rerun)
   file(MAKE_DIRECTORY ${rerun_dir})
   foreach(entry IN LISTS ocpaudit_optimizer_files)

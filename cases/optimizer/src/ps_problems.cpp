@@ -3,6 +3,7 @@
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/sail2d_polar.hpp"
 #include "ocpaudit/core/units.hpp"
+#include "ocpaudit/mission/body_constants.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -151,6 +152,19 @@ ps_problem earth_mars_earth(bool stay)
     return pr;
 }
 
+/// The double rendezvous with a free stay at Mars in minimum total time, for a given
+/// lightness number: the synodic double-rendezvous cycler exists when its total
+/// time fits in one synodic period (a stay at Earth then fills the rest).
+ps_problem total_time_double_rendezvous(double beta)
+{
+    auto pr = earth_mars_earth(true);
+    pr.name = "earth-mars-earth-stay-total";
+    pr.description = "Earth-Mars-Earth double rendezvous with a free stay at Mars, minimum total time";
+    pr.parameters["beta"] = beta;
+    pr.objective = [](const ad_boundary& z) { return ad_scalar(z.tf(1) - z.t0(0)); };
+    return pr;
+}
+
 ps_problem elliptic(bool rendezvous)
 {
     auto pr = sail_problem(rendezvous ? "earth-mars-rendezvous-elliptic" : "earth-mars-flyby-elliptic",
@@ -189,7 +203,102 @@ ps_problem elliptic(bool rendezvous)
     return pr;
 }
 
+/// Gravitational parameter (mu_sun = 1) and radius (DU) of a body, canonical.
+struct canonical_body {
+    double mu, radius;
+};
+canonical_body canonical(const body_constants& b)
+{
+    return {b.mu_km3_s2 / units::mu_sun_km3_s2, b.radius_km / units::du_km};
+}
+
+/// sin^2(delta / 2) of the turn from @p in to @p out (equal magnitudes), and the
+/// bound sin^2(delta_max / 2) for a periapsis radius rp (zero-sphere patched conic,
+/// thesis eqs. 16-18): sin(delta / 2) = 1 / (1 + rp V^2 / mu).
+ad_scalar half_turn_sin2(const ad_scalar& in_u, const ad_scalar& in_v, const ad_scalar& out_u,
+                         const ad_scalar& out_v)
+{
+    using std::sqrt;
+    const ad_scalar dot = in_u * out_u + in_v * out_v;
+    const ad_scalar cos_d = dot / sqrt((in_u * in_u + in_v * in_v) * (out_u * out_u + out_v * out_v));
+    return 0.5 * (1.0 - cos_d);
+}
+ad_scalar periapsis_sin2(const ad_scalar& v2, double rp, const canonical_body& b)
+{
+    const ad_scalar s = 1.0 / (1.0 + rp * b.radius * v2 / b.mu);
+    return s * s;
+}
+
 } // namespace
+
+ps_problem synodic_cycler()
+{
+    auto pr = sail_problem("synodic-cycler",
+                           "Earth-Mars synodic cycler with swingbys (thesis III.D.3): Earth to Mars, a Mars swingby "
+                           "(rp >= 1.06 R_mars), Mars to Earth in one synodic period, an Earth swingby (rp in [1.16, "
+                           "10] R_earth) that turns the arrival V_inf into the departure one of the next cycle; "
+                           "minimises V_inf(Mars) + gamma V_inf(Earth), gamma = 1, launch excess <= 0.2 VU");
+    pr.cost = cost_kind::mayer;
+    const double n_mars = mean_motion(a_mars), n_earth = mean_motion(a_earth);
+    const double synodic = two_pi / (n_earth - n_mars);
+    // NOTE: the spacecraft sweeps one revolution plus Earth's advance beyond its
+    // two whole revolutions in a synodic period (the Aldrin-like geometry).
+    const double sweep = n_earth * synodic - two_pi;
+    const double leg = 4.0, theta_m = 2.5;
+    auto out = guess_phase("earth_to_mars", Eigen::Vector4d(1.0, 0.0, 0.05, 1.12),
+                           Eigen::Vector4d(a_mars, theta_m, 0.05, 0.75), 0.3, 0.0, leg);
+    auto back = guess_phase("mars_to_earth", Eigen::Vector4d(a_mars, theta_m, -0.05, 0.75),
+                            Eigen::Vector4d(1.0, sweep, -0.05, 1.12), 0.0, leg, synodic);
+    back.t0_lower = 0.0;
+    back.t0_upper = synodic;
+    pr.phases = {out, back};
+    pr.knots.push_back(knot{knot_kind::swingby, "mars", {}});
+    const auto earth = canonical(earth_constants()), mars = canonical(mars_constants());
+    constexpr double gamma = 1.0, launch_max = 0.2;
+    constexpr double mars_rp_min = 1.06, earth_rp_min = 1.16, earth_rp_max = 10.0;
+    add(pr, "r_0", a_earth, a_earth);
+    add(pr, "theta_0", 0.0, 0.0);
+    add(pr, "launch_excess", 0.0, launch_max * launch_max);
+    add(pr, "r_f_p0", a_mars, a_mars);
+    add(pr, "knot_r", 0.0, 0.0);
+    add(pr, "knot_theta", 0.0, 0.0);
+    add(pr, "knot_t", 0.0, 0.0);
+    add(pr, "mars_vinf", 0.0, 0.0);
+    add(pr, "mars_periapsis_min", -1e3, 0.0);
+    add(pr, "t_f", synodic, synodic);
+    add(pr, "r_f", a_earth, a_earth);
+    add(pr, "earth_phase", sweep, sweep);
+    add(pr, "earth_vinf", 0.0, 0.0);
+    add(pr, "earth_periapsis_min", -1e3, 0.0);
+    add(pr, "earth_periapsis_max", 0.0, 1e3);
+    const double vm = circular_speed(a_mars), ve = circular_speed(a_earth);
+    pr.events = [=](const ad_boundary& z) {
+        // V_inf in polar components at the body (the body's velocity is (0, v_circ)).
+        const ad_scalar e_out_u = z.x0(0, u_), e_out_v = z.x0(0, v_) - ve;
+        const ad_scalar m_in_u = z.xf(0, u_), m_in_v = z.xf(0, v_) - vm;
+        const ad_scalar m_out_u = z.x0(1, u_), m_out_v = z.x0(1, v_) - vm;
+        const ad_scalar e_in_u = z.xf(1, u_), e_in_v = z.xf(1, v_) - ve;
+        const ad_scalar m_in2 = m_in_u * m_in_u + m_in_v * m_in_v, m_out2 = m_out_u * m_out_u + m_out_v * m_out_v;
+        const ad_scalar e_in2 = e_in_u * e_in_u + e_in_v * e_in_v, e_out2 = e_out_u * e_out_u + e_out_v * e_out_v;
+        const ad_scalar m_turn = half_turn_sin2(m_in_u, m_in_v, m_out_u, m_out_v);
+        const ad_scalar e_turn = half_turn_sin2(e_in_u, e_in_v, e_out_u, e_out_v);
+        return std::vector<ad_scalar>{
+            z.x0(0, r_), z.x0(0, theta_), e_out2, z.xf(0, r_), z.x0(1, r_) - z.xf(0, r_),
+            z.x0(1, theta_) - z.xf(0, theta_), z.t0(1) - z.tf(0), m_out2 - m_in2,
+            // NOTE: a turn within the limit rp >= rp_min: sin^2(delta/2) <= its bound.
+            m_turn - periapsis_sin2(m_in2, mars_rp_min, mars), z.tf(1), z.xf(1, r_),
+            // The cycle closes rotated by Earth's advance: theta(T) - theta(0) = n_E T - 2 pi.
+            z.xf(1, theta_) - z.x0(0, theta_), e_out2 - e_in2, e_turn - periapsis_sin2(e_in2, earth_rp_min, earth),
+            e_turn - periapsis_sin2(e_in2, earth_rp_max, earth)};
+    };
+    pr.objective = [=](const ad_boundary& z) {
+        using std::sqrt;
+        const ad_scalar m_u = z.xf(0, u_), m_v = z.xf(0, v_) - vm;
+        const ad_scalar e_u = z.x0(0, u_), e_v = z.x0(0, v_) - ve;
+        return ad_scalar(sqrt(m_u * m_u + m_v * m_v) + gamma * sqrt(e_u * e_u + e_v * e_v));
+    };
+    return pr;
+}
 
 ps_problem earth_mars_flyby()
 {
@@ -206,11 +315,13 @@ ps_problem earth_mars_earth_rendezvous() { return earth_mars_earth(false); }
 ps_problem earth_mars_earth_stay() { return earth_mars_earth(true); }
 ps_problem earth_mars_flyby_elliptic() { return elliptic(false); }
 ps_problem earth_mars_rendezvous_elliptic() { return elliptic(true); }
+ps_problem double_rendezvous_total_time(double beta) { return total_time_double_rendezvous(beta); }
 
 std::vector<std::string> problem_names()
 {
     return {"earth-mars-flyby",          "earth-mars-rendezvous",          "earth-mars-earth-rendezvous",
-            "earth-mars-earth-stay",     "earth-mars-flyby-elliptic",      "earth-mars-rendezvous-elliptic"};
+            "earth-mars-earth-stay",     "earth-mars-flyby-elliptic",      "earth-mars-rendezvous-elliptic",
+            "synodic-cycler"};
 }
 
 ps_problem problem_by_name(const std::string& name)
@@ -221,6 +332,7 @@ ps_problem problem_by_name(const std::string& name)
     if (name == "earth-mars-earth-stay") return earth_mars_earth_stay();
     if (name == "earth-mars-flyby-elliptic") return earth_mars_flyby_elliptic();
     if (name == "earth-mars-rendezvous-elliptic") return earth_mars_rendezvous_elliptic();
+    if (name == "synodic-cycler") return synodic_cycler();
     throw_input_error("problem", fmt::format("'{}'", name), fmt::format("one of {}", fmt::join(problem_names(), ", ")));
 }
 

@@ -581,6 +581,10 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
     app->Options()->SetNumericValue("tol", settings.tolerance);
     app->Options()->SetNumericValue("constr_viol_tol", settings.constraint_tolerance);
     app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
+    // NOTE: IPOPT's default bound_relax_factor (1e-8) stays: an active inequality
+    // (the minimum-beta cycler's stay >= 0) may end 1e-8 TU on the wrong side, far
+    // inside the cases' event tolerance (1e-6); with 0 the stay problem's path
+    // changed and ended at a local optimum 3.5 % long.
     app->Options()->SetIntegerValue("limited_memory_max_history", settings.lbfgs_history);
     if (settings.derivative_test) {
         app->Options()->SetStringValue("derivative_test", settings.newton_hessian ? "second-order" : "first-order");

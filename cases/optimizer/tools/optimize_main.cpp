@@ -5,6 +5,7 @@
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/units.hpp"
 #include "ocpaudit/importers/solution_writer.hpp"
+#include "ocpaudit/optimizer/minimum_lightness.hpp"
 #include "ocpaudit/optimizer/ps_problems.hpp"
 #include "ocpaudit/optimizer/ps_segments.hpp"
 #include "ocpaudit/optimizer/pseudospectral.hpp"
@@ -52,7 +53,8 @@ int main(int argc, char** argv)
     std::vector<double> knot_times;
     bool lbfgs = false;
     std::string costates = "closure";
-    app.add_option("problem", problem_name, fmt::format("One of {}", fmt::join(opt::problem_names(), ", ")))
+    app.add_option("problem", problem_name,
+                   fmt::format("One of {}, or minimum-beta-cycler (bisection on beta)", fmt::join(opt::problem_names(), ", ")))
         ->required();
     app.add_option("--nodes", settings.nodes, "LGL nodes per phase")->check(CLI::Range(3, 400));
     app.add_option("--output", output, "Solution file to write")->required();
@@ -83,6 +85,22 @@ int main(int argc, char** argv)
     settings.newton_hessian = !lbfgs;
     settings.costates = costates == "closure" ? opt::costate_estimate::closure : opt::costate_estimate::multipliers;
     try {
+        if (problem_name == "minimum-beta-cycler") {
+            const auto m = opt::minimum_lightness_cycler(settings);
+            for (const auto& st : m.steps)
+                fmt::print("  beta {:.12f}: {} total time {:.10f} TU ({} iterations)\n", st.beta,
+                           st.converged ? "converged," : "NOT converged,", st.total_time, st.iterations);
+            if (!m.converged) {
+                fmt::print("minimum-beta-cycler: no bracket or a failed solve\n");
+                return 1;
+            }
+            const auto problem = opt::double_rendezvous_total_time(m.beta);
+            fmt::print("minimum beta {:.10f}: total time {:.10f} TU against the synodic period {:.10f} TU\n", m.beta,
+                       m.solution.objective, m.synodic_period);
+            print_result(problem, m.solution, settings.nodes);
+            ocpaudit::write_solution(output, opt::to_solution(problem, settings, m.solution));
+            return 0;
+        }
         const auto base = opt::problem_by_name(problem_name);
         const auto problem = opt::segmented(base, segments);
         opt::ps_result warm;

@@ -29,6 +29,15 @@ namespace ocpaudit::optimizer {
 /// Rendezvous with the elliptic Mars: r, u, v of Mars's orbit at theta(tf).
 [[nodiscard]] ps_problem earth_mars_rendezvous_elliptic();
 
+/// Earth-Mars synodic cycler with swingbys (thesis III.D.3, Tables 5 and 6): two
+/// phases joined by a Mars swingby knot, one synodic period in all, closed by an
+/// Earth swingby onto the next cycle's departure; Mayer cost V_inf(Mars) + V_inf(Earth).
+[[nodiscard]] ps_problem synodic_cycler();
+
+/// The double rendezvous with a free stay at Mars in minimum total time, lightness
+/// number @p beta (the inner problem of the minimum-beta synodic cycler).
+[[nodiscard]] ps_problem double_rendezvous_total_time(double beta);
+
 /// By name. @throws input_error for an unknown name, listing the known ones.
 [[nodiscard]] ps_problem problem_by_name(const std::string& name);
 [[nodiscard]] std::vector<std::string> problem_names();

@@ -1,0 +1,45 @@
+#include "ocpaudit/optimizer/minimum_lightness.hpp"
+
+#include "ocpaudit/optimizer/ps_problems.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace ocpaudit::optimizer {
+
+lightness_result minimum_lightness_cycler(const ps_settings& settings, double beta_low, double beta_high,
+                                          double beta_tolerance)
+{
+    lightness_result out;
+    // Synodic period of the circular Earth (a = 1) and Mars (a = 1.524), TU.
+    out.synodic_period = 2.0 * M_PI / (1.0 - std::pow(1.524, -1.5));
+    const auto solve = [&](double beta, const ps_result* warm) {
+        auto r = solve_pseudospectral(double_rendezvous_total_time(beta), settings, warm);
+        lightness_step s{beta, r.converged ? r.objective : std::numeric_limits<double>::quiet_NaN(), r.converged,
+                         r.iterations};
+        out.steps.push_back(s);
+        return r;
+    };
+    auto high = solve(beta_high, nullptr);
+    if (!high.converged || high.objective > out.synodic_period) return out;
+    const auto low = solve(beta_low, &high);
+    if (!low.converged || low.objective <= out.synodic_period) return out;
+    double lo = beta_low, hi = beta_high;
+    while (hi - lo > beta_tolerance) {
+        const double mid = 0.5 * (lo + hi);
+        auto r = solve(mid, &high);
+        if (!r.converged) return out;
+        if (r.objective <= out.synodic_period) {
+            hi = mid;
+            high = std::move(r);
+        } else {
+            lo = mid;
+        }
+    }
+    out.converged = true;
+    out.beta = hi;
+    out.solution = std::move(high);
+    return out;
+}
+
+} // namespace ocpaudit::optimizer
