@@ -13,8 +13,17 @@ lightness_result minimum_lightness_cycler(const ps_settings& settings, double be
     lightness_result out;
     // Synodic period of the circular Earth (a = 1) and Mars (a = 1.524), TU.
     out.synodic_period = 2.0 * M_PI / (1.0 - std::pow(1.524, -1.5));
+    // NOTE: two starts per beta, the honest cold guess and the last feasible
+    // solution, and the better converged one is kept: a single warm-started chain
+    // wandered between local optima (T(beta) not monotone, 60 nodes 0.3029 or
+    // 0.3078 depending on IPOPT's path).
     const auto solve = [&](double beta, const ps_result* warm) {
-        auto r = solve_pseudospectral(double_rendezvous_total_time(beta), settings, warm);
+        const auto problem = double_rendezvous_total_time(beta);
+        auto r = solve_pseudospectral(problem, settings, nullptr);
+        if (warm != nullptr) {
+            auto w = solve_pseudospectral(problem, settings, warm);
+            if (w.converged && (!r.converged || w.objective < r.objective)) r = std::move(w);
+        }
         lightness_step s{beta, r.converged ? r.objective : std::numeric_limits<double>::quiet_NaN(), r.converged,
                          r.iterations};
         out.steps.push_back(s);

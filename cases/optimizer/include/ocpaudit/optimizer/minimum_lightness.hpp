@@ -4,7 +4,8 @@
 /// beta = 0.297): the smallest beta for which Earth-Mars-Earth with rendezvous at
 /// both ends (a free stay at Mars, Earth's phasing on return) fits in one synodic
 /// period. The total minimum time T(beta) falls as beta grows, so the root of
-/// T(beta) = S is found by bisection, each solve warm-started from the last one.
+/// T(beta) = S is found by bisection; each beta is solved from the cold guess and from
+/// the last feasible solution, keeping the better.
 
 #include "ocpaudit/optimizer/pseudospectral.hpp"
 
