@@ -24,26 +24,31 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # Reproduction of the committed ps_* files: rerun the optimizer into the build
   # tree (fixture setup), then compare number by number (times, states, controls,
   # costates, hamiltonian) with the committed file.
-  # NOTE: 1e-5 absolute. On this build the rerun is bit-identical (difference 0).
-  # IPOPT stops at its tolerance, not at a unique point: perturbing the iteration
-  # path of the 16-node cases (tol 1e-11 instead of 1e-10) moves states, controls,
-  # costates and H by far less; 1e-5 sits far below the distance of a degraded
-  # solution from these files (a local optimum of the rendezvous is 1e-2 away,
-  # costates without closure 1e-1 to 1e4), which is what the audit judges.
+  # NOTE: 1e-5 absolute. On this build every rerun is bit-identical (difference 0).
+  # IPOPT stops at its tolerance, not at a unique point: rerun with tol 1e-11
+  # instead of 1e-10 (a far larger perturbation of the iteration path than another
+  # machine's rounding), the files moved by 1.1e-10 (flyby 16), 5.1e-10 (flyby 40),
+  # 9.7e-7 (rendezvous 16), 6.9e-10 (rendezvous 40), 9.6e-10 (double rendezvous),
+  # 1.2e-5 (stay) and 1.3e-5 (elliptic rendezvous: costates of the closure), 6.8e-10
+  # (elliptic flyby). 1e-5 sits far below the distance of a degraded solution (a
+  # local optimum of the rendezvous is 1e-2 away, costates without closure 1e-1 to
+  # 1e4). The knotted runs (ps_rendezvous_2x30, ps_cycler_2x30) are NOT rerun: with
+  # tol 1e-11 they land on other local optima (rendezvous 8.2685 TU instead of
+  # 6.9959, a collapsed first segment; cycler 0.1208826 instead of 0.1208788 VU with
+  # other knot times), so a rerun there would test IPOPT's path, not the optimizer;
+  # their committed files are still gated by their case verdicts.
   set(ocpaudit_optimizer_tolerance 1e-5)
   # problem | optimizer options | committed file | timeout (s) | labels
-  # NOTE: every run takes under 8 s on this machine (README.md has the figures).
+  # NOTE: every run takes under 3 s on this machine (README.md has the figures).
   set(ocpaudit_optimizer_files
     "earth-mars-flyby|--nodes 16|earth_mars_flyby/ps_flyby_16.h5|60|optimizer"
     "earth-mars-flyby|--nodes 40|earth_mars_flyby/ps_flyby_40.h5|60|optimizer"
     "earth-mars-rendezvous|--nodes 16|earth_mars_rendezvous/ps_rendezvous_16.h5|60|optimizer"
     "earth-mars-rendezvous|--nodes 40|earth_mars_rendezvous/ps_rendezvous_40.h5|60|optimizer"
-    "earth-mars-rendezvous|--nodes 30 --segments 2 --knot-from-nodes 40|earth_mars_rendezvous/ps_rendezvous_2x30.h5|60|optimizer"
     "earth-mars-earth-rendezvous|--nodes 60|earth_mars_earth_rendezvous/ps_double_rendezvous_60.h5|120|optimizer"
     "earth-mars-earth-stay|--nodes 60|earth_mars_earth_stay/ps_stay_60.h5|120|optimizer"
     "earth-mars-flyby-elliptic|--nodes 40|earth_mars_flyby_elliptic/ps_flyby_elliptic_40.h5|60|optimizer"
-    "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer"
-    "synodic-cycler|--nodes 30 --segments 2 --knot-from-nodes 40|synodic_cycler/ps_cycler_2x30.h5|120|optimizer")
+    "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer")
   set(rerun_dir ${CMAKE_CURRENT_BINARY_DIR}/rerun)
   file(MAKE_DIRECTORY ${rerun_dir})
   foreach(entry IN LISTS ocpaudit_optimizer_files)
