@@ -56,7 +56,7 @@ struct phase_layout {
 class ps_nlp final : public Ipopt::TNLP {
 public:
     ps_nlp(const ps_problem& problem, const model& m, const ps_settings& settings, const ps_result* warm)
-        : m_problem(problem), m_model(m), m_settings(settings), m_warm(warm), m_nx(m.nx()), m_nu(m.nu()),
+        : m_problem(problem), m_model(m), m_warm(warm), m_nx(m.nx()), m_nu(m.nu()),
           m_phases(static_cast<int>(problem.phases.size())), m_params(static_cast<int>(problem.free_parameters.size()))
     {
         Index offset = 0, row = 0;
@@ -456,7 +456,6 @@ private:
 
     const ps_problem& m_problem;
     const model& m_model;
-    const ps_settings& m_settings;
     const ps_result* m_warm;
     int m_nx, m_nu, m_phases, m_params;
     std::vector<phase_layout> m_layout;
