@@ -11,7 +11,6 @@
 #include "ocpaudit/reports/text_report.hpp"
 #include "ocpaudit/version.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -165,10 +164,7 @@ int run_check(const check_options& o)
         std::optional<case_definition> the_case;
         if (!o.case_file.empty()) the_case = load_case(o.case_file);
         settings = make_settings(o, the_case ? the_case->thresholds : std::map<std::string, double>{});
-        if (the_case)
-            settings.time_dependent_events =
-                std::any_of(the_case->events.begin(), the_case->events.end(),
-                            [](const event_constraint& c) { return depends_on_time(c); });
+        if (the_case) settings.time_dependent_events = the_case->program->depends_on_time();
         ctx.settings = &settings;
         ctx.input_sha256 = sha256_file(o.file);
         read_limits limits;

@@ -8,6 +8,7 @@
 
 #include <cctype>
 #include <mutex>
+#include <variant>
 
 namespace ocpaudit {
 
@@ -18,6 +19,7 @@ struct event_program::impl {
     // heap block that never moves, and the parsers are never copied.
     std::unique_ptr<double[]> slots;
     std::vector<std::unique_ptr<mu::Parser>> parsers;
+    bool uses_time = false;
     std::mutex mutex;
 };
 
@@ -67,6 +69,9 @@ event_program::event_program(event_variables variables, std::vector<event_constr
                                   expected);
             throw_input_error(where, fmt::format("'{}' (muparser: {})", c.expression, e.GetMsg()), expected);
         }
+        for (const auto& used : parser->GetUsedVar())
+            for (const auto& v : p.variables.variables())
+                if (v.name == used.first && std::holds_alternative<time_source>(v.source)) p.uses_time = true;
         p.parsers.push_back(std::move(parser));
     }
 }
@@ -77,6 +82,7 @@ event_program& event_program::operator=(event_program&&) noexcept = default;
 
 const event_variables& event_program::variables() const { return m_impl->variables; }
 const std::vector<event_constraint>& event_program::constraints() const { return m_impl->constraints; }
+bool event_program::depends_on_time() const { return m_impl->uses_time; }
 
 std::vector<double> event_program::evaluate(std::span<const double> values) const
 {

@@ -250,22 +250,21 @@ TEST(check_case, parameters_first_then_events)
     EXPECT_EQ(results[1].name, "event:a");
 }
 
+// A time in an event makes H(tf) = -nu . de/dtf (hamiltonian_zero is skipped then).
+// The program asks muparser which variables each expression uses and which of them
+// are times, so fixed values (constants, radii, mean motions) are not times.
+TEST(event_program, depends_on_time_finds_time_variables_only)
+{
+    const auto uses_time = [](const std::string& e, const std::string& extra = "") {
+        return hand_case(constraint("c", e, "0", "0"), extra).program->depends_on_time();
+    };
+    EXPECT_TRUE(uses_time("t_f"));
+    EXPECT_TRUE(uses_time("cos(theta_f - n_earth * (t_f - t_0))"));
+    EXPECT_TRUE(uses_time("t_0_p1 - t_f_p0", R"("phases": 2,)"));
+    EXPECT_FALSE(uses_time("theta_f - theta_0"));
+    EXPECT_FALSE(uses_time("r_f * (1 + k * cos(theta_f)) - a_mars"));
+    EXPECT_FALSE(uses_time("k * a_earth + n_mars + pi"));
+}
+
 } // namespace
 } // namespace ocpaudit
-
-// A time in an event makes H(tf) = -nu . de/dtf (hamiltonian_zero is skipped then);
-// names that merely contain "t_f" or "t_0" are not times.
-TEST(event_constraint, depends_on_time_finds_time_variables_only)
-{
-    const auto with = [](std::string e) {
-        ocpaudit::event_constraint c;
-        c.expression = std::move(e);
-        return ocpaudit::depends_on_time(c);
-    };
-    EXPECT_TRUE(with("t_f"));
-    EXPECT_TRUE(with("cos(theta_f - n_earth * (t_f - t_0))"));
-    EXPECT_TRUE(with("t_0_p1 - t_f_p0"));
-    EXPECT_FALSE(with("theta_f - theta_0"));
-    EXPECT_FALSE(with("r_f * (1 + e_mars * cos(theta_f))"));
-    EXPECT_FALSE(with("t_f_orbit + at_f + t_fp1"));
-}

@@ -24,10 +24,6 @@ struct event_constraint {
     event_target on = event_target::both;
 };
 
-/// True when the expression names a time (t_0, t_f, t_0_p<k>, t_f_p<k>): a moving
-/// target or a time bound, under which H(tf) = 0 no longer follows from a free tf.
-[[nodiscard]] bool depends_on_time(const event_constraint& c);
-
 /// Distance of @p value outside [lower, upper]: 0 inside, NaN for NaN.
 [[nodiscard]] double event_violation(const event_constraint& c, double value);
 

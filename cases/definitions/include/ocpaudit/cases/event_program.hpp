@@ -29,6 +29,10 @@ public:
 
     [[nodiscard]] const event_variables& variables() const;
     [[nodiscard]] const std::vector<event_constraint>& constraints() const;
+    /// True when an expression uses a time variable (a time_source: t_0, t_f,
+    /// t_0_p<k>, ...): a moving target or a time bound, under which H(tf) = 0 no
+    /// longer follows from a free tf. From the variables muparser found at parse time.
+    [[nodiscard]] bool depends_on_time() const;
 
     /// Value of each constraint expression, in constraints() order, with the
     /// variables set to @p values (variables() order, e.g. from event_variables::bind).
