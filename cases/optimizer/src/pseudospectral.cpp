@@ -41,6 +41,26 @@ const double hessian_step = std::cbrt(std::numeric_limits<double>::epsilon());
 // are not active.
 constexpr double active_bound_distance = 1e-7;
 
+/// The Hessian block of a function over the variables index(0 .. n-1) of @p xs,
+/// by central differences of its exact @p gradient (a vector over the same n),
+/// symmetrised. @p xs is restored on return.
+template <class Index_of, class Gradient>
+Eigen::MatrixXd differenced_hessian(std::vector<double>& xs, int n, Index_of index, Gradient gradient)
+{
+    Eigen::MatrixXd h(n, n);
+    for (int i = 0; i < n; ++i) {
+        const auto v = static_cast<std::size_t>(index(i));
+        const double z = xs[v], step = hessian_step * std::max(1.0, std::abs(z));
+        xs[v] = z + step;
+        const Eigen::VectorXd gp = gradient(xs);
+        xs[v] = z - step;
+        const Eigen::VectorXd gm = gradient(xs);
+        xs[v] = z;
+        h.col(i) = (gp - gm) / (2.0 * step);
+    }
+    return 0.5 * (h + h.transpose());
+}
+
 struct phase_layout {
     int n = 0;
     Index offset = 0;      ///< first variable of the phase
@@ -276,7 +296,7 @@ public:
         };
         // Defects: -(Delta/2) nu_k . f(z_k), z_k = (x_k, u_k), Delta = tf - t0.
         const int nzk = m_nx + m_nu;
-        Eigen::MatrixXd a(m_nx, m_nx), b(m_nx, m_nu), hk(nzk, nzk);
+        Eigen::MatrixXd a(m_nx, m_nx), b(m_nx, m_nu);
         Eigen::VectorXd f(m_nx), nu(m_nx);
         std::vector<double> xs(x, x + m_variables);
         for (int p = 0; p < m_phases; ++p) {
@@ -292,18 +312,9 @@ public:
                     return g;
                 };
                 const Eigen::VectorXd g0 = gradient(xs);
+                const Eigen::MatrixXd hk = differenced_hessian(xs, nzk, index, gradient);
                 for (int i = 0; i < nzk; ++i) {
-                    const auto v = static_cast<std::size_t>(index(i));
-                    const double z = xs[v], h = hessian_step * std::max(1.0, std::abs(z));
-                    xs[v] = z + h;
-                    const Eigen::VectorXd gp = gradient(xs);
-                    xs[v] = z - h;
-                    const Eigen::VectorXd gm = gradient(xs);
-                    xs[v] = z;
-                    hk.col(i) = (gp - gm) / (2.0 * h);
-                }
-                for (int i = 0; i < nzk; ++i) {
-                    for (int c = 0; c <= i; ++c) add(index(i), index(c), -half * 0.5 * (hk(i, c) + hk(c, i)));
+                    for (int c = 0; c <= i; ++c) add(index(i), index(c), -half * hk(i, c));
                     add(tfi(p), index(i), -0.5 * g0(i));
                     add(t0i(p), index(i), 0.5 * g0(i));
                 }
@@ -320,20 +331,12 @@ public:
                     g += lambda[m_event_row + static_cast<Index>(r)] * ev[r].derivatives();
             return g;
         };
-        Eigen::MatrixXd hz(m_nz, m_nz);
-        for (Index i = 0; i < m_nz; ++i) {
-            const auto v = static_cast<std::size_t>(m_z_index[static_cast<std::size_t>(i)]);
-            const double z = xs[v], h = hessian_step * std::max(1.0, std::abs(z));
-            xs[v] = z + h;
-            const Eigen::VectorXd gp = boundary_gradient(xs);
-            xs[v] = z - h;
-            const Eigen::VectorXd gm = boundary_gradient(xs);
-            xs[v] = z;
-            hz.col(i) = (gp - gm) / (2.0 * h);
-        }
+        const Eigen::MatrixXd hz = differenced_hessian(
+            xs, static_cast<int>(m_nz), [&](int i) { return m_z_index[static_cast<std::size_t>(i)]; },
+            boundary_gradient);
         for (Index i = 0; i < m_nz; ++i)
             for (Index c = 0; c <= i; ++c) {
-                const double v = 0.5 * (hz(i, c) + hz(c, i));
+                const double v = hz(i, c);
                 if (v != 0.0)
                     add(m_z_index[static_cast<std::size_t>(i)], m_z_index[static_cast<std::size_t>(c)], v);
             }
