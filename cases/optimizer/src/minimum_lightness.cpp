@@ -2,7 +2,6 @@
 
 #include "ocpaudit/optimizer/ps_problems.hpp"
 
-#include <cmath>
 #include <limits>
 
 namespace ocpaudit::optimizer {
@@ -11,8 +10,7 @@ lightness_result minimum_lightness_cycler(const ps_settings& settings, double be
                                           double beta_tolerance)
 {
     lightness_result out;
-    // Synodic period of the circular Earth (a = 1) and Mars (a = 1.524), TU.
-    out.synodic_period = 2.0 * M_PI / (1.0 - std::pow(1.524, -1.5));
+    out.synodic_period = earth_mars_synodic_period();
     // NOTE: two starts per beta, the honest cold guess and the last feasible
     // solution, and the better converged one is kept: a single warm-started chain
     // wandered between local optima (T(beta) not monotone, 60 nodes 0.3029 or

@@ -231,6 +231,8 @@ ad_scalar periapsis_sin2(const ad_scalar& v2, double rp, const canonical_body& b
 
 } // namespace
 
+double earth_mars_synodic_period() { return two_pi / (mean_motion(a_earth) - mean_motion(a_mars)); }
+
 ps_problem synodic_cycler()
 {
     auto pr = sail_problem("synodic-cycler",
@@ -239,8 +241,8 @@ ps_problem synodic_cycler()
                            "10] R_earth) that turns the arrival V_inf into the departure one of the next cycle; "
                            "minimises V_inf(Mars) + gamma V_inf(Earth), gamma = 1, launch excess <= 0.2 VU");
     pr.cost = cost_kind::mayer;
-    const double n_mars = mean_motion(a_mars), n_earth = mean_motion(a_earth);
-    const double synodic = two_pi / (n_earth - n_mars);
+    const double n_earth = mean_motion(a_earth);
+    const double synodic = earth_mars_synodic_period();
     // NOTE: the spacecraft sweeps one revolution plus Earth's advance beyond its
     // two whole revolutions in a synodic period (the Aldrin-like geometry).
     const double sweep = n_earth * synodic - two_pi;

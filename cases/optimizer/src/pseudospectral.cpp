@@ -485,8 +485,28 @@ std::string status_text(Ipopt::ApplicationReturnStatus s)
     }
 }
 
+/// The constraint values and the bounds of the NLP at its solution, evaluated once.
+struct solution_point {
+    std::vector<double> g, xl, xu, gl, gu;
+};
+
+solution_point evaluate_solution(ps_nlp& nlp)
+{
+    const auto& x = nlp.x();
+    const Index n = nlp.variables(), m = nlp.constraints();
+    solution_point sp;
+    sp.g.resize(static_cast<std::size_t>(m));
+    sp.gl.resize(sp.g.size());
+    sp.gu.resize(sp.g.size());
+    sp.xl.resize(x.size());
+    sp.xu.resize(x.size());
+    nlp.eval_g(n, x.data(), true, m, sp.g.data());
+    nlp.get_bounds_info(n, sp.xl.data(), sp.xu.data(), m, sp.gl.data(), sp.gu.data());
+    return sp;
+}
+
 /// The closure system of the NLP at its solution (see costate_closure.hpp).
-closure_system closure_of(ps_nlp& nlp, int phases, int nx, int nu)
+closure_system closure_of(ps_nlp& nlp, const solution_point& sp, int phases, int nx, int nu)
 {
     const auto& x = nlp.x();
     const Index n = nlp.variables(), m = nlp.constraints();
@@ -506,12 +526,9 @@ closure_system closure_of(ps_nlp& nlp, int phases, int nx, int nu)
     sys.jacobian.setFromTriplets(triplets.begin(), triplets.end());
     sys.objective_gradient.resize(n);
     nlp.eval_grad_f(n, x.data(), true, sys.objective_gradient.data());
-    std::vector<double> xl(static_cast<std::size_t>(n)), xu(static_cast<std::size_t>(n)),
-        gl(static_cast<std::size_t>(m)), gu(static_cast<std::size_t>(m));
-    nlp.get_bounds_info(n, xl.data(), xu.data(), m, gl.data(), gu.data());
     sys.free_variable.resize(static_cast<std::size_t>(n));
     for (std::size_t v = 0; v < static_cast<std::size_t>(n); ++v)
-        sys.free_variable[v] = x[v] - xl[v] > active_bound_distance && xu[v] - x[v] > active_bound_distance;
+        sys.free_variable[v] = x[v] - sp.xl[v] > active_bound_distance && sp.xu[v] - x[v] > active_bound_distance;
     Eigen::VectorXd f(nx);
     Eigen::MatrixXd a(nx, nx), b(nx, nu);
     for (int p = 0; p < phases; ++p) {
@@ -531,11 +548,10 @@ closure_system closure_of(ps_nlp& nlp, int phases, int nx, int nu)
     // NOTE: only equality and active inequality events carry a multiplier; an
     // inactive one has mu = 0 (complementarity) and is left out, or its column
     // could absorb any KKT row it enters (a duration bound would absorb d/dtf).
-    std::vector<double> g(static_cast<std::size_t>(m));
-    nlp.eval_g(n, x.data(), true, m, g.data());
     for (Index r = nlp.event_row(); r < m; ++r) {
         const auto i = static_cast<std::size_t>(r);
-        if (gl[i] == gu[i] || g[i] - gl[i] < active_bound_distance || gu[i] - g[i] < active_bound_distance)
+        if (sp.gl[i] == sp.gu[i] || sp.g[i] - sp.gl[i] < active_bound_distance ||
+            sp.gu[i] - sp.g[i] < active_bound_distance)
             sys.event_rows.push_back(static_cast<int>(r));
     }
     sys.multipliers = Eigen::Map<const Eigen::VectorXd>(nlp.multipliers().data(), m);
@@ -608,7 +624,8 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
 
     const auto& x = nlp->x();
     const int phases = static_cast<int>(problem.phases.size());
-    const auto closure = close_costates(closure_of(*nlp, phases, nx, nu));
+    const auto sp = evaluate_solution(*nlp);
+    const auto closure = close_costates(closure_of(*nlp, sp, phases, nx, nu));
     out.closure_residual_multipliers = closure.raw_closure_residual;
     out.closure_residual = settings.costates == costate_estimate::closure ? closure.closure_residual
                                                                           : closure.raw_closure_residual;
@@ -641,15 +658,11 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
     for (Eigen::Index i = 0; i < out.parameters.size(); ++i)
         out.parameters(i) = x[static_cast<std::size_t>(nlp->param_offset() + i)];
     nlp->eval_f(nlp->variables(), x.data(), true, out.objective);
-    std::vector<double> g(static_cast<std::size_t>(nlp->constraints()));
-    nlp->eval_g(nlp->variables(), x.data(), true, nlp->constraints(), g.data());
-    std::vector<double> gl(g.size()), gu(g.size()), xl(x.size()), xu(x.size());
-    nlp->get_bounds_info(nlp->variables(), xl.data(), xu.data(), nlp->constraints(), gl.data(), gu.data());
-    for (std::size_t i = 0; i < g.size(); ++i)
-        out.max_violation = std::max({out.max_violation, gl[i] - g[i], g[i] - gu[i]});
+    for (std::size_t i = 0; i < sp.g.size(); ++i)
+        out.max_violation = std::max({out.max_violation, sp.gl[i] - sp.g[i], sp.g[i] - sp.gu[i]});
     out.events.resize(static_cast<Eigen::Index>(problem.constraints.size()));
     for (Eigen::Index i = 0; i < out.events.size(); ++i)
-        out.events(i) = g[static_cast<std::size_t>(nlp->event_row() + i)];
+        out.events(i) = sp.g[static_cast<std::size_t>(nlp->event_row() + i)];
     return out;
 }
 

@@ -29,6 +29,10 @@ namespace ocpaudit::optimizer {
 /// Rendezvous with the elliptic Mars: r, u, v of Mars's orbit at theta(tf).
 [[nodiscard]] ps_problem earth_mars_rendezvous_elliptic();
 
+/// Synodic period of the circular Earth (a = 1) and Mars (a = 1.524),
+/// 2 pi / (n_earth - n_mars) = 13.4119568498 TU (2.1346 years).
+[[nodiscard]] double earth_mars_synodic_period();
+
 /// Earth-Mars synodic cycler with swingbys (thesis III.D.3, Tables 5 and 6): two
 /// phases joined by a Mars swingby knot, one synodic period in all, closed by an
 /// Earth swingby onto the next cycle's departure; Mayer cost V_inf(Mars) + V_inf(Earth).
