@@ -3,13 +3,13 @@
 // agrees to T (absolute), 1 otherwise.
 
 #include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/generator/solution_compare.hpp"
 #include "ocpaudit/importers/solution_reader.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <exception>
 
 int main(int argc, char** argv)
 {
@@ -20,7 +20,7 @@ int main(int argc, char** argv)
     app.add_option("candidate", candidate, "The regenerated file")->required();
     app.add_option("--tolerance", tolerance, "Largest absolute difference accepted")->check(CLI::NonNegativeNumber);
     CLI11_PARSE(app, argc, argv);
-    try {
+    return ocpaudit::run_tool([&] {
         const auto diff = ocpaudit::generator::compare_solutions(ocpaudit::read_solution_in_process(reference),
                                                                  ocpaudit::read_solution_in_process(candidate));
         if (!diff.same_layout) fmt::print("layout differs: {}\n", diff.layout_note);
@@ -35,11 +35,5 @@ int main(int argc, char** argv)
         fmt::print("{}: max |difference| {:.3e}, tolerance {:.1e}\n", ok ? "agree" : "DIFFER", diff.max_abs(),
                    tolerance);
         return ok ? 0 : 1;
-    } catch (const ocpaudit::input_error& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-        return 3;
-    }
+    });
 }

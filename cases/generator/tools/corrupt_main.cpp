@@ -2,6 +2,7 @@
 // Writes a copy of a solution file with one deliberate defect (corruption.hpp).
 
 #include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/generator/corruption.hpp"
 #include "ocpaudit/importers/solution_reader.hpp"
 #include "ocpaudit/importers/solution_writer.hpp"
@@ -9,7 +10,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <exception>
 
 namespace gen = ocpaudit::generator;
 
@@ -27,7 +27,7 @@ int main(int argc, char** argv)
     app.add_option("corruption", name, help)->required()->check(CLI::IsMember(names));
     app.add_option("output", output, "Corrupted copy to write")->required();
     CLI11_PARSE(app, argc, argv);
-    try {
+    return ocpaudit::run_tool([&] {
         const gen::corruption& c = gen::find_corruption(name);
         ocpaudit::solution sol = ocpaudit::read_solution_in_process(input);
         c.apply(sol);
@@ -35,11 +35,5 @@ int main(int argc, char** argv)
         ocpaudit::write_solution(output, sol);
         fmt::print("wrote {} ({} of {})\n", output, c.name, input);
         return 0;
-    } catch (const ocpaudit::input_error& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-        return 3;
-    }
+    });
 }

@@ -3,6 +3,7 @@
 // writes the extremal, sampled at LGL nodes, as a version-1 solution file.
 
 #include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/core/units.hpp"
 #include "ocpaudit/generator/reference_solution.hpp"
 #include "ocpaudit/importers/solution_writer.hpp"
@@ -11,7 +12,6 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <exception>
 
 namespace gen = ocpaudit::generator;
 namespace units = ocpaudit::units;
@@ -33,7 +33,7 @@ int main(int argc, char** argv)
         ->check(CLI::Range(1e-16, 1e-6));
     CLI11_PARSE(app, argc, argv);
 
-    try {
+    return ocpaudit::run_tool([&] {
         const auto start = std::chrono::steady_clock::now();
         const gen::transfer_problem& problem = gen::find_transfer_problem(problem_id);
         gen::reference_settings settings;
@@ -87,11 +87,5 @@ int main(int argc, char** argv)
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         fmt::print("runtime: {:.2f} s\n", seconds);
         return 0;
-    } catch (const ocpaudit::input_error& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-        return 3;
-    }
+    });
 }

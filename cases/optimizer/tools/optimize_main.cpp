@@ -3,6 +3,7 @@
 // IPOPT and writes the solution (format version 1) with covector-mapped costates.
 
 #include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/core/units.hpp"
 #include "ocpaudit/importers/solution_writer.hpp"
 #include "ocpaudit/optimizer/minimum_lightness.hpp"
@@ -14,7 +15,6 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <exception>
 #include <map>
 
 namespace {
@@ -84,7 +84,7 @@ int main(int argc, char** argv)
     CLI11_PARSE(app, argc, argv);
     settings.newton_hessian = !lbfgs;
     settings.costates = costates == "closure" ? opt::costate_estimate::closure : opt::costate_estimate::multipliers;
-    try {
+    return ocpaudit::run_tool([&] {
         if (problem_name == "minimum-beta-cycler") {
             const auto m = opt::minimum_lightness_cycler(settings);
             for (const auto& st : m.steps)
@@ -127,11 +127,5 @@ int main(int argc, char** argv)
         if (!r.converged || r.phases.empty()) return 1;
         ocpaudit::write_solution(output, opt::to_solution(problem, settings, r));
         return 0;
-    } catch (const ocpaudit::input_error& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-        return 3;
-    }
+    });
 }
