@@ -51,16 +51,8 @@ if(OCPAUDIT_BUILD_TESTS)
     string(REPLACE "/" "." tag "${file}")
     string(REPLACE ".h5" "" tag "${tag}")
     string(REPLACE "/" "_" regenerated "${file}")
-    set(regenerated ${regenerated_dir}/${regenerated})
-    add_test(NAME generator.regenerate.${tag}
-      COMMAND ocpaudit_generate ${problem} --nodes ${nodes} --output ${regenerated})
-    add_test(NAME generator.reproduce.${tag}
-      COMMAND ocpaudit_compare_solutions ${PROJECT_SOURCE_DIR}/cases/${file} ${regenerated}
-              --tolerance ${ocpaudit_reproduction_tolerance})
-    set_tests_properties(generator.regenerate.${tag} PROPERTIES
-      LABELS generator TIMEOUT 120 FIXTURES_SETUP generator_${tag})
-    set_tests_properties(generator.reproduce.${tag} PROPERTIES
-      LABELS generator TIMEOUT 60 FIXTURES_REQUIRED generator_${tag})
+    ocpaudit_add_reproduction(generator regenerate ${tag} ${file} ${regenerated_dir}/${regenerated}
+      ${ocpaudit_reproduction_tolerance} generator 120 ocpaudit_generate ${problem} --nodes ${nodes})
   endforeach()
 
   add_executable(test_generator

@@ -60,16 +60,8 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
     list(GET fields 4 labels)
     separate_arguments(options UNIX_COMMAND "${options}")
     get_filename_component(stem ${file} NAME_WE)
-    set(rerun ${rerun_dir}/${stem}.h5)
-    add_test(NAME optimizer.rerun.${stem}
-      COMMAND ocpaudit_optimize ${problem} ${options} --output ${rerun})
-    add_test(NAME optimizer.reproduce.${stem}
-      COMMAND ocpaudit_compare_solutions ${PROJECT_SOURCE_DIR}/cases/${file} ${rerun}
-              --tolerance ${ocpaudit_optimizer_tolerance})
-    set_tests_properties(optimizer.rerun.${stem} PROPERTIES
-      LABELS "${labels}" TIMEOUT ${timeout} FIXTURES_SETUP optimizer_${stem})
-    set_tests_properties(optimizer.reproduce.${stem} PROPERTIES
-      LABELS "${labels}" TIMEOUT 60 FIXTURES_REQUIRED optimizer_${stem})
+    ocpaudit_add_reproduction(optimizer rerun ${stem} ${file} ${rerun_dir}/${stem}.h5
+      ${ocpaudit_optimizer_tolerance} "${labels}" ${timeout} ocpaudit_optimize ${problem} ${options})
   endforeach()
 endif()
 
