@@ -14,7 +14,7 @@ add_library(ocpaudit::optimizer ALIAS ocpaudit_optimizer)
 target_include_directories(ocpaudit_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ocpaudit_optimizer
   PUBLIC ocpaudit::core
-  PRIVATE ocpaudit::mission
+  PRIVATE ocpaudit::mission ocpaudit::propagator
   PRIVATE PkgConfig::IPOPT fmt::fmt)
 
 add_executable(ocpaudit_optimize tools/optimize_main.cpp)
@@ -35,7 +35,8 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # 1e4). The knotted runs (ps_rendezvous_2x30, ps_cycler_2x30) are NOT rerun: with
   # tol 1e-11 they land on other local optima (rendezvous 8.2685 TU instead of
   # 6.9959, a collapsed first segment; cycler 0.1208826 instead of 0.1208788 VU with
-  # other knot times), so a rerun there would test IPOPT's path, not the optimizer;
+  # other knot times; a rounding-level change of the warm start's interpolation
+  # moved the cycler too), so a rerun there would test IPOPT's path, not the optimizer;
   # their committed files are still gated by their case verdicts.
   set(ocpaudit_optimizer_tolerance 1e-5)
   # problem | optimizer options | committed file | timeout (s) | labels

@@ -2,6 +2,7 @@
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/lgl.hpp"
+#include "ocpaudit/propagator/interpolant.hpp"
 
 #include <fmt/format.h>
 
@@ -94,32 +95,14 @@ namespace ocpaudit::optimizer {
 
 ps_phase_result interpolate_phase(const ps_phase_result& phase, const Eigen::VectorXd& times)
 {
-    const auto n = phase.time.size();
-    const double t0 = phase.time(0), tf = phase.time(n - 1);
-    const Eigen::VectorXd tau = (2.0 * phase.time.array() - (t0 + tf)) / (tf - t0);
-    const Eigen::VectorXd bw = barycentric_weights(tau);
+    const auto nx = phase.states.cols();
+    Eigen::MatrixXd values(phase.time.size(), nx + phase.controls.cols());
+    values << phase.states, phase.controls;
+    const Eigen::MatrixXd at = barycentric_lagrange(phase.time, std::move(values)).evaluate_many(times);
     ps_phase_result out;
     out.time = times;
-    out.states.resize(times.size(), phase.states.cols());
-    out.controls.resize(times.size(), phase.controls.cols());
-    for (Eigen::Index k = 0; k < times.size(); ++k) {
-        const double x = (2.0 * times(k) - (t0 + tf)) / (tf - t0);
-        Eigen::VectorXd c(n);
-        Eigen::Index exact = -1;
-        for (Eigen::Index i = 0; i < n; ++i) {
-            const double d = x - tau(i);
-            if (d == 0.0) exact = i;
-            c(i) = d == 0.0 ? 0.0 : bw(i) / d;
-        }
-        if (exact >= 0) {
-            c.setZero();
-            c(exact) = 1.0;
-        } else {
-            c /= c.sum();
-        }
-        out.states.row(k) = c.transpose() * phase.states;
-        out.controls.row(k) = c.transpose() * phase.controls;
-    }
+    out.states = at.leftCols(nx);
+    out.controls = at.rightCols(at.cols() - nx);
     return out;
 }
 
