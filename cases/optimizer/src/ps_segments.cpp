@@ -11,28 +11,41 @@
 
 namespace ocpaudit::optimizer {
 
-ps_problem segmented(const ps_problem& problem, int segments)
+namespace {
+
+/// segmented() and meshed(): phase p split at the fractions @p cuts[p] of its
+/// duration (the guesses split there); with @p fixed the knots stay at those
+/// fractions, otherwise their times are free.
+ps_problem split_phases(const ps_problem& problem, const std::vector<std::vector<double>>& cuts, bool fixed)
 {
-    if (segments < 1) throw_input_error("segments", std::to_string(segments), "at least 1");
-    if (segments == 1) return problem;
     const int phases = static_cast<int>(problem.phases.size());
     const int nx = phases > 0 ? static_cast<int>(problem.phases[0].guess_x0.size()) : 0;
+    std::vector<int> first(static_cast<std::size_t>(phases) + 1, 0); // first segment of each phase
+    for (int p = 0; p < phases; ++p)
+        first[static_cast<std::size_t>(p) + 1] = first[static_cast<std::size_t>(p)] +
+                                                 static_cast<int>(cuts[static_cast<std::size_t>(p)].size()) + 1;
+    if (first.back() == phases) return problem;
     ps_problem out = problem;
     out.phases.clear();
     out.knots.clear();
     for (int p = 0; p < phases; ++p) {
         const auto& ph = problem.phases[static_cast<std::size_t>(p)];
+        std::vector<double> edges{0.0};
+        edges.insert(edges.end(), cuts[static_cast<std::size_t>(p)].begin(), cuts[static_cast<std::size_t>(p)].end());
+        edges.push_back(1.0);
+        const int segments = static_cast<int>(edges.size()) - 1;
         for (int s = 0; s < segments; ++s) {
             ps_phase seg = ph;
-            seg.name = fmt::format("{}.{}", ph.name, s);
-            const double a = static_cast<double>(s) / segments, b = static_cast<double>(s + 1) / segments;
+            seg.name = segments == 1 ? ph.name : fmt::format("{}.{}", ph.name, s);
+            const double a = edges[static_cast<std::size_t>(s)], b = edges[static_cast<std::size_t>(s) + 1];
             seg.guess_x0 = ph.guess_x0 + a * (ph.guess_xf - ph.guess_x0);
             seg.guess_xf = ph.guess_x0 + b * (ph.guess_xf - ph.guess_x0);
             seg.guess_t0 = ph.guess_t0 + a * (ph.guess_tf - ph.guess_t0);
             seg.guess_tf = ph.guess_t0 + b * (ph.guess_tf - ph.guess_t0);
             // NOTE: the phase's duration bounds move to an event over the whole
-            // phase; a segment only has to keep a positive length.
-            seg.duration_lower = 1e-2;
+            // phase; a segment only has to keep a positive length (on a fixed
+            // mesh its fraction keeps it).
+            seg.duration_lower = fixed ? 0.0 : 1e-2;
             if (s > 0) {
                 seg.t0_lower = ph.t0_lower;
                 seg.t0_upper = ph.t0_upper + ph.duration_upper;
@@ -45,38 +58,46 @@ ps_problem segmented(const ps_problem& problem, int segments)
     for (int p = 0; p < phases; ++p) {
         const auto& ph = problem.phases[static_cast<std::size_t>(p)];
         out.constraints.push_back({fmt::format("duration_{}", ph.name), ph.duration_lower, ph.duration_upper});
+        const int segments = first[static_cast<std::size_t>(p) + 1] - first[static_cast<std::size_t>(p)];
         for (int s = 0; s + 1 < segments; ++s) {
             for (int j = 0; j < nx; ++j)
                 out.constraints.push_back({fmt::format("segment_{}_{}_x{}", ph.name, s, j), 0.0, 0.0});
             out.constraints.push_back({fmt::format("segment_{}_{}_t", ph.name, s), 0.0, 0.0});
+            if (fixed) out.constraints.push_back({fmt::format("segment_{}_{}_fraction", ph.name, s), 0.0, 0.0});
         }
     }
     const int stride = 2 * nx + 2;
     // The original boundary vector: phase p's start from its first segment, its end
     // from its last, then the parameters.
-    const auto original = [phases, segments, nx, stride](const ad_boundary& z) {
+    const auto original = [phases, first, nx, stride](const ad_boundary& z) {
         std::vector<ad_scalar> zo;
         zo.reserve(static_cast<std::size_t>(phases * stride));
         for (int p = 0; p < phases; ++p) {
-            const int first = p * segments, last = first + segments - 1;
-            for (int j = 0; j < nx; ++j) zo.push_back(z.x0(first, j));
+            const int a = first[static_cast<std::size_t>(p)], last = first[static_cast<std::size_t>(p) + 1] - 1;
+            for (int j = 0; j < nx; ++j) zo.push_back(z.x0(a, j));
             for (int j = 0; j < nx; ++j) zo.push_back(z.xf(last, j));
-            zo.push_back(z.t0(first));
+            zo.push_back(z.t0(a));
             zo.push_back(z.tf(last));
         }
         return zo;
     };
     const auto n_params = problem.free_parameters.size();
-    out.events = [events = problem.events, original, phases, segments, nx, n_params](const ad_boundary& z) {
+    out.events = [events = problem.events, original, phases, first, nx, n_params, cuts,
+                  fixed](const ad_boundary& z) {
         auto zo = original(z);
         for (std::size_t i = 0; i < n_params; ++i) zo.push_back(z.parameter(static_cast<int>(i)));
         auto e = events ? events(ad_boundary(zo, phases, nx)) : std::vector<ad_scalar>{};
         for (int p = 0; p < phases; ++p) {
-            const int first = p * segments, last = first + segments - 1;
-            e.push_back(z.tf(last) - z.t0(first));
-            for (int s = first; s < last; ++s) {
+            const int a = first[static_cast<std::size_t>(p)], last = first[static_cast<std::size_t>(p) + 1] - 1;
+            e.push_back(z.tf(last) - z.t0(a));
+            for (int s = a; s < last; ++s) {
                 for (int j = 0; j < nx; ++j) e.push_back(z.x0(s + 1, j) - z.xf(s, j));
                 e.push_back(z.t0(s + 1) - z.tf(s));
+                // A fixed mesh: the knot at its fraction of the phase's duration.
+                if (fixed)
+                    e.push_back(z.tf(s) - z.t0(a) -
+                                cuts[static_cast<std::size_t>(p)][static_cast<std::size_t>(s - a)] *
+                                    (z.tf(last) - z.t0(a)));
             }
         }
         return e;
@@ -87,6 +108,29 @@ ps_problem segmented(const ps_problem& problem, int segments)
         return objective(ad_boundary(zo, phases, nx));
     };
     return out;
+}
+
+} // namespace
+
+ps_problem segmented(const ps_problem& problem, int segments)
+{
+    if (segments < 1) throw_input_error("segments", std::to_string(segments), "at least 1");
+    std::vector<double> uniform;
+    for (int s = 1; s < segments; ++s) uniform.push_back(static_cast<double>(s) / segments);
+    return split_phases(problem, std::vector<std::vector<double>>(problem.phases.size(), uniform), false);
+}
+
+ps_problem meshed(const ps_problem& problem, const std::vector<std::vector<double>>& fractions)
+{
+    if (fractions.size() != problem.phases.size())
+        throw_input_error("mesh", fmt::format("{} fraction lists", fractions.size()),
+                          fmt::format("{} (one per phase)", problem.phases.size()));
+    for (std::size_t p = 0; p < fractions.size(); ++p)
+        for (std::size_t i = 0; i < fractions[p].size(); ++i)
+            if (!(fractions[p][i] > (i == 0 ? 0.0 : fractions[p][i - 1])) || !(fractions[p][i] < 1.0))
+                throw_input_error(fmt::format("mesh of phase {}, fraction {}", p, i), fmt::format("{}", fractions[p][i]),
+                                  "ascending fractions strictly inside (0, 1)");
+    return split_phases(problem, fractions, true);
 }
 
 } // namespace ocpaudit::optimizer

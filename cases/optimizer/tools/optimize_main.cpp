@@ -51,6 +51,7 @@ int main(int argc, char** argv)
     int segments = 1;
     int knot_nodes = 0;
     std::vector<double> knot_times;
+    std::vector<double> mesh;
     bool lbfgs = false;
     std::string costates = "closure";
     app.add_option("problem", problem_name,
@@ -64,6 +65,10 @@ int main(int argc, char** argv)
     app.add_option("--segments", segments,
                    "Split every phase into this many segments joined by continuous knots at free times")
         ->check(CLI::Range(1, 50));
+    app.add_option("--mesh", mesh,
+                   "Split every phase on a fixed mesh: knots at these fractions of its duration (ascending, "
+                   "inside (0, 1)); instead of --segments")
+        ->excludes("--segments");
     app.add_option("--knot-from-nodes", knot_nodes,
                    "With --segments S: solve one segment with this many nodes first and put the knots where "
                    "the control variation is equidistributed (pseudospectral knotting)")
@@ -102,7 +107,7 @@ int main(int argc, char** argv)
             return 0;
         }
         const auto base = opt::problem_by_name(problem_name);
-        const auto problem = opt::segmented(base, segments);
+        const auto problem = mesh.empty() ? opt::segmented(base, segments) : opt::meshed(base, std::vector<std::vector<double>>(base.phases.size(), mesh));
         opt::ps_result warm;
         const bool warm_started = warm_nodes > 0 || knot_nodes > 0;
         if (knot_nodes > 0) {
@@ -112,8 +117,15 @@ int main(int argc, char** argv)
             print_result(base, coarse, knot_nodes);
             if (!coarse.converged) return 1;
             std::vector<std::vector<double>> knots;
-            for (const auto& ph : coarse.phases)
-                knots.push_back(knot_times.empty() ? opt::equidistributed_knots(ph, segments) : knot_times);
+            for (const auto& ph : coarse.phases) {
+                if (!mesh.empty()) {
+                    const double t0 = ph.time(0), tf = ph.time(ph.time.size() - 1);
+                    auto& k = knots.emplace_back();
+                    for (const double f : mesh) k.push_back(t0 + f * (tf - t0));
+                } else {
+                    knots.push_back(knot_times.empty() ? opt::equidistributed_knots(ph, segments) : knot_times);
+                }
+            }
             warm = opt::split_result(coarse, knots, settings.nodes);
         } else if (warm_nodes > 0) {
             auto coarse = settings;

@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace ocpaudit::optimizer {
 
 /// @p problem with every phase split into @p segments (>= 1; 1 returns it unchanged).
@@ -18,6 +20,14 @@ namespace ocpaudit::optimizer {
 /// split in equal times; each segment lasts at least 1e-2 TU.
 /// @throws input_error for segments < 1.
 [[nodiscard]] ps_problem segmented(const ps_problem& problem, int segments);
+
+/// @p problem with every phase split on a fixed mesh: phase p gets a knot at each of
+/// @p fractions[p] (ascending, strictly inside (0, 1)) of its duration, so the
+/// segment boundaries move with t0 and tf but are not free (mesh intervals in the
+/// manner of GPOPS-II; no segment can collapse). Segments are numbered phase by
+/// phase; a phase with no fractions stays one segment.
+/// @throws input_error for a list per phase missing, or fractions not ascending inside (0, 1).
+[[nodiscard]] ps_problem meshed(const ps_problem& problem, const std::vector<std::vector<double>>& fractions);
 
 /// States and controls of @p phase (its LGL nodes) at @p times by barycentric
 /// Lagrange interpolation; rows of the returned phase follow @p times.
