@@ -46,6 +46,7 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
     "earth-mars-flyby|--nodes 40|earth_mars_flyby/ps_flyby_40.h5|60|optimizer"
     "earth-mars-rendezvous|--nodes 16|earth_mars_rendezvous/ps_rendezvous_16.h5|60|optimizer"
     "earth-mars-rendezvous|--nodes 40|earth_mars_rendezvous/ps_rendezvous_40.h5|60|optimizer"
+    "earth-mars-rendezvous|--nodes 20 --segments 4 --knot-from-nodes 40 --fixed-knots|earth_mars_rendezvous/ps_rendezvous_mesh_4x20.h5|60|optimizer"
     "earth-mars-earth-rendezvous|--nodes 60|earth_mars_earth_rendezvous/ps_double_rendezvous_60.h5|120|optimizer"
     "earth-mars-earth-stay|--nodes 60|earth_mars_earth_stay/ps_stay_60.h5|120|optimizer"
     "earth-mars-flyby-elliptic|--nodes 40|earth_mars_flyby_elliptic/ps_flyby_elliptic_40.h5|60|optimizer"

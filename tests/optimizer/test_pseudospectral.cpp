@@ -8,7 +8,10 @@
 //   2 dtheta + n_M s = 2 T + s - 2 pi  =>  s = (2 dtheta - 2 T + 2 pi) / (1 - n_M);
 // - time reversal: the no-stay double rendezvous is symmetric (equal legs, states
 //   mirrored, controls antisymmetric, thesis Table 4);
-// - segmenting a smooth phase changes nothing (flyby, two segments).
+// - segmenting a smooth phase changes nothing (flyby, two segments);
+// - a fixed mesh placed by equidistribution resolves the rendezvous's control swing:
+//   the indirect extremal's tf and lambda(0) (cases/generator) to 1e-9;
+// - the Legendre tail: zero for a polynomial of degree N - 3, exactly 1 for P_{N-1}.
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/lgl.hpp"
@@ -21,6 +24,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace opt = ocpaudit::optimizer;
 
@@ -156,6 +160,65 @@ TEST(pseudospectral, equidistributed_knots_find_a_control_step)
     while (ph.time(k + 1) < 3.0) ++k;
     EXPECT_GE(knots[0], ph.time(k));
     EXPECT_LE(knots[0], ph.time(k + 1));
+}
+
+// NOTE: measured: tf +1.3e-11 TU, lambda(0) 3.7e-10 of max |lambda| (the indirect
+// extremal's own accuracy is ~1e-10); 1e-9 keeps a decade. One polynomial with the
+// same 80 nodes in all misses tf by 2.5e-3 (README).
+TEST(pseudospectral, fixed_mesh_from_equidistributed_knots_resolves_the_rendezvous_swing)
+{
+    const auto base = opt::earth_mars_rendezvous();
+    opt::ps_settings coarse_settings;
+    coarse_settings.nodes = 40;
+    const auto coarse = opt::solve_pseudospectral(base, coarse_settings);
+    ASSERT_TRUE(coarse.converged) << coarse.status;
+    const std::vector<std::vector<double>> knots{opt::equidistributed_knots(coarse.phases[0], 4)};
+    const auto fractions = opt::knot_fractions(coarse, knots);
+    const auto warm = opt::split_result(coarse, knots, 20);
+    opt::ps_settings s;
+    s.nodes = 20;
+    const auto r = opt::solve_pseudospectral(opt::meshed(base, fractions), s, &warm);
+    ASSERT_TRUE(r.converged) << r.status;
+    ASSERT_EQ(r.phases.size(), 4u);
+    const auto ref = ocpaudit::read_solution_in_process(std::string(OCPAUDIT_CASES_DIR) +
+                                                        "/earth_mars_rendezvous/rendezvous_60.h5");
+    const auto& lref = *ref.phases[0].costates;
+    const double tf_ref = ref.phases[0].tf();
+    const double tf = r.phases[3].time(19);
+    EXPECT_NEAR(tf, tf_ref, 1e-9);
+    EXPECT_LT((r.phases[0].costates.row(0) - lref.row(0)).cwiseAbs().maxCoeff() / lref.cwiseAbs().maxCoeff(), 1e-9);
+    // The knots stayed at their fractions of the duration (a fixed mesh).
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.phases[k].time(19), fractions[0][k] * tf, 1e-12) << "knot " << k;
+}
+
+TEST(pseudospectral, meshed_rejects_fractions_outside_the_phase_or_unordered)
+{
+    const auto base = opt::earth_mars_flyby();
+    for (const auto& bad : {std::vector<double>{0.5, 0.4}, std::vector<double>{0.0}, std::vector<double>{1.0}})
+        EXPECT_THROW((void)opt::meshed(base, {bad}), ocpaudit::input_error);
+    EXPECT_THROW((void)opt::meshed(base, {{0.5}, {0.5}}), ocpaudit::input_error) << "one list per phase";
+    EXPECT_EQ(opt::meshed(base, {{0.25, 0.5}}).phases.size(), 3u);
+}
+
+TEST(pseudospectral, legendre_tail_is_zero_below_degree_n_minus_2_and_one_for_the_last_polynomial)
+{
+    const int n = 12;
+    opt::ps_phase_result ph;
+    ph.time = ocpaudit::lgl_times(n, 2.0, 5.0);
+    const Eigen::VectorXd tau = ocpaudit::lgl_nodes(n);
+    ph.states.resize(n, 2);
+    ph.controls.resize(n, 1);
+    for (int k = 0; k < n; ++k) {
+        ph.states(k, 0) = 0.3 * ocpaudit::legendre(n - 3, tau(k)) + 0.7 * tau(k);
+        ph.states(k, 1) = 1.0 + 0.2 * ocpaudit::legendre(2, tau(k));
+        ph.controls(k, 0) = ocpaudit::legendre(1, tau(k));
+    }
+    // NOTE: 1e-13: the discrete transform sums n products of O(1) values.
+    EXPECT_LT(opt::legendre_tail(ph), 1e-13);
+    for (int k = 0; k < n; ++k) ph.controls(k, 0) = ocpaudit::legendre(n - 1, tau(k));
+    EXPECT_NEAR(opt::legendre_tail(ph), 1.0, 1e-12) << "c_{N-1} = 1, max |P_{N-1}| = 1";
+    ph.time = ocpaudit::lgl_times(2, 0.0, 1.0);
+    EXPECT_THROW((void)opt::legendre_tail(ph), ocpaudit::input_error);
 }
 
 TEST(pseudospectral, unknown_problem_names_the_known_ones)

@@ -6,6 +6,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <string>
 #include <utility>
 
@@ -194,6 +197,48 @@ ps_result split_result(const ps_result& coarse, const std::vector<std::vector<do
         }
     }
     return out;
+}
+
+std::vector<std::vector<double>> knot_fractions(const ps_result& coarse, const std::vector<std::vector<double>>& knots)
+{
+    if (knots.size() != coarse.phases.size())
+        throw_input_error("knots", fmt::format("{} phase lists", knots.size()),
+                          fmt::format("{} (one per phase)", coarse.phases.size()));
+    std::vector<std::vector<double>> fractions;
+    for (std::size_t p = 0; p < knots.size(); ++p) {
+        const auto& ph = coarse.phases[p];
+        const double t0 = ph.time(0), tf = ph.time(ph.time.size() - 1);
+        auto& f = fractions.emplace_back();
+        for (const double t : knots[p]) f.push_back((t - t0) / (tf - t0));
+    }
+    return fractions;
+}
+
+double legendre_tail(const ps_phase_result& segment)
+{
+    const int n = static_cast<int>(segment.time.size());
+    if (n < 3) throw_input_error("segment", fmt::format("{} nodes", n), "at least 3 for a Legendre tail");
+    const Eigen::VectorXd tau = lgl_nodes(n);
+    const Eigen::VectorXd w = lgl_weights(n);
+    // Discrete Legendre coefficients of the interpolant: c_k = sum_i w_i v_i P_k(tau_i) / g_k
+    // with g_k = 2 / (2k + 1), and g_{n-1} = 2 / (n - 1) for the last one (its LGL
+    // quadrature norm).
+    Eigen::VectorXd p_last(n), p_before(n);
+    for (int i = 0; i < n; ++i) {
+        p_last(i) = w(i) * legendre(n - 1, tau(i)) * (n - 1) / 2.0;
+        p_before(i) = w(i) * legendre(n - 2, tau(i)) * (2.0 * (n - 2) + 1.0) / 2.0;
+    }
+    double worst = 0.0;
+    const auto measure = [&](const Eigen::MatrixXd& values) {
+        for (Eigen::Index j = 0; j < values.cols(); ++j) {
+            const double scale = std::max(1.0, values.col(j).cwiseAbs().maxCoeff());
+            const double tail = std::abs(p_last.dot(values.col(j))) + std::abs(p_before.dot(values.col(j)));
+            worst = std::max(worst, tail / scale);
+        }
+    };
+    measure(segment.states);
+    measure(segment.controls);
+    return worst;
 }
 
 } // namespace ocpaudit::optimizer

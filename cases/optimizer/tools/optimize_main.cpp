@@ -32,8 +32,9 @@ void print_result(const ocpaudit::optimizer::ps_problem& problem, const ocpaudit
         fmt::print("  phase {} '{}': t in [{:.10f}, {:.10f}] TU ({:.4f} d), theta {:.6f} -> {:.6f} rad\n", p,
                    problem.phases[p].name, ph.time(0), ph.time(last), units::tu_days() * (ph.time(last) - ph.time(0)),
                    ph.states(0, 1), ph.states(last, 1));
-        fmt::print("    lambda(t0) = ({:.6f}, {:.6f}, {:.6f}, {:.6f}), H in [{:.3e}, {:.3e}]\n", l0(0), l0(1), l0(2),
-                   l0(3), ph.hamiltonian.minCoeff(), ph.hamiltonian.maxCoeff());
+        fmt::print("    lambda(t0) = ({:.6f}, {:.6f}, {:.6f}, {:.6f}), H in [{:.3e}, {:.3e}], Legendre tail {:.1e}\n",
+                   l0(0), l0(1), l0(2), l0(3), ph.hamiltonian.minCoeff(), ph.hamiltonian.maxCoeff(),
+                   ocpaudit::optimizer::legendre_tail(ph));
     }
     fmt::print("  max constraint violation {:.2e}; closure residual {:.2e} (multiplier estimate {:.2e})\n",
                r.max_violation, r.closure_residual, r.closure_residual_multipliers);
@@ -52,6 +53,7 @@ int main(int argc, char** argv)
     int knot_nodes = 0;
     std::vector<double> knot_times;
     std::vector<double> mesh;
+    bool fixed_knots = false;
     bool lbfgs = false;
     std::string costates = "closure";
     app.add_option("problem", problem_name,
@@ -73,6 +75,9 @@ int main(int argc, char** argv)
                    "With --segments S: solve one segment with this many nodes first and put the knots where "
                    "the control variation is equidistributed (pseudospectral knotting)")
         ->check(CLI::Range(3, 400));
+    app.add_flag("--fixed-knots", fixed_knots,
+                 "With --segments S --knot-from-nodes M: keep the knots found at their fractions of each phase's "
+                 "duration (a fixed mesh, meshed()) instead of free times");
     app.add_option("--knot-time", knot_times, "With --knot-from-nodes: these knot times (TU, S - 1 of them, single-phase problems)");
     app.add_option("--tol", settings.tolerance, "IPOPT tol")->check(CLI::PositiveNumber);
     app.add_option("--constr-viol-tol", settings.constraint_tolerance, "IPOPT constr_viol_tol")
@@ -107,7 +112,9 @@ int main(int argc, char** argv)
             return 0;
         }
         const auto base = opt::problem_by_name(problem_name);
-        const auto problem = mesh.empty() ? opt::segmented(base, segments) : opt::meshed(base, std::vector<std::vector<double>>(base.phases.size(), mesh));
+        auto problem = mesh.empty()
+                           ? opt::segmented(base, segments)
+                           : opt::meshed(base, std::vector<std::vector<double>>(base.phases.size(), mesh));
         opt::ps_result warm;
         const bool warm_started = warm_nodes > 0 || knot_nodes > 0;
         if (knot_nodes > 0) {
@@ -127,6 +134,7 @@ int main(int argc, char** argv)
                 }
             }
             warm = opt::split_result(coarse, knots, settings.nodes);
+            if (fixed_knots) problem = opt::meshed(base, opt::knot_fractions(coarse, knots));
         } else if (warm_nodes > 0) {
             auto coarse = settings;
             coarse.nodes = warm_nodes;

@@ -46,4 +46,17 @@ namespace ocpaudit::optimizer {
 [[nodiscard]] ps_result split_result(const ps_result& coarse, const std::vector<std::vector<double>>& knots,
                                      int nodes);
 
+/// The fractions of each phase's duration at which @p knots (times, per phase of
+/// @p coarse, as split_result takes them) lie: a fixed mesh for meshed().
+[[nodiscard]] std::vector<std::vector<double>> knot_fractions(const ps_result& coarse,
+                                                              const std::vector<std::vector<double>>& knots);
+
+/// The largest relative Legendre tail of @p segment: over its states and controls,
+/// (|c_{N-2}| + |c_{N-1}|) / max(1, max |value|), c the Legendre coefficients of the
+/// degree N - 1 interpolant at its N LGL nodes. An a posteriori resolution estimate
+/// (a resolved smooth function has spectrally decaying coefficients; Gong, Ross and
+/// Fahroo's spectral algorithm).
+/// @throws input_error for fewer than 3 nodes.
+[[nodiscard]] double legendre_tail(const ps_phase_result& segment);
+
 } // namespace ocpaudit::optimizer
