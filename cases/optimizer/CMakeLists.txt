@@ -40,7 +40,8 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # their committed files are still gated by their case verdicts.
   set(ocpaudit_optimizer_tolerance 1e-5)
   # problem | optimizer options | committed file | timeout (s) | labels
-  # NOTE: every run takes under 3 s on this machine (README.md has the figures).
+  # NOTE: every run takes under 3 s on this machine but the refined 10-phase double
+  # rendezvous (~16 s; README.md has the figures).
   set(ocpaudit_optimizer_files
     "earth-mars-flyby|--nodes 16|earth_mars_flyby/ps_flyby_16.h5|60|optimizer"
     "earth-mars-flyby|--nodes 40|earth_mars_flyby/ps_flyby_40.h5|60|optimizer"
@@ -48,6 +49,7 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
     "earth-mars-rendezvous|--nodes 40|earth_mars_rendezvous/ps_rendezvous_40.h5|60|optimizer"
     "earth-mars-rendezvous|--nodes 20 --segments 4 --knot-from-nodes 40 --fixed-knots|earth_mars_rendezvous/ps_rendezvous_mesh_4x20.h5|60|optimizer"
     "earth-mars-earth-rendezvous|--nodes 60|earth_mars_earth_rendezvous/ps_double_rendezvous_60.h5|120|optimizer"
+    "earth-mars-earth-rendezvous|--nodes 20 --segments 5 --knot-from-nodes 60 --fixed-knots --refine-nodes 1e-6 --refine-passes 2|earth_mars_earth_rendezvous_segmented/ps_double_rendezvous_5x20_refined.h5|120|optimizer"
     "earth-mars-earth-stay|--nodes 60|earth_mars_earth_stay/ps_stay_60.h5|120|optimizer"
     "earth-mars-flyby-elliptic|--nodes 40|earth_mars_flyby_elliptic/ps_flyby_elliptic_40.h5|60|optimizer"
     "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer")

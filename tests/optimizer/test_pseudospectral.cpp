@@ -11,6 +11,8 @@
 // - segmenting a smooth phase changes nothing (flyby, two segments);
 // - a fixed mesh placed by equidistribution resolves the rendezvous's control swing:
 //   the indirect extremal's tf and lambda(0) (cases/generator) to 1e-9;
+// - p refinement on that mesh from 12 nodes per segment ends with every segment's
+//   Legendre tail under its tolerance and the indirect tf;
 // - the Legendre tail: zero for a polynomial of degree N - 3, exactly 1 for P_{N-1}.
 
 #include "ocpaudit/core/input_error.hpp"
@@ -189,6 +191,38 @@ TEST(pseudospectral, fixed_mesh_from_equidistributed_knots_resolves_the_rendezvo
     EXPECT_LT((r.phases[0].costates.row(0) - lref.row(0)).cwiseAbs().maxCoeff() / lref.cwiseAbs().maxCoeff(), 1e-9);
     // The knots stayed at their fractions of the duration (a fixed mesh).
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.phases[k].time(19), fractions[0][k] * tf, 1e-12) << "knot " << k;
+}
+
+// NOTE: measured from 4 x 12 nodes: tails 3.2e-3 -> 6.7e-5 -> 8.2e-7 over three solves
+// (0.7 s), tf 6.9959290887 -> 6.9959289471; the indirect tf is met to 1e-10.
+TEST(pseudospectral, node_refinement_resolves_every_segment_of_the_rendezvous_mesh)
+{
+    auto base = opt::earth_mars_rendezvous();
+    opt::ps_settings coarse_settings;
+    coarse_settings.nodes = 40;
+    const auto coarse = opt::solve_pseudospectral(base, coarse_settings);
+    ASSERT_TRUE(coarse.converged) << coarse.status;
+    const std::vector<std::vector<double>> knots{opt::equidistributed_knots(coarse.phases[0], 4)};
+    auto problem = opt::meshed(base, opt::knot_fractions(coarse, knots));
+    const auto warm = opt::split_result(coarse, knots, 12);
+    opt::ps_settings s;
+    s.nodes = 12;
+    auto first = opt::solve_pseudospectral(problem, s, &warm);
+    ASSERT_TRUE(first.converged) << first.status;
+    opt::node_refinement refinement;
+    refinement.tolerance = 1e-6;
+    refinement.max_passes = 4;
+    const auto refined = opt::refine_nodes(problem, s, std::move(first), refinement);
+    ASSERT_TRUE(refined.resolved) << refined.passes.back().status;
+    ASSERT_GE(refined.passes.size(), 2u);
+    EXPECT_GT(refined.passes.front().worst_tail, refinement.tolerance) << "12 nodes do not resolve the swing";
+    EXPECT_LE(refined.passes.back().worst_tail, refinement.tolerance);
+    const auto& last = refined.result.phases.back();
+    EXPECT_NEAR(last.time(last.time.size() - 1), 6.9959289471, 1e-9);
+    for (std::size_t p = 0; p < problem.phases.size(); ++p)
+        EXPECT_EQ(problem.phases[p].nodes, refined.result.phases[p].time.size()) << "phase " << p;
+    refinement.growth = 1.0;
+    EXPECT_THROW((void)opt::refine_nodes(problem, s, refined.result, refinement), ocpaudit::input_error);
 }
 
 TEST(pseudospectral, meshed_rejects_fractions_outside_the_phase_or_unordered)

@@ -241,4 +241,58 @@ double legendre_tail(const ps_phase_result& segment)
     return worst;
 }
 
+node_refinement_result refine_nodes(ps_problem& problem, const ps_settings& settings, ps_result solved,
+                                    const node_refinement& refinement)
+{
+    if (!(refinement.tolerance > 0.0))
+        throw_input_error("node refinement tolerance", fmt::format("{}", refinement.tolerance), "a positive number");
+    if (!(refinement.growth > 1.0))
+        throw_input_error("node refinement growth", fmt::format("{}", refinement.growth), "more than 1");
+    node_refinement_result out;
+    out.result = std::move(solved);
+    for (int pass = 0;; ++pass) {
+        node_refinement_pass record{{}, 0.0, out.result.status, out.result.iterations, out.result.seconds,
+                                    out.result.objective};
+        bool grown = false, over = false;
+        for (std::size_t p = 0; p < out.result.phases.size(); ++p) {
+            const auto& ph = out.result.phases[p];
+            const int n = static_cast<int>(ph.time.size());
+            record.nodes.push_back(n);
+            const double tail = legendre_tail(ph);
+            record.worst_tail = std::max(record.worst_tail, tail);
+            auto& spec = problem.phases[p];
+            spec.nodes = n;
+            if (tail > refinement.tolerance) {
+                over = true;
+                const int more = std::min(refinement.max_nodes, static_cast<int>(std::ceil(refinement.growth * n)));
+                if (more > n) {
+                    spec.nodes = more;
+                    grown = true;
+                }
+            }
+        }
+        out.passes.push_back(std::move(record));
+        out.resolved = out.result.converged && !over;
+        if (!out.result.converged || !over || !grown || pass == refinement.max_passes) {
+            // NOTE: the phases keep the node counts of the solution returned.
+            for (std::size_t p = 0; p < out.result.phases.size(); ++p)
+                problem.phases[p].nodes = static_cast<int>(out.result.phases[p].time.size());
+            return out;
+        }
+        auto next = solve_pseudospectral(problem, settings, &out.result);
+        if (next.status != "Solve_Succeeded") {
+            // NOTE: a solve that only reaches IPOPT's acceptable level, or fails, on
+            // the finer mesh ends the refinement with the last solution that
+            // converged (measured: the double rendezvous's 68-node swing segments,
+            // 871 iterations, an edge-on local optimum).
+            out.passes.push_back({{}, 0.0, next.status, next.iterations, next.seconds, next.objective});
+            for (std::size_t p = 0; p < out.result.phases.size(); ++p)
+                problem.phases[p].nodes = static_cast<int>(out.result.phases[p].time.size());
+            out.resolved = false;
+            return out;
+        }
+        out.result = std::move(next);
+    }
+}
+
 } // namespace ocpaudit::optimizer

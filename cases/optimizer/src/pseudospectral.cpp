@@ -11,6 +11,7 @@
 #include <IpIpoptData.hpp>
 #include <IpTNLP.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
@@ -560,13 +561,16 @@ closure_system closure_of(ps_nlp& nlp, const solution_point& sp, int phases, int
 
 } // namespace
 
-std::string producer_text(const ps_settings& s, const std::string& status)
+std::string producer_text(const ps_settings& s, const std::string& status, const std::vector<int>& nodes)
 {
+    const bool uniform = std::all_of(nodes.begin(), nodes.end(), [&](int n) { return n == s.nodes; });
+    const auto node_text =
+        uniform ? fmt::format("{} LGL nodes per phase", s.nodes) : fmt::format("LGL nodes per phase {}", fmt::join(nodes, ", "));
     return fmt::format(
         "ocpaudit_optimize {}: Legendre pseudospectral (DIDO-style LGL collocation per phase, defects "
-        "D X - ((tf - t0)/2) f = 0), {} LGL nodes per phase, IPOPT 3.11 (MUMPS, exact sparse Jacobian, {}, "
+        "D X - ((tf - t0)/2) f = 0), {}, IPOPT 3.11 (MUMPS, exact sparse Jacobian, {}, "
         "tol {:g}, constr_viol_tol {:g}, IPOPT status {}); costates by the covector mapping lambda_k = -nu_k / w_k{}",
-        "0.2", s.nodes,
+        "0.2", node_text,
         s.newton_hessian ? "Hessian of the Lagrangian by central differences of the exact Jacobian"
                          : fmt::format("hessian_approximation limited-memory, history {}", s.lbfgs_history),
         s.tolerance, s.constraint_tolerance, status,
@@ -671,7 +675,9 @@ solution to_solution(const ps_problem& problem, const ps_settings& settings, con
     solution sol;
     sol.model = problem.model;
     sol.cost = problem.cost;
-    sol.producer = producer_text(settings, result.status);
+    std::vector<int> nodes;
+    for (const auto& ph : result.phases) nodes.push_back(static_cast<int>(ph.time.size()));
+    sol.producer = producer_text(settings, result.status, nodes);
     sol.parameters = problem.parameters;
     for (std::size_t p = 0; p < result.phases.size(); ++p) {
         const auto& r = result.phases[p];

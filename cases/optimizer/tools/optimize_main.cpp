@@ -54,6 +54,8 @@ int main(int argc, char** argv)
     std::vector<double> knot_times;
     std::vector<double> mesh;
     bool fixed_knots = false;
+    opt::node_refinement refinement;
+    refinement.tolerance = 0.0;
     bool lbfgs = false;
     std::string costates = "closure";
     app.add_option("problem", problem_name,
@@ -78,6 +80,13 @@ int main(int argc, char** argv)
     app.add_flag("--fixed-knots", fixed_knots,
                  "With --segments S --knot-from-nodes M: keep the knots found at their fractions of each phase's "
                  "duration (a fixed mesh, meshed()) instead of free times");
+    app.add_option("--refine-nodes", refinement.tolerance,
+                   "p refinement: give the segments whose Legendre tail exceeds this more nodes and solve again")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--refine-passes", refinement.max_passes, "Most solves of the p refinement")
+        ->check(CLI::Range(1, 20));
+    app.add_option("--refine-max-nodes", refinement.max_nodes, "Most nodes per segment in the p refinement")
+        ->check(CLI::Range(3, 400));
     app.add_option("--knot-time", knot_times, "With --knot-from-nodes: these knot times (TU, S - 1 of them, single-phase problems)");
     app.add_option("--tol", settings.tolerance, "IPOPT tol")->check(CLI::PositiveNumber);
     app.add_option("--constr-viol-tol", settings.constraint_tolerance, "IPOPT constr_viol_tol")
@@ -142,7 +151,21 @@ int main(int argc, char** argv)
             print_result(problem, warm, warm_nodes);
             if (!warm.converged) return 1;
         }
-        const auto r = opt::solve_pseudospectral(problem, settings, warm_started ? &warm : nullptr);
+        auto r = opt::solve_pseudospectral(problem, settings, warm_started ? &warm : nullptr);
+        if (refinement.tolerance > 0.0 && r.converged) {
+            print_result(problem, r, settings.nodes);
+            auto refined = opt::refine_nodes(problem, settings, std::move(r), refinement);
+            for (std::size_t i = 0; i < refined.passes.size(); ++i) {
+                const auto& ps = refined.passes[i];
+                fmt::print("  node refinement pass {}: {} after {} iterations in {:.3f} s, objective {:.10f}, nodes [{}], "
+                           "worst Legendre tail {:.2e}\n",
+                           i, ps.status, ps.iterations, ps.seconds, ps.objective, fmt::join(ps.nodes, ", "),
+                           ps.worst_tail);
+            }
+            fmt::print("node refinement: {}\n", refined.resolved ? "every segment within the tolerance"
+                                                                  : "NOT every segment within the tolerance");
+            r = std::move(refined.result);
+        }
         print_result(problem, r, settings.nodes);
         if (!r.converged || r.phases.empty()) return 1;
         ocpaudit::write_solution(output, opt::to_solution(problem, settings, r));

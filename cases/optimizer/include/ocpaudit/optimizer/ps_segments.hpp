@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 namespace ocpaudit::optimizer {
@@ -58,5 +59,41 @@ namespace ocpaudit::optimizer {
 /// Fahroo's spectral algorithm).
 /// @throws input_error for fewer than 3 nodes.
 [[nodiscard]] double legendre_tail(const ps_phase_result& segment);
+
+/// p refinement of a mesh: the segments whose Legendre tail is over @c tolerance get
+/// more nodes and the problem is solved again from the last solution; the segment
+/// boundaries do not move (so no segment can collapse onto a fast control swing).
+struct node_refinement {
+    /// Largest Legendre tail a segment may keep (see legendre_tail).
+    double tolerance = 1e-6;
+    int max_passes = 3;        ///< solves after the first
+    int max_nodes = 80;        ///< per segment
+    double growth = 1.5;       ///< a segment over the tolerance gets ceil(growth N) nodes
+};
+
+struct node_refinement_pass {
+    std::vector<int> nodes;    ///< per segment, of this solve
+    double worst_tail = 0.0;   ///< over its segments
+    std::string status;
+    int iterations = 0;
+    double seconds = 0.0;
+    double objective = 0.0;
+};
+
+struct node_refinement_result {
+    ps_result result;          ///< the last solve
+    std::vector<node_refinement_pass> passes; ///< the given solution first, then each solve
+    /// Every segment within the tolerance on a converged last solve.
+    bool resolved = false;
+};
+
+/// Refines @p solved, a converged solution of @p problem, by p refinement; on
+/// return the phases of @p problem carry the node counts of the last solve
+/// (ps_phase::nodes). A solve that does not end in Solve_Succeeded ends the
+/// refinement with the previous solution (resolved = false; the failed solve is the
+/// last pass, with no nodes and no tail).
+/// @throws input_error for a tolerance that is not positive or growth <= 1.
+[[nodiscard]] node_refinement_result refine_nodes(ps_problem& problem, const ps_settings& settings, ps_result solved,
+                                                  const node_refinement& refinement);
 
 } // namespace ocpaudit::optimizer

@@ -83,8 +83,10 @@ struct ps_result {
 /// hamiltonian, @producer).
 [[nodiscard]] solution to_solution(const ps_problem& problem, const ps_settings& settings, const ps_result& result);
 
-/// The @producer text: optimizer, transcription and IPOPT settings (no timings,
-/// so regenerated files are comparable).
-[[nodiscard]] std::string producer_text(const ps_settings& settings, const std::string& status);
+/// The @producer text: optimizer, transcription, the node counts of the phases
+/// (@p nodes; "N per phase" when all are settings.nodes) and IPOPT settings (no
+/// timings, so regenerated files are comparable).
+[[nodiscard]] std::string producer_text(const ps_settings& settings, const std::string& status,
+                                        const std::vector<int>& nodes);
 
 } // namespace ocpaudit::optimizer
