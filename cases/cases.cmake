@@ -40,7 +40,8 @@ set(ocpaudit_corrupted_variants
 set(ocpaudit_case_timeout 60)
 
 set(ocpaudit_case_names earth_mars_flyby earth_mars_rendezvous mars_earth_rendezvous
-  earth_mars_earth_rendezvous earth_mars_earth_rendezvous_segmented earth_mars_earth_stay earth_mars_flyby_elliptic
+  earth_mars_earth_rendezvous earth_mars_earth_rendezvous_segmented earth_mars_earth_stay
+  earth_mars_earth_stay_segmented earth_mars_flyby_elliptic
   earth_mars_rendezvous_elliptic synodic_cycler)
 
 if(NOT (TARGET ocpaudit AND TARGET ocpaudit_case_runner))
