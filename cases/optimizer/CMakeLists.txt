@@ -6,6 +6,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(ocpaudit_optimizer STATIC
   src/costate_closure.cpp
+  src/fixed_mesh.cpp
   src/minimum_lightness.cpp
   src/ps_problems.cpp
   src/ps_segments.cpp

@@ -6,6 +6,7 @@
 #include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/core/units.hpp"
 #include "ocpaudit/importers/solution_writer.hpp"
+#include "ocpaudit/optimizer/fixed_mesh.hpp"
 #include "ocpaudit/optimizer/minimum_lightness.hpp"
 #include "ocpaudit/optimizer/ps_problems.hpp"
 #include "ocpaudit/optimizer/ps_segments.hpp"
@@ -38,6 +39,18 @@ void print_result(const ocpaudit::optimizer::ps_problem& problem, const ocpaudit
     }
     fmt::print("  max constraint violation {:.2e}; closure residual {:.2e} (multiplier estimate {:.2e})\n",
                r.max_violation, r.closure_residual, r.closure_residual_multipliers);
+}
+
+void print_passes(const std::vector<ocpaudit::optimizer::node_refinement_pass>& passes, bool resolved)
+{
+    for (std::size_t i = 0; i < passes.size(); ++i) {
+        const auto& ps = passes[i];
+        fmt::print("  node refinement pass {}: {} after {} iterations in {:.3f} s, objective {:.10f}, nodes [{}], "
+                   "worst Legendre tail {:.2e}\n",
+                   i, ps.status, ps.iterations, ps.seconds, ps.objective, fmt::join(ps.nodes, ", "), ps.worst_tail);
+    }
+    fmt::print("node refinement: {}\n",
+               resolved ? "every segment within the tolerance" : "NOT every segment within the tolerance");
 }
 
 } // namespace
@@ -79,7 +92,8 @@ int main(int argc, char** argv)
         ->check(CLI::Range(3, 400));
     app.add_flag("--fixed-knots", fixed_knots,
                  "With --segments S --knot-from-nodes M: keep the knots found at their fractions of each phase's "
-                 "duration (a fixed mesh, meshed()) instead of free times");
+                 "duration (a fixed mesh, solve_on_fixed_mesh) instead of free times")
+        ->needs("--knot-from-nodes");
     app.add_option("--refine-nodes", refinement.tolerance,
                    "p refinement: give the segments whose Legendre tail exceeds this more nodes and solve again")
         ->check(CLI::PositiveNumber);
@@ -87,7 +101,8 @@ int main(int argc, char** argv)
         ->check(CLI::Range(1, 20));
     app.add_option("--refine-max-nodes", refinement.max_nodes, "Most nodes per segment in the p refinement")
         ->check(CLI::Range(3, 400));
-    app.add_option("--knot-time", knot_times, "With --knot-from-nodes: these knot times (TU, S - 1 of them, single-phase problems)");
+    app.add_option("--knot-time", knot_times, "With --knot-from-nodes: these knot times (TU, S - 1 of them, single-phase problems)")
+        ->excludes("--fixed-knots");
     app.add_option("--tol", settings.tolerance, "IPOPT tol")->check(CLI::PositiveNumber);
     app.add_option("--constr-viol-tol", settings.constraint_tolerance, "IPOPT constr_viol_tol")
         ->check(CLI::PositiveNumber);
@@ -121,6 +136,24 @@ int main(int argc, char** argv)
             return 0;
         }
         const auto base = opt::problem_by_name(problem_name);
+        if (fixed_knots) {
+            opt::fixed_mesh_settings fm;
+            fm.coarse_nodes = knot_nodes;
+            fm.segments = segments;
+            fm.refinement = refinement;
+            if (!(refinement.tolerance > 0.0)) {
+                fm.refinement.tolerance = 1.0;
+                fm.refinement.max_passes = 0;
+            }
+            const auto m = opt::solve_on_fixed_mesh(base, settings, fm);
+            print_result(base, m.coarse, knot_nodes);
+            if (!m.coarse.converged) return 1;
+            if (refinement.tolerance > 0.0) print_passes(m.passes, m.resolved);
+            print_result(m.problem, m.result, settings.nodes);
+            if (!m.result.converged || m.result.phases.empty()) return 1;
+            ocpaudit::write_solution(output, opt::to_solution(m.problem, settings, m.result));
+            return 0;
+        }
         auto problem = mesh.empty()
                            ? opt::segmented(base, segments)
                            : opt::meshed(base, std::vector<std::vector<double>>(base.phases.size(), mesh));
@@ -143,7 +176,6 @@ int main(int argc, char** argv)
                 }
             }
             warm = opt::split_result(coarse, knots, settings.nodes);
-            if (fixed_knots) problem = opt::meshed(base, opt::knot_fractions(coarse, knots));
         } else if (warm_nodes > 0) {
             auto coarse = settings;
             coarse.nodes = warm_nodes;
@@ -155,15 +187,7 @@ int main(int argc, char** argv)
         if (refinement.tolerance > 0.0 && r.converged) {
             print_result(problem, r, settings.nodes);
             auto refined = opt::refine_nodes(problem, settings, std::move(r), refinement);
-            for (std::size_t i = 0; i < refined.passes.size(); ++i) {
-                const auto& ps = refined.passes[i];
-                fmt::print("  node refinement pass {}: {} after {} iterations in {:.3f} s, objective {:.10f}, nodes [{}], "
-                           "worst Legendre tail {:.2e}\n",
-                           i, ps.status, ps.iterations, ps.seconds, ps.objective, fmt::join(ps.nodes, ", "),
-                           ps.worst_tail);
-            }
-            fmt::print("node refinement: {}\n", refined.resolved ? "every segment within the tolerance"
-                                                                  : "NOT every segment within the tolerance");
+            print_passes(refined.passes, refined.resolved);
             r = std::move(refined.result);
         }
         print_result(problem, r, settings.nodes);

@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// The fixed-mesh solve that resolves the rendezvous's control swing: one polynomial
+/// per phase first (coarse), knots where that solution's control variation is
+/// equidistributed, kept at their fractions of each phase's duration (meshed()), the
+/// problem solved on that mesh from the coarse solution, then p refinement
+/// (refine_nodes) of the segments whose Legendre tail is over the tolerance. Free
+/// knot times (segmented()) let IPOPT collapse segments onto local optima; fixed
+/// ones do not (README: measured on the rendezvous, the double rendezvous and the stay).
+
+#include "ocpaudit/optimizer/ps_problem.hpp"
+#include "ocpaudit/optimizer/ps_segments.hpp"
+#include "ocpaudit/optimizer/pseudospectral.hpp"
+
+#include <vector>
+
+namespace ocpaudit::optimizer {
+
+struct fixed_mesh_settings {
+    int coarse_nodes = 40;        ///< LGL nodes of the one-polynomial solve that places the knots
+    int segments = 4;             ///< per phase
+    /// p refinement after the mesh solve; max_passes = 0 for none.
+    node_refinement refinement{1e-6, 2, 80, 1.5};
+};
+
+struct fixed_mesh_solution {
+    ps_problem problem;           ///< meshed(original, fractions), phases with their final node counts
+    ps_result coarse;             ///< the one-polynomial solve
+    std::vector<std::vector<double>> fractions; ///< per phase, the knots' fractions of its duration
+    ps_result result;             ///< the solution on the mesh (after refinement)
+    std::vector<node_refinement_pass> passes;   ///< the mesh solve first, then each refinement solve
+    bool resolved = false;        ///< every segment within the refinement tolerance
+};
+
+/// Solves @p problem on a fixed mesh (see the file comment); settings.nodes is the
+/// first node count per segment. @p coarse_warm, when given, starts the coarse
+/// solve. A failed solve is a result (result.converged = false), never thrown.
+/// @throws input_error for settings out of range (segments < 1, as meshed and refine_nodes).
+[[nodiscard]] fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_settings& settings,
+                                                      const fixed_mesh_settings& mesh,
+                                                      const ps_result* coarse_warm = nullptr);
+
+} // namespace ocpaudit::optimizer
