@@ -54,7 +54,8 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
     "earth-mars-earth-stay|--nodes 60|earth_mars_earth_stay/ps_stay_60.h5|120|optimizer"
     "earth-mars-earth-stay|--nodes 20 --segments 4 --knot-from-nodes 40 --fixed-knots --refine-nodes 1e-6 --refine-passes 2|earth_mars_earth_stay_segmented/ps_stay_4x20_refined.h5|60|optimizer"
     "earth-mars-flyby-elliptic|--nodes 40|earth_mars_flyby_elliptic/ps_flyby_elliptic_40.h5|60|optimizer"
-    "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer")
+    "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer"
+    "earth-mars-rendezvous-elliptic|--nodes 20 --segments 4 --knot-from-nodes 30 --fixed-knots --refine-nodes 1e-6 --refine-passes 2|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_4x20.h5|60|optimizer")
   set(rerun_dir ${CMAKE_CURRENT_BINARY_DIR}/rerun)
   file(MAKE_DIRECTORY ${rerun_dir})
   foreach(entry IN LISTS ocpaudit_optimizer_files)

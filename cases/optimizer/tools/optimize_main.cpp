@@ -17,6 +17,7 @@
 #include <fmt/ranges.h>
 
 #include <map>
+#include <optional>
 
 namespace {
 
@@ -118,9 +119,23 @@ int main(int argc, char** argv)
     CLI11_PARSE(app, argc, argv);
     settings.newton_hessian = !lbfgs;
     settings.costates = costates == "closure" ? opt::costate_estimate::closure : opt::costate_estimate::multipliers;
+    // --fixed-knots: the fixed-mesh settings of the options (no refinement without --refine-nodes).
+    const auto fixed_mesh = [&] {
+        opt::fixed_mesh_settings fm;
+        fm.coarse_nodes = knot_nodes;
+        fm.segments = segments;
+        fm.refinement = refinement;
+        if (!(refinement.tolerance > 0.0)) {
+            fm.refinement.tolerance = 1.0;
+            fm.refinement.max_passes = 0;
+        }
+        return fm;
+    };
     return ocpaudit::run_tool([&] {
         if (problem_name == "minimum-beta-cycler") {
-            const auto m = opt::minimum_lightness_cycler(settings);
+            std::optional<opt::fixed_mesh_settings> fm;
+            if (fixed_knots) fm = fixed_mesh();
+            const auto m = opt::minimum_lightness_cycler(settings, 0.17, 0.6, 1e-9, fm);
             for (const auto& st : m.steps)
                 fmt::print("  beta {:.12f}: {} total time {:.10f} TU ({} iterations)\n", st.beta,
                            st.converged ? "converged," : "NOT converged,", st.total_time, st.iterations);
@@ -128,7 +143,7 @@ int main(int argc, char** argv)
                 fmt::print("minimum-beta-cycler: no bracket or a failed solve\n");
                 return 1;
             }
-            const auto problem = opt::double_rendezvous_total_time(m.beta);
+            const auto& problem = m.problem;
             fmt::print("minimum beta {:.10f}: total time {:.10f} TU against the synodic period {:.10f} TU\n", m.beta,
                        m.solution.objective, m.synodic_period);
             print_result(problem, m.solution, settings.nodes);
@@ -137,15 +152,7 @@ int main(int argc, char** argv)
         }
         const auto base = opt::problem_by_name(problem_name);
         if (fixed_knots) {
-            opt::fixed_mesh_settings fm;
-            fm.coarse_nodes = knot_nodes;
-            fm.segments = segments;
-            fm.refinement = refinement;
-            if (!(refinement.tolerance > 0.0)) {
-                fm.refinement.tolerance = 1.0;
-                fm.refinement.max_passes = 0;
-            }
-            const auto m = opt::solve_on_fixed_mesh(base, settings, fm);
+            const auto m = opt::solve_on_fixed_mesh(base, settings, fixed_mesh());
             print_result(base, m.coarse, knot_nodes);
             if (!m.coarse.converged) return 1;
             if (refinement.tolerance > 0.0) print_passes(m.passes, m.resolved);
