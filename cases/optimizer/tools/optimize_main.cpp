@@ -17,7 +17,6 @@
 #include <fmt/ranges.h>
 
 #include <map>
-#include <optional>
 
 namespace {
 
@@ -133,9 +132,7 @@ int main(int argc, char** argv)
     };
     return ocpaudit::run_tool([&] {
         if (problem_name == "minimum-beta-cycler") {
-            std::optional<opt::fixed_mesh_settings> fm;
-            if (fixed_knots) fm = fixed_mesh();
-            const auto m = opt::minimum_lightness_cycler(settings, 0.17, 0.6, 1e-9, fm);
+            const auto m = opt::minimum_lightness_cycler(settings);
             for (const auto& st : m.steps)
                 fmt::print("  beta {:.12f}: {} total time {:.10f} TU ({} iterations)\n", st.beta,
                            st.converged ? "converged," : "NOT converged,", st.total_time, st.iterations);
@@ -143,7 +140,7 @@ int main(int argc, char** argv)
                 fmt::print("minimum-beta-cycler: no bracket or a failed solve\n");
                 return 1;
             }
-            const auto& problem = m.problem;
+            const auto problem = opt::double_rendezvous_total_time(m.beta);
             fmt::print("minimum beta {:.10f}: total time {:.10f} TU against the synodic period {:.10f} TU\n", m.beta,
                        m.solution.objective, m.synodic_period);
             print_result(problem, m.solution, settings.nodes);

@@ -7,10 +7,7 @@
 /// T(beta) = S is found by bisection; each beta is solved from the cold guess and from
 /// the last feasible solution, keeping the better.
 
-#include "ocpaudit/optimizer/fixed_mesh.hpp"
 #include "ocpaudit/optimizer/pseudospectral.hpp"
-
-#include <optional>
 
 #include <vector>
 
@@ -27,17 +24,14 @@ struct lightness_result {
     bool converged = false;   ///< a bracket was found and narrowed to the tolerance
     double beta = 0.0;        ///< the feasible end of the final bracket
     double synodic_period = 0.0;
-    ps_problem problem;       ///< the double rendezvous at beta as solved (meshed with a fixed mesh)
-    ps_result solution;       ///< its solution (total time <= S)
+    ps_result solution;       ///< the double rendezvous at beta (total time <= S)
     std::vector<lightness_step> steps;
 };
 
 /// Bisection on [beta_low, beta_high] until the bracket is narrower than
 /// @p beta_tolerance. Needs T(beta_low) > S >= T(beta_high); a bracket that does
-/// not hold is reported (converged = false), never thrown. With @p mesh, every
-/// beta is solved by solve_on_fixed_mesh (the warm start then seeds its coarse solve).
+/// not hold is reported (converged = false), never thrown.
 [[nodiscard]] lightness_result minimum_lightness_cycler(const ps_settings& settings, double beta_low = 0.17,
-                                                        double beta_high = 0.6, double beta_tolerance = 1e-9,
-                                                        const std::optional<fixed_mesh_settings>& mesh = {});
+                                                        double beta_high = 0.6, double beta_tolerance = 1e-9);
 
 } // namespace ocpaudit::optimizer
