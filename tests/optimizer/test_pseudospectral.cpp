@@ -18,6 +18,7 @@
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/lgl.hpp"
 #include "ocpaudit/importers/solution_reader.hpp"
+#include "ocpaudit/optimizer/fixed_mesh.hpp"
 #include "ocpaudit/optimizer/ps_problems.hpp"
 #include "ocpaudit/optimizer/ps_segments.hpp"
 #include "ocpaudit/optimizer/pseudospectral.hpp"
@@ -169,19 +170,19 @@ TEST(pseudospectral, equidistributed_knots_find_a_control_step)
 // same 80 nodes in all misses tf by 2.5e-3 (README).
 TEST(pseudospectral, fixed_mesh_from_equidistributed_knots_resolves_the_rendezvous_swing)
 {
-    const auto base = opt::earth_mars_rendezvous();
-    opt::ps_settings coarse_settings;
-    coarse_settings.nodes = 40;
-    const auto coarse = opt::solve_pseudospectral(base, coarse_settings);
-    ASSERT_TRUE(coarse.converged) << coarse.status;
-    const std::vector<std::vector<double>> knots{opt::equidistributed_knots(coarse.phases[0], 4)};
-    const auto fractions = opt::knot_fractions(coarse, knots);
-    const auto warm = opt::split_result(coarse, knots, 20);
     opt::ps_settings s;
     s.nodes = 20;
-    const auto r = opt::solve_pseudospectral(opt::meshed(base, fractions), s, &warm);
+    opt::fixed_mesh_settings mesh;
+    mesh.coarse_nodes = 40;
+    mesh.segments = 4;
+    mesh.refinement.max_passes = 0;
+    const auto m = opt::solve_on_fixed_mesh(opt::earth_mars_rendezvous(), s, mesh);
+    ASSERT_TRUE(m.coarse.converged) << m.coarse.status;
+    const auto& r = m.result;
+    const auto& fractions = m.fractions;
     ASSERT_TRUE(r.converged) << r.status;
     ASSERT_EQ(r.phases.size(), 4u);
+    ASSERT_EQ(m.problem.phases.size(), 4u);
     const auto ref = ocpaudit::read_solution_in_process(std::string(OCPAUDIT_CASES_DIR) +
                                                         "/earth_mars_rendezvous/rendezvous_60.h5");
     const auto& lref = *ref.phases[0].costates;
@@ -189,7 +190,9 @@ TEST(pseudospectral, fixed_mesh_from_equidistributed_knots_resolves_the_rendezvo
     const double tf = r.phases[3].time(19);
     EXPECT_NEAR(tf, tf_ref, 1e-9);
     EXPECT_LT((r.phases[0].costates.row(0) - lref.row(0)).cwiseAbs().maxCoeff() / lref.cwiseAbs().maxCoeff(), 1e-9);
-    // The knots stayed at their fractions of the duration (a fixed mesh).
+    // The one-polynomial start misses tf by 2.5e-3 (README); the knots stayed at their
+    // fractions of the duration (a fixed mesh).
+    EXPECT_GT(m.coarse.objective - tf_ref, 1e-3);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.phases[k].time(19), fractions[0][k] * tf, 1e-12) << "knot " << k;
 }
 
