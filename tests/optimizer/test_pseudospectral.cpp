@@ -226,6 +226,9 @@ TEST(pseudospectral, node_refinement_resolves_every_segment_of_the_rendezvous_me
         EXPECT_EQ(problem.phases[p].nodes, refined.result.phases[p].time.size()) << "phase " << p;
     refinement.growth = 1.0;
     EXPECT_THROW((void)opt::refine_nodes(problem, s, refined.result, refinement), ocpaudit::input_error);
+    refinement.growth = 1.5;
+    EXPECT_THROW((void)opt::refine_nodes(problem, s, coarse, refinement), ocpaudit::input_error)
+        << "a one-phase solution for the four-segment problem";
 }
 
 TEST(pseudospectral, meshed_rejects_fractions_outside_the_phase_or_unordered)

@@ -248,8 +248,16 @@ node_refinement_result refine_nodes(ps_problem& problem, const ps_settings& sett
         throw_input_error("node refinement tolerance", fmt::format("{}", refinement.tolerance), "a positive number");
     if (!(refinement.growth > 1.0))
         throw_input_error("node refinement growth", fmt::format("{}", refinement.growth), "more than 1");
+    if (solved.phases.size() != problem.phases.size())
+        throw_input_error("node refinement", fmt::format("a solution of {} phases", solved.phases.size()),
+                          fmt::format("{} (the problem's)", problem.phases.size()));
     node_refinement_result out;
     out.result = std::move(solved);
+    // The phases keep the node counts of the solution returned.
+    const auto keep_result_nodes = [&] {
+        for (std::size_t p = 0; p < out.result.phases.size(); ++p)
+            problem.phases[p].nodes = static_cast<int>(out.result.phases[p].time.size());
+    };
     for (int pass = 0;; ++pass) {
         node_refinement_pass record{{}, 0.0, out.result.status, out.result.iterations, out.result.seconds,
                                     out.result.objective};
@@ -274,9 +282,7 @@ node_refinement_result refine_nodes(ps_problem& problem, const ps_settings& sett
         out.passes.push_back(std::move(record));
         out.resolved = out.result.converged && !over;
         if (!out.result.converged || !over || !grown || pass == refinement.max_passes) {
-            // NOTE: the phases keep the node counts of the solution returned.
-            for (std::size_t p = 0; p < out.result.phases.size(); ++p)
-                problem.phases[p].nodes = static_cast<int>(out.result.phases[p].time.size());
+            keep_result_nodes();
             return out;
         }
         auto next = solve_pseudospectral(problem, settings, &out.result);
@@ -286,8 +292,7 @@ node_refinement_result refine_nodes(ps_problem& problem, const ps_settings& sett
             // converged (measured: the double rendezvous's 68-node swing segments,
             // 871 iterations, an edge-on local optimum).
             out.passes.push_back({{}, 0.0, next.status, next.iterations, next.seconds, next.objective});
-            for (std::size_t p = 0; p < out.result.phases.size(); ++p)
-                problem.phases[p].nodes = static_cast<int>(out.result.phases[p].time.size());
+            keep_result_nodes();
             out.resolved = false;
             return out;
         }

@@ -92,7 +92,8 @@ struct node_refinement_result {
 /// (ps_phase::nodes). A solve that does not end in Solve_Succeeded ends the
 /// refinement with the previous solution (resolved = false; the failed solve is the
 /// last pass, with no nodes and no tail).
-/// @throws input_error for a tolerance that is not positive or growth <= 1.
+/// @throws input_error for a tolerance that is not positive, growth <= 1, or a solution
+///         with another number of phases than @p problem.
 [[nodiscard]] node_refinement_result refine_nodes(ps_problem& problem, const ps_settings& settings, ps_result solved,
                                                   const node_refinement& refinement);
 
