@@ -8,13 +8,20 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <string>
 #include <utility>
 
 namespace ocpaudit::optimizer {
 
 namespace {
+
+/// One list (of knots or fractions) per phase, or an input_error naming @p what.
+template <class Lists>
+void require_one_list_per_phase(const char* what, const char* kind, const Lists& lists, std::size_t phases)
+{
+    if (lists.size() != phases)
+        throw_input_error(what, fmt::format("{} {} lists", lists.size(), kind), fmt::format("{} (one per phase)", phases));
+}
 
 /// segmented() and meshed(): phase p split at the fractions @p cuts[p] of its
 /// duration (the guesses split there); with @p fixed the knots stay at those
@@ -125,9 +132,7 @@ ps_problem segmented(const ps_problem& problem, int segments)
 
 ps_problem meshed(const ps_problem& problem, const std::vector<std::vector<double>>& fractions)
 {
-    if (fractions.size() != problem.phases.size())
-        throw_input_error("mesh", fmt::format("{} fraction lists", fractions.size()),
-                          fmt::format("{} (one per phase)", problem.phases.size()));
+    require_one_list_per_phase("mesh", "fraction", fractions, problem.phases.size());
     for (std::size_t p = 0; p < fractions.size(); ++p)
         for (std::size_t i = 0; i < fractions[p].size(); ++i)
             if (!(fractions[p][i] > (i == 0 ? 0.0 : fractions[p][i - 1])) || !(fractions[p][i] < 1.0))
@@ -135,10 +140,6 @@ ps_problem meshed(const ps_problem& problem, const std::vector<std::vector<doubl
                                   "ascending fractions strictly inside (0, 1)");
     return split_phases(problem, fractions, true);
 }
-
-} // namespace ocpaudit::optimizer
-
-namespace ocpaudit::optimizer {
 
 ps_phase_result interpolate_phase(const ps_phase_result& phase, const Eigen::VectorXd& times)
 {
@@ -179,9 +180,7 @@ std::vector<double> equidistributed_knots(const ps_phase_result& phase, int segm
 
 ps_result split_result(const ps_result& coarse, const std::vector<std::vector<double>>& knots, int nodes)
 {
-    if (knots.size() != coarse.phases.size())
-        throw_input_error("knots", fmt::format("{} phase lists", knots.size()),
-                          fmt::format("{} (one per phase)", coarse.phases.size()));
+    require_one_list_per_phase("knots", "phase", knots, coarse.phases.size());
     ps_result out = coarse;
     out.phases.clear();
     for (std::size_t p = 0; p < coarse.phases.size(); ++p) {
@@ -201,9 +200,7 @@ ps_result split_result(const ps_result& coarse, const std::vector<std::vector<do
 
 std::vector<std::vector<double>> knot_fractions(const ps_result& coarse, const std::vector<std::vector<double>>& knots)
 {
-    if (knots.size() != coarse.phases.size())
-        throw_input_error("knots", fmt::format("{} phase lists", knots.size()),
-                          fmt::format("{} (one per phase)", coarse.phases.size()));
+    require_one_list_per_phase("knots", "phase", knots, coarse.phases.size());
     std::vector<std::vector<double>> fractions;
     for (std::size_t p = 0; p < knots.size(); ++p) {
         const auto& ph = coarse.phases[p];

@@ -118,18 +118,6 @@ int main(int argc, char** argv)
     CLI11_PARSE(app, argc, argv);
     settings.newton_hessian = !lbfgs;
     settings.costates = costates == "closure" ? opt::costate_estimate::closure : opt::costate_estimate::multipliers;
-    // --fixed-knots: the fixed-mesh settings of the options (no refinement without --refine-nodes).
-    const auto fixed_mesh = [&] {
-        opt::fixed_mesh_settings fm;
-        fm.coarse_nodes = knot_nodes;
-        fm.segments = segments;
-        fm.refinement = refinement;
-        if (!(refinement.tolerance > 0.0)) {
-            fm.refinement.tolerance = 1.0;
-            fm.refinement.max_passes = 0;
-        }
-        return fm;
-    };
     return ocpaudit::run_tool([&] {
         if (problem_name == "minimum-beta-cycler") {
             const auto m = opt::minimum_lightness_cycler(settings);
@@ -149,7 +137,9 @@ int main(int argc, char** argv)
         }
         const auto base = opt::problem_by_name(problem_name);
         if (fixed_knots) {
-            const auto m = opt::solve_on_fixed_mesh(base, settings, fixed_mesh());
+            opt::fixed_mesh_settings fm{knot_nodes, segments, refinement};
+            if (!(refinement.tolerance > 0.0)) fm.refinement.max_passes = 0; // no --refine-nodes: no refinement
+            const auto m = opt::solve_on_fixed_mesh(base, settings, fm);
             print_result(base, m.coarse, knot_nodes);
             if (!m.coarse.converged) return 1;
             if (refinement.tolerance > 0.0) print_passes(m.passes, m.resolved);
