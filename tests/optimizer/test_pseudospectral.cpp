@@ -13,10 +13,15 @@
 //   the indirect extremal's tf and lambda(0) (cases/generator) to 1e-9;
 // - p refinement on that mesh from 12 nodes per segment ends with every segment's
 //   Legendre tail under its tolerance and the indirect tf;
-// - the Legendre tail: zero for a polynomial of degree N - 3, exactly 1 for P_{N-1}.
+// - the Legendre tail: zero for a polynomial of degree N - 3, exactly 1 for P_{N-1};
+// - periodic controls: the one-polynomial 16-node rendezvous with bounded alpha ends
+//   with nodes on the edge-on bound (a KKT point of zero thrust, 12 % long); with the
+//   cone angle periodic (alpha and alpha + pi one sail) it does not, and lands near
+//   the indirect extremal; a model whose bounds are not one period is refused.
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/lgl.hpp"
+#include "ocpaudit/core/sail2d_polar.hpp"
 #include "ocpaudit/importers/solution_reader.hpp"
 #include "ocpaudit/optimizer/fixed_mesh.hpp"
 #include "ocpaudit/optimizer/ps_problems.hpp"
@@ -259,6 +264,119 @@ TEST(pseudospectral, legendre_tail_is_zero_below_degree_n_minus_2_and_one_for_th
     EXPECT_NEAR(opt::legendre_tail(ph), 1.0, 1e-12) << "c_{N-1} = 1, max |P_{N-1}| = 1";
     ph.time = ocpaudit::lgl_times(2, 0.0, 1.0);
     EXPECT_THROW((void)opt::legendre_tail(ph), ocpaudit::input_error);
+}
+
+TEST(pseudospectral, wrap_control_maps_one_period_onto_the_bounds)
+{
+    const double h = 0.5 * M_PI;
+    EXPECT_EQ(opt::wrap_control(0.3, -h, h), 0.3) << "inside: unchanged, bit for bit";
+    EXPECT_EQ(opt::wrap_control(-h, -h, h), -h);
+    EXPECT_NEAR(opt::wrap_control(h + 0.1, -h, h), -h + 0.1, 1e-15);
+    EXPECT_NEAR(opt::wrap_control(-h - 0.1, -h, h), h - 0.1, 1e-15);
+    EXPECT_NEAR(opt::wrap_control(0.3 + 7.0 * M_PI, -h, h), 0.3, 1e-13);
+    EXPECT_NEAR(opt::wrap_control(h, -h, h), -h, 1e-15) << "[lo, hi): the upper bound is the lower one";
+}
+
+// NOTE: measured: bounded 7.8427974592 TU with nodes 4 and 6 at alpha = -pi/2 + 1.5e-6;
+// periodic (bounded start, then periodic) 7.0112454391 TU, +0.0153 TU (+0.22 %) over
+// the indirect tf: one 16-node polynomial does not resolve the swing (README), so the
+// bound 0.03 keeps a factor 2 and still separates it from the edge-on optimum (+0.85).
+TEST(pseudospectral, periodic_cone_angle_leaves_the_edge_on_bound_of_the_16_node_rendezvous)
+{
+    opt::ps_settings s;
+    s.nodes = 16;
+    const auto problem = opt::earth_mars_rendezvous();
+    const auto bounded = opt::solve_pseudospectral(problem, s);
+    s.periodic_controls = true;
+    const auto periodic = opt::solve_pseudospectral(problem, s);
+    ASSERT_TRUE(bounded.converged) << bounded.status;
+    ASSERT_EQ(periodic.status, "Solve_Succeeded");
+    const double h = 0.5 * M_PI;
+    const auto edge_on_nodes = [&](const Eigen::MatrixXd& u) {
+        int n = 0;
+        // NOTE: 1e-4: IPOPT's interior point stops short of an active bound (measured
+        // 1.5e-6 and 1.8e-6 here); the periodic solution's nodes are >= 0.38 rad away.
+        for (Eigen::Index k = 0; k < u.rows(); ++k) n += std::abs(std::abs(u(k, 0)) - h) < 1e-4 ? 1 : 0;
+        return n;
+    };
+    EXPECT_GE(edge_on_nodes(bounded.phases[0].controls), 1) << "the bounded solve's trap";
+    const auto ref = ocpaudit::read_solution_in_process(std::string(OCPAUDIT_CASES_DIR) +
+                                                        "/earth_mars_rendezvous/rendezvous_60.h5");
+    const double tf_ref = ref.phases[0].tf();
+    EXPECT_GT(bounded.objective - tf_ref, 0.5);
+    EXPECT_NEAR(periodic.objective, tf_ref, 0.03);
+    EXPECT_LT(periodic.max_violation, 1e-10);
+    const auto file = opt::to_solution(problem, s, periodic);
+    const auto& u = file.phases[0].controls;
+    EXPECT_EQ(edge_on_nodes(u), 0);
+    EXPECT_LE(u.maxCoeff(), h);
+    EXPECT_GE(u.minCoeff(), -h);
+    EXPECT_NE(file.producer.find("periodic"), std::string::npos) << file.producer;
+}
+
+namespace {
+
+/// The sail with its cone angle bounded to [-1, 1] rad: not one period.
+class clipped_sail final : public ocpaudit::model {
+public:
+    const std::string& id() const override { return m_sail.id(); }
+    int nx() const override { return m_sail.nx(); }
+    int nu() const override { return m_sail.nu(); }
+    const std::vector<std::string>& state_names() const override { return m_sail.state_names(); }
+    const std::vector<std::string>& control_names() const override { return m_sail.control_names(); }
+    const std::vector<std::string>& costate_names() const override { return m_sail.costate_names(); }
+    void dynamics(std::span<const double> x, std::span<const double> u, std::span<double> f) const override
+    {
+        m_sail.dynamics(x, u, f);
+    }
+    double hamiltonian(std::span<const double> x, std::span<const double> u, std::span<const double> l,
+                       double running) const override
+    {
+        return m_sail.hamiltonian(x, u, l, running);
+    }
+    void costate_dynamics(std::span<const double> x, std::span<const double> u, std::span<const double> l,
+                          std::span<double> d) const override
+    {
+        m_sail.costate_dynamics(x, u, l, d);
+    }
+    void hamiltonian_gradient_u(std::span<const double> x, std::span<const double> u, std::span<const double> l,
+                                std::span<double> g) const override
+    {
+        m_sail.hamiltonian_gradient_u(x, u, l, g);
+    }
+    void hamiltonian_hessian_u(std::span<const double> x, std::span<const double> u, std::span<const double> l,
+                               std::span<double> h) const override
+    {
+        m_sail.hamiltonian_hessian_u(x, u, l, h);
+    }
+    void optimal_control(std::span<const double> x, std::span<const double> l, std::span<double> u) const override
+    {
+        m_sail.optimal_control(x, l, u);
+    }
+    void control_bounds(std::span<double> lo, std::span<double> hi) const override
+    {
+        lo[0] = -1.0;
+        hi[0] = 1.0;
+    }
+
+private:
+    ocpaudit::sail2d_polar m_sail{0.17, 1.0};
+};
+
+} // namespace
+
+TEST(pseudospectral, periodic_controls_are_refused_for_bounds_that_are_not_one_period)
+{
+    const auto problem = opt::earth_mars_rendezvous();
+    EXPECT_NO_THROW(opt::require_periodic_controls(ocpaudit::sail2d_polar(0.17, 1.0), problem));
+    try {
+        opt::require_periodic_controls(clipped_sail(), problem);
+        FAIL() << "no exception";
+    } catch (const ocpaudit::input_error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("alpha"), std::string::npos) << m;
+        EXPECT_NE(m.find("between the bounds -1 and 1"), std::string::npos) << m;
+    }
 }
 
 TEST(pseudospectral, unknown_problem_names_the_known_ones)

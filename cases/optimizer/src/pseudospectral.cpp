@@ -78,8 +78,10 @@ class ps_nlp final : public Ipopt::TNLP {
 public:
     ps_nlp(const ps_problem& problem, const model& m, const ps_settings& settings, const ps_result* warm)
         : m_problem(problem), m_model(m), m_warm(warm), m_nx(m.nx()), m_nu(m.nu()),
-          m_phases(static_cast<int>(problem.phases.size())), m_params(static_cast<int>(problem.free_parameters.size()))
+          m_phases(static_cast<int>(problem.phases.size())), m_params(static_cast<int>(problem.free_parameters.size())),
+          m_periodic(settings.periodic_controls), m_lo(static_cast<std::size_t>(m_nu)), m_hi(static_cast<std::size_t>(m_nu))
     {
+        m.control_bounds(m_lo, m_hi);
         Index offset = 0, row = 0;
         for (const auto& spec : problem.phases) {
             phase_layout l;
@@ -140,13 +142,11 @@ public:
     {
         std::fill(x_l, x_l + n, -no_bound);
         std::fill(x_u, x_u + n, no_bound);
-        std::vector<double> lo(static_cast<std::size_t>(m_nu)), hi(static_cast<std::size_t>(m_nu));
-        m_model.control_bounds(lo, hi);
         for (int p = 0; p < m_phases; ++p) {
-            for (int c = 0; c < m_nu; ++c)
+            for (int c = 0; c < m_nu && !m_periodic; ++c)
                 for (int k = 0; k < m_layout[p].n; ++k) {
-                    x_l[ui(p, k, c)] = lo[static_cast<std::size_t>(c)];
-                    x_u[ui(p, k, c)] = hi[static_cast<std::size_t>(c)];
+                    x_l[ui(p, k, c)] = m_lo[static_cast<std::size_t>(c)];
+                    x_u[ui(p, k, c)] = m_hi[static_cast<std::size_t>(c)];
                 }
             const auto& spec = m_problem.phases[static_cast<std::size_t>(p)];
             x_l[t0i(p)] = spec.t0_lower;
@@ -359,7 +359,10 @@ public:
     void node_values(int p, int k, const Number* x, std::vector<double>& xk, std::vector<double>& uk) const
     {
         for (int j = 0; j < m_nx; ++j) xk[static_cast<std::size_t>(j)] = x[xi(p, k, j)];
-        for (int c = 0; c < m_nu; ++c) uk[static_cast<std::size_t>(c)] = x[ui(p, k, c)];
+        for (int c = 0; c < m_nu; ++c) {
+            const auto i = static_cast<std::size_t>(c);
+            uk[i] = m_periodic ? wrap_control(x[ui(p, k, c)], m_lo[i], m_hi[i]) : x[ui(p, k, c)];
+        }
     }
 
     /// f, df/dx and df/du at node k of phase p, through the model interface.
@@ -462,6 +465,8 @@ private:
     const model& m_model;
     const ps_result* m_warm;
     int m_nx, m_nu, m_phases, m_params;
+    bool m_periodic;
+    std::vector<double> m_lo, m_hi; ///< the model's control bounds
     std::vector<phase_layout> m_layout;
     Index m_param_offset = 0, m_variables = 0, m_event_row = 0, m_events = 0, m_constraints = 0, m_nz = 0;
     std::vector<Index> m_z_index;
@@ -559,7 +564,68 @@ closure_system closure_of(ps_nlp& nlp, const solution_point& sp, int phases, int
     return sys;
 }
 
+/// The NLP's controls as the model takes them: wrapped into the model's bounds
+/// with periodic controls, as they are otherwise.
+Eigen::MatrixXd model_controls(const Eigen::MatrixXd& u, const model& m, bool periodic)
+{
+    if (!periodic) return u;
+    std::vector<double> lo(static_cast<std::size_t>(u.cols())), hi(lo.size());
+    m.control_bounds(lo, hi);
+    Eigen::MatrixXd out = u;
+    for (Eigen::Index c = 0; c < u.cols(); ++c)
+        for (Eigen::Index k = 0; k < u.rows(); ++k)
+            out(k, c) = wrap_control(u(k, c), lo[static_cast<std::size_t>(c)], hi[static_cast<std::size_t>(c)]);
+    return out;
+}
+
+// NOTE: the periodic extension is valid and C^1 when f and df/du agree at the two
+// bounds; for the sail both vanish there (edge-on: cos^3 and cos^2 sin and their
+// alpha derivatives are 0 at +-pi/2). Compared relative to max(1, |f|, |df/du|)
+// at 1e-12: a few ulps of cos(+-pi/2) = 6e-17.
+constexpr double periodic_match_tolerance = 1e-12;
+
 } // namespace
+
+double wrap_control(double u, double lo, double hi)
+{
+    if (u >= lo && u < hi) return u;
+    const double period = hi - lo;
+    return lo + (u - lo - period * std::floor((u - lo) / period));
+}
+
+void require_periodic_controls(const model& m, const ps_problem& problem)
+{
+    const int nx = m.nx(), nu = m.nu();
+    std::vector<double> lo(static_cast<std::size_t>(nu)), hi(lo.size());
+    m.control_bounds(lo, hi);
+    for (const auto& ph : problem.phases)
+        for (int c = 0; c < nu; ++c) {
+            const auto ci = static_cast<std::size_t>(c);
+            const auto at = [&](double uc) {
+                std::vector<double> x(ph.guess_x0.data(), ph.guess_x0.data() + nx),
+                    u(ph.guess_control.data(), ph.guess_control.data() + nu), f(static_cast<std::size_t>(nx)),
+                    unit(static_cast<std::size_t>(nx)), g(static_cast<std::size_t>(nu));
+                u[ci] = uc;
+                m.dynamics(x, u, f);
+                std::vector<double> values = f;
+                for (int i = 0; i < nx; ++i) {
+                    std::fill(unit.begin(), unit.end(), 0.0);
+                    unit[static_cast<std::size_t>(i)] = 1.0;
+                    m.hamiltonian_gradient_u(x, u, unit, g);
+                    values.push_back(g[ci]);
+                }
+                return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())).eval();
+            };
+            const Eigen::VectorXd a = at(lo[ci]), b = at(hi[ci]);
+            const double scale = std::max({1.0, a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff()});
+            if (!std::isfinite(lo[ci]) || !std::isfinite(hi[ci]) || (a - b).cwiseAbs().maxCoeff() > periodic_match_tolerance * scale)
+                throw_input_error(fmt::format("model '{}', control '{}', phase '{}' guess", m.id(),
+                                              m.control_names()[ci], ph.name),
+                                  fmt::format("f and df/du differ by {:.3g} between the bounds {:g} and {:g}",
+                                              (a - b).cwiseAbs().maxCoeff(), lo[ci], hi[ci]),
+                                  "finite bounds spanning one period (equal f and df/du at both) for periodic_controls");
+        }
+}
 
 std::string producer_text(const ps_settings& s, const std::string& status, const std::vector<int>& nodes)
 {
@@ -569,11 +635,12 @@ std::string producer_text(const ps_settings& s, const std::string& status, const
     return fmt::format(
         "ocpaudit_optimize {}: Legendre pseudospectral (DIDO-style LGL collocation per phase, defects "
         "D X - ((tf - t0)/2) f = 0), {}, IPOPT 3.11 (MUMPS, exact sparse Jacobian, {}, "
-        "tol {:g}, constr_viol_tol {:g}, IPOPT status {}); costates by the covector mapping lambda_k = -nu_k / w_k{}",
+        "tol {:g}, constr_viol_tol {:g}, IPOPT status {}){}; costates by the covector mapping lambda_k = -nu_k / w_k{}",
         "0.2", node_text,
         s.newton_hessian ? "Hessian of the Lagrangian by central differences of the exact Jacobian"
                          : fmt::format("hessian_approximation limited-memory, history {}", s.lbfgs_history),
         s.tolerance, s.constraint_tolerance, status,
+        s.periodic_controls ? ", controls periodic over their bounds (unbounded in the NLP, wrapped)" : "",
         s.costates == costate_estimate::closure ? " with the closure conditions (least squares over the KKT rows)"
                                                 : " (no closure conditions)");
 }
@@ -594,6 +661,21 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
     if (warm_start != nullptr && warm_start->phases.size() != problem.phases.size())
         throw_input_error("warm start", fmt::format("{} phases", warm_start->phases.size()),
                           fmt::format("{} phases", problem.phases.size()));
+    if (settings.periodic_controls) require_periodic_controls(*m, problem);
+    if (settings.periodic_controls && warm_start == nullptr) {
+        // NOTE: from a cold guess the unbounded angles wander (the cycler from its
+        // linear guess: Infeasible_Problem_Detected after 203 iterations, bounded:
+        // Solve_Succeeded after 217), so a cold periodic solve is a continuation:
+        // bounded first, then periodic from that solution.
+        auto bounded_settings = settings;
+        bounded_settings.periodic_controls = false;
+        const auto bounded = solve_pseudospectral(problem, bounded_settings);
+        if (!bounded.converged) return bounded;
+        auto out = solve_pseudospectral(problem, settings, &bounded);
+        out.iterations += bounded.iterations;
+        out.seconds += bounded.seconds;
+        return out;
+    }
 
     Ipopt::SmartPtr<ps_nlp> nlp = new ps_nlp(problem, *m, settings, warm_start);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -650,7 +732,8 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
                                                                     : r.raw_costates;
         r.hamiltonian.resize(l.n);
         for (int k = 0; k < l.n; ++k) {
-            const Eigen::VectorXd xs = r.states.row(k).transpose(), us = r.controls.row(k).transpose(),
+            const Eigen::VectorXd xs = r.states.row(k).transpose(),
+                                  us = model_controls(r.controls, *m, settings.periodic_controls).row(k).transpose(),
                                   ls = r.costates.row(k).transpose();
             r.hamiltonian(k) = m->hamiltonian({xs.data(), static_cast<std::size_t>(nx)},
                                               {us.data(), static_cast<std::size_t>(nu)},
@@ -679,13 +762,14 @@ solution to_solution(const ps_problem& problem, const ps_settings& settings, con
     for (const auto& ph : result.phases) nodes.push_back(static_cast<int>(ph.time.size()));
     sol.producer = producer_text(settings, result.status, nodes);
     sol.parameters = problem.parameters;
+    const auto m = make_model(problem.model, problem.parameters);
     for (std::size_t p = 0; p < result.phases.size(); ++p) {
         const auto& r = result.phases[p];
         phase ph;
         ph.name = problem.phases[p].name;
         ph.time = r.time;
         ph.states = r.states;
-        ph.controls = r.controls;
+        ph.controls = model_controls(r.controls, *m, settings.periodic_controls);
         ph.costates = r.costates;
         ph.hamiltonian = r.hamiltonian;
         sol.phases.push_back(std::move(ph));

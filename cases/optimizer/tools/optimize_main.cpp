@@ -106,6 +106,9 @@ int main(int argc, char** argv)
     app.add_option("--tol", settings.tolerance, "IPOPT tol")->check(CLI::PositiveNumber);
     app.add_option("--constr-viol-tol", settings.constraint_tolerance, "IPOPT constr_viol_tol")
         ->check(CLI::PositiveNumber);
+    app.add_flag("--periodic-controls", settings.periodic_controls,
+                 "Controls are angles whose bounds span one period (the sail: alpha and alpha + pi are one sail): "
+                 "unbounded in the NLP, wrapped for the model and the file; a cold solve starts bounded");
     app.add_flag("--limited-memory", lbfgs, "IPOPT's limited-memory Hessian instead of the Newton Hessian");
     app.add_option("--lbfgs-history", settings.lbfgs_history, "IPOPT limited_memory_max_history")
         ->check(CLI::Range(1, 1000));

@@ -18,6 +18,10 @@
 #include <string>
 #include <vector>
 
+namespace ocpaudit {
+class model;
+}
+
 namespace ocpaudit::optimizer {
 
 enum class costate_estimate {
@@ -44,12 +48,29 @@ struct ps_settings {
     /// IPOPT's derivative checker at the starting point (first and second order;
     /// prints at print_level >= 4).
     bool derivative_test = false;
+    /// true: the model's control bounds [lo, hi) span one period of an angle (the
+    /// sail's cone angle: normals n and -n are one sail, so alpha and alpha + pi are
+    /// one control). The NLP leaves the controls unbounded and wraps them into
+    /// [lo, hi) before every model evaluation, so a node can pass through edge-on
+    /// (alpha = +-pi/2, no thrust) to the other side continuously instead of
+    /// through full thrust; results keep the unwrapped values (smooth in time),
+    /// the written file the wrapped ones.
+    bool periodic_controls = false;
 };
+
+/// @p u wrapped into [lo, lo + (hi - lo)), one period; u itself when it is inside.
+[[nodiscard]] double wrap_control(double u, double lo, double hi);
+
+/// Whether periodic_controls holds for @p m: at every phase's guess x0 and control,
+/// f and df/du equal with each control at its lower and at its upper bound (the
+/// periodic extension is then continuous and C^1). solve_pseudospectral calls it.
+/// @throws input_error naming the model, control and phase, and the difference.
+void require_periodic_controls(const model& m, const ps_problem& problem);
 
 struct ps_phase_result {
     Eigen::VectorXd time;            ///< N LGL times on [t0, tf]
     Eigen::MatrixXd states;          ///< N x nx
-    Eigen::MatrixXd controls;        ///< N x nu
+    Eigen::MatrixXd controls;        ///< N x nu (unwrapped with periodic_controls)
     Eigen::MatrixXd costates;        ///< N x nx, by the settings' costate_estimate
     Eigen::MatrixXd raw_costates;    ///< N x nx, lambda_k = -nu_k / w_k
     Eigen::VectorXd hamiltonian;     ///< F + lambda . f at the nodes, with `costates`
