@@ -10,7 +10,8 @@ add_library(ocpaudit_optimizer STATIC
   src/minimum_lightness.cpp
   src/ps_problems.cpp
   src/ps_segments.cpp
-  src/pseudospectral.cpp)
+  src/pseudospectral.cpp
+  src/switch_knots.cpp)
 add_library(ocpaudit::optimizer ALIAS ocpaudit_optimizer)
 target_include_directories(ocpaudit_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ocpaudit_optimizer

@@ -17,7 +17,11 @@
 // - periodic controls: the one-polynomial 16-node rendezvous with bounded alpha ends
 //   with nodes on the edge-on bound (a KKT point of zero thrust, 12 % long); with the
 //   cone angle periodic (alpha and alpha + pi one sail) it does not, and lands near
-//   the indirect extremal; a model whose bounds are not one period is refused.
+//   the indirect extremal; a model whose bounds are not one period is refused;
+// - switch knots: the sail's control authority is beta |lambda_u| / r^2 exactly for a
+//   radial primer; a primer lambda_u = a (t - t*) crossing zero puts the least
+//   authority (and the steering law's fastest turn) at t*, with zero width; a primer
+//   passing the origin at distance d gives a turn of width ~0.77 d / a.
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/lgl.hpp"
@@ -27,6 +31,7 @@
 #include "ocpaudit/optimizer/ps_problems.hpp"
 #include "ocpaudit/optimizer/ps_segments.hpp"
 #include "ocpaudit/optimizer/pseudospectral.hpp"
+#include "ocpaudit/optimizer/switch_knots.hpp"
 
 #include <gtest/gtest.h>
 
@@ -377,6 +382,84 @@ TEST(pseudospectral, periodic_controls_are_refused_for_bounds_that_are_not_one_p
         EXPECT_NE(m.find("alpha"), std::string::npos) << m;
         EXPECT_NE(m.find("between the bounds -1 and 1"), std::string::npos) << m;
     }
+}
+
+namespace {
+
+/// A phase of @p n LGL nodes on [0, 4] at r = 1.2 (circular speed) whose primer is
+/// (lambda_u, lambda_v) = (a (t - t_star), d): linear, so the interpolation is exact.
+opt::ps_phase_result primer_phase(int n, double a, double t_star, double d)
+{
+    opt::ps_phase_result ph;
+    ph.time = ocpaudit::lgl_times(n, 0.0, 4.0);
+    ph.states.resize(n, 4);
+    ph.costates.resize(n, 4);
+    ph.controls = Eigen::MatrixXd::Zero(n, 1);
+    for (int k = 0; k < n; ++k) {
+        const double t = ph.time(k);
+        ph.states.row(k) << 1.2, t / std::pow(1.2, 1.5), 0.0, 1.0 / std::sqrt(1.2);
+        ph.costates.row(k) << -0.2, 0.1, a * (t - t_star), d;
+    }
+    return ph;
+}
+
+} // namespace
+
+TEST(switch_knots, authority_of_a_radial_primer_is_beta_lambda_u_over_r_squared)
+{
+    const ocpaudit::sail2d_polar sail(0.17, 1.0);
+    const std::vector<double> x{1.3, 0.4, 0.01, 0.8};
+    for (const double lu : {-0.7, 0.25}) {
+        const std::vector<double> lambda{0.3, -0.2, lu, 0.0};
+        // The grid holds alpha = 0 and +-pi/2, the extremes of lu cos^3: exact.
+        EXPECT_NEAR(opt::control_authority(sail, x, lambda), 0.17 * std::abs(lu) / (1.3 * 1.3), 1e-15) << lu;
+    }
+    const std::vector<double> lambda{0.3, -0.2, 0.4, -0.3}, doubled{0.3, -0.2, 0.8, -0.6}, none{0.3, -0.2, 0.0, 0.0};
+    EXPECT_NEAR(opt::control_authority(sail, x, doubled), 2.0 * opt::control_authority(sail, x, lambda), 1e-14)
+        << "homogeneous of degree 1 in the primer";
+    EXPECT_EQ(opt::control_authority(sail, x, none), 0.0);
+}
+
+// NOTE: A(t) = beta a |t - t*| / r^2 exactly here, so the parabola fit of A^2 is exact
+// up to rounding: 1e-9 TU (the samples' A^2 carry ~1e-16 relative errors).
+TEST(switch_knots, least_authority_is_where_the_primer_crosses_zero)
+{
+    const ocpaudit::sail2d_polar sail(0.17, 1.0);
+    const double t_star = 1.2345678;
+    const auto ph = primer_phase(30, 0.3, t_star, 0.0);
+    const auto sw = opt::least_authority(sail, {ph}, 1.25, 0.1);
+    EXPECT_NEAR(sw.time, t_star, 1e-9);
+    EXPECT_LT(sw.width, 1e-6);
+    // Split at 1.24 into two segments: the same switch across the knot.
+    opt::ps_phase_result a = primer_phase(30, 0.3, t_star, 0.0), b = a;
+    const auto left = opt::interpolate_phase(ph, ocpaudit::lgl_times(30, 0.0, 1.24));
+    const auto right = opt::interpolate_phase(ph, ocpaudit::lgl_times(30, 1.24, 4.0));
+    a.time = left.time;
+    a.states = left.states;
+    b.time = right.time;
+    b.states = right.states;
+    for (int k = 0; k < 30; ++k) {
+        a.costates.row(k) << -0.2, 0.1, 0.3 * (a.time(k) - t_star), 0.0;
+        b.costates.row(k) << -0.2, 0.1, 0.3 * (b.time(k) - t_star), 0.0;
+    }
+    EXPECT_NEAR(opt::least_authority(sail, {a, b}, 1.24, 0.1).time, t_star, 1e-9);
+    // The steering law turns by pi at t* (alpha from 0 to edge-on): the fastest turn.
+    const auto knots = opt::steering_switch_knots(sail, ph, 1, true);
+    ASSERT_EQ(knots.size(), 1u);
+    EXPECT_NEAR(knots[0], t_star, 4.0 / 4000.0) << "one sample interval";
+}
+
+// NOTE: for the primer (a s, d), A = max - min of a s cos^3 + d cos^2 sin over alpha,
+// which is 0.7698 d at s = 0 (sin alpha = +-1/sqrt(3)) and a |s| far away: the
+// hyperbola fit gives tau between 0.5 and 1 of d / a (measured 0.77).
+TEST(switch_knots, a_primer_passing_the_origin_gives_a_turn_of_width_d_over_a)
+{
+    const ocpaudit::sail2d_polar sail(0.17, 1.0);
+    const double a = 0.3, d = 0.006, t_star = 2.5;
+    const auto sw = opt::least_authority(sail, {primer_phase(30, a, t_star, d)}, 2.49, 0.2);
+    EXPECT_NEAR(sw.time, t_star, 0.1 * d / a);
+    EXPECT_GT(sw.width, 0.5 * d / a);
+    EXPECT_LT(sw.width, 1.0 * d / a);
 }
 
 TEST(pseudospectral, unknown_problem_names_the_known_ones)

@@ -1,16 +1,73 @@
 #include "ocpaudit/optimizer/fixed_mesh.hpp"
 
 #include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/lgl.hpp"
+#include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/optimizer/switch_knots.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 
 namespace ocpaudit::optimizer {
 
+namespace {
+
+// NOTE: a knot moves within this fraction of its phase's duration per pass (the
+// switch_knot_separation of the detection): a move beyond it would be onto another
+// switch.
+constexpr double switch_search_half_width = 0.02;
+
+/// The segments of @p r (meshed numbering, fractions[p].size() + 1 per phase) of phase @p p.
+std::vector<ps_phase_result> phase_segments(const ps_result& r, const std::vector<std::vector<double>>& fractions,
+                                            std::size_t p)
+{
+    std::size_t first = 0;
+    for (std::size_t q = 0; q < p; ++q) first += fractions[q].size() + 1;
+    return {r.phases.begin() + static_cast<std::ptrdiff_t>(first),
+            r.phases.begin() + static_cast<std::ptrdiff_t>(first + fractions[p].size() + 1)};
+}
+
+/// A warm start on a new mesh (knot times @p knots per phase) from @p old on the mesh
+/// @p old_fractions: each new segment's LGL times interpolated in the old segment
+/// that holds them.
+ps_result remesh(const ps_result& old, const std::vector<std::vector<double>>& old_fractions,
+                 const std::vector<std::vector<double>>& knots, int nodes)
+{
+    ps_result out = old;
+    out.phases.clear();
+    for (std::size_t p = 0; p < knots.size(); ++p) {
+        const auto segs = phase_segments(old, old_fractions, p);
+        std::vector<double> edges{segs.front().time(0)};
+        edges.insert(edges.end(), knots[p].begin(), knots[p].end());
+        edges.push_back(segs.back().time(segs.back().time.size() - 1));
+        for (std::size_t s = 0; s + 1 < edges.size(); ++s) {
+            const Eigen::VectorXd times = lgl_times(nodes, edges[s], edges[s + 1]);
+            ps_phase_result seg;
+            seg.time = times;
+            seg.states.resize(nodes, segs.front().states.cols());
+            seg.controls.resize(nodes, segs.front().controls.cols());
+            for (int k = 0; k < nodes; ++k) {
+                std::size_t j = 0;
+                while (j + 1 < segs.size() && times(k) > segs[j].time(segs[j].time.size() - 1)) ++j;
+                const auto v = interpolate_phase(segs[j], Eigen::VectorXd::Constant(1, times(k)));
+                seg.states.row(k) = v.states.row(0);
+                seg.controls.row(k) = v.controls.row(0);
+            }
+            out.phases.push_back(std::move(seg));
+        }
+    }
+    return out;
+}
+
+} // namespace
+
 fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_settings& settings,
                                         const fixed_mesh_settings& mesh, const ps_result* coarse_warm)
 {
     if (mesh.segments < 1) throw_input_error("segments", std::to_string(mesh.segments), "at least 1");
+    if (mesh.switch_knots < 0) throw_input_error("switch knots", std::to_string(mesh.switch_knots), "0 or more");
     fixed_mesh_solution out;
     auto coarse_settings = settings;
     coarse_settings.nodes = mesh.coarse_nodes;
@@ -20,12 +77,55 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         out.result = out.coarse;
         return out;
     }
+    const auto m = make_model(problem.model, problem.parameters);
     std::vector<std::vector<double>> knots;
-    for (const auto& ph : out.coarse.phases) knots.push_back(equidistributed_knots(ph, mesh.segments));
+    std::vector<std::vector<switch_point>> switches;
+    for (const auto& ph : out.coarse.phases) {
+        if (mesh.switch_knots == 0) {
+            knots.push_back(equidistributed_knots(ph, mesh.segments));
+            continue;
+        }
+        const double duration = ph.time(ph.time.size() - 1) - ph.time(0);
+        auto& sw = switches.emplace_back();
+        for (const double t : steering_switch_knots(*m, ph, mesh.switch_knots, settings.periodic_controls))
+            sw.push_back(least_authority(*m, {ph}, t, switch_search_half_width * duration));
+        auto& k = knots.emplace_back();
+        for (const auto& x : sw) k.push_back(x.time);
+    }
+    out.switches = switches;
     out.fractions = knot_fractions(out.coarse, knots);
     out.problem = meshed(problem, out.fractions);
     const auto warm = split_result(out.coarse, knots, settings.nodes);
     auto first = solve_pseudospectral(out.problem, settings, &warm);
+    for (int pass = 0; mesh.switch_knots > 0 && first.converged && pass < mesh.switch_passes; ++pass) {
+        std::vector<std::vector<double>> moved_knots, fractions;
+        double largest = 0.0;
+        for (std::size_t p = 0; p < switches.size(); ++p) {
+            const auto segs = phase_segments(first, out.fractions, p);
+            const double t0 = segs.front().time(0), tf = segs.back().time(segs.back().time.size() - 1);
+            for (auto& sw : switches[p]) {
+                const auto to = least_authority(*m, segs, sw.time, switch_search_half_width * (tf - t0));
+                largest = std::max(largest, std::abs(to.time - sw.time) / (tf - t0));
+                sw = to;
+            }
+            auto& k = moved_knots.emplace_back();
+            auto& f = fractions.emplace_back();
+            for (const auto& sw : switches[p]) {
+                k.push_back(sw.time);
+                f.push_back((sw.time - t0) / (tf - t0));
+            }
+        }
+        if (largest <= mesh.switch_move_tolerance) break;
+        auto problem_moved = meshed(problem, fractions);
+        const auto warm_moved = remesh(first, out.fractions, moved_knots, settings.nodes);
+        auto next = solve_pseudospectral(problem_moved, settings, &warm_moved);
+        out.switch_moves.emplace_back(largest, next.objective);
+        if (!next.converged) break;
+        out.switches = switches;
+        first = std::move(next);
+        out.fractions = std::move(fractions);
+        out.problem = std::move(problem_moved);
+    }
     if (!first.converged || mesh.refinement.max_passes == 0) {
         out.passes.push_back({{}, 0.0, first.status, first.iterations, first.seconds, first.objective});
         out.result = std::move(first);

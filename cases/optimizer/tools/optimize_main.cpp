@@ -67,6 +67,7 @@ int main(int argc, char** argv)
     std::vector<double> knot_times;
     std::vector<double> mesh;
     bool fixed_knots = false;
+    int switch_knots = 0;
     opt::node_refinement refinement;
     refinement.tolerance = 0.0;
     bool lbfgs = false;
@@ -94,6 +95,10 @@ int main(int argc, char** argv)
                  "With --segments S --knot-from-nodes M: keep the knots found at their fractions of each phase's "
                  "duration (a fixed mesh, solve_on_fixed_mesh) instead of free times")
         ->needs("--knot-from-nodes");
+    app.add_option("--switch-knots", switch_knots,
+                   "With --fixed-knots: this many knots per phase at the steering law's fastest turns (from the "
+                   "coarse costates) instead of equidistributed ones")
+        ->check(CLI::Range(1, 20));
     app.add_option("--refine-nodes", refinement.tolerance,
                    "p refinement: give the segments whose Legendre tail exceeds this more nodes and solve again")
         ->check(CLI::PositiveNumber);
@@ -140,11 +145,20 @@ int main(int argc, char** argv)
         }
         const auto base = opt::problem_by_name(problem_name);
         if (fixed_knots) {
-            opt::fixed_mesh_settings fm{knot_nodes, segments, refinement};
+            opt::fixed_mesh_settings fm;
+            fm.coarse_nodes = knot_nodes;
+            fm.segments = segments;
+            fm.switch_knots = switch_knots;
+            fm.refinement = refinement;
             if (!(refinement.tolerance > 0.0)) fm.refinement.max_passes = 0; // no --refine-nodes: no refinement
             const auto m = opt::solve_on_fixed_mesh(base, settings, fm);
             print_result(base, m.coarse, knot_nodes);
             if (!m.coarse.converged) return 1;
+            for (const auto& [move, objective] : m.switch_moves)
+                fmt::print("  switch knots moved by {:.3e} of their phase, objective {:.10f}\n", move, objective);
+            for (std::size_t p = 0; p < m.switches.size(); ++p)
+                for (const auto& sw : m.switches[p])
+                    fmt::print("  phase {} switch at t = {:.7f} TU (turn width {:.3e} TU)\n", p, sw.time, sw.width);
             if (refinement.tolerance > 0.0) print_passes(m.passes, m.resolved);
             print_result(m.problem, m.result, settings.nodes);
             if (!m.result.converged || m.result.phases.empty()) return 1;

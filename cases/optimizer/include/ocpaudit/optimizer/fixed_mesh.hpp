@@ -7,11 +7,14 @@
 /// (refine_nodes) of the segments whose Legendre tail is over the tolerance. Free
 /// knot times (segmented()) let IPOPT collapse segments onto local optima; fixed
 /// ones do not (README: measured on the rendezvous, the double rendezvous and the stay).
+/// With switch_knots the knots go to the steering law's switches instead (switch_knots.hpp).
 
 #include "ocpaudit/optimizer/ps_problem.hpp"
 #include "ocpaudit/optimizer/ps_segments.hpp"
 #include "ocpaudit/optimizer/pseudospectral.hpp"
+#include "ocpaudit/optimizer/switch_knots.hpp"
 
+#include <utility>
 #include <vector>
 
 namespace ocpaudit::optimizer {
@@ -19,6 +22,14 @@ namespace ocpaudit::optimizer {
 struct fixed_mesh_settings {
     int coarse_nodes = 40;        ///< LGL nodes of the one-polynomial solve that places the knots
     int segments = 4;             ///< per phase
+    /// > 0: per phase, this many knots at the steering law's fastest turns from the
+    /// coarse costates (steering_switch_knots) instead of segments - 1 equidistributed ones.
+    int switch_knots = 0;
+    /// With switch_knots: the most re-solves that move each knot to the least control
+    /// authority next to it (least_authority_time) on the last mesh solution, ending
+    /// when no knot moves by more than switch_move_tolerance of its phase.
+    int switch_passes = 16;
+    double switch_move_tolerance = 1e-6;
     /// p refinement after the mesh solve; max_passes = 0 for none.
     node_refinement refinement{1e-6, 2, 80, 1.5};
 };
@@ -30,6 +41,11 @@ struct fixed_mesh_solution {
     ps_result result;             ///< the solution on the mesh (after refinement)
     std::vector<node_refinement_pass> passes;   ///< the mesh solve first, then each refinement solve
     bool resolved = false;        ///< every segment within the refinement tolerance
+    /// With switch_knots: per knot-moving pass, the largest move (fraction of its
+    /// phase's duration) and the objective of the solve on the moved mesh.
+    std::vector<std::pair<double, double>> switch_moves;
+    /// With switch_knots: per phase, the switches of the mesh solved last.
+    std::vector<std::vector<switch_point>> switches;
 };
 
 /// Solves @p problem on a fixed mesh (see the file comment); settings.nodes is the

@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// Knots at the switches of the steering law. Where the primer (the velocity
+/// costates of the sail) passes close to zero, the control that minimises H turns by
+/// up to pi within a small fraction of a phase (the cycler: |lambda_v| falls from
+/// 0.41 to 0.01 and the cone angle turns from -0.1 to +1.3 rad within 0.3 TU of a
+/// 4.1 TU leg). One polynomial cannot follow that and equidistributing the
+/// control's variation does not put a knot on it; a knot there lets the control
+/// turn between two smooth segments. The switch is found from a coarse solution's
+/// costates: the steering law is sampled densely along its interpolated states and
+/// costates, and the knots go to the fastest turns.
+
+#include "ocpaudit/core/model.hpp"
+#include "ocpaudit/optimizer/pseudospectral.hpp"
+
+#include <span>
+#include <vector>
+
+namespace ocpaudit::optimizer {
+
+/// Up to @p count knot times inside @p phase (ascending) at the largest local maxima
+/// of the turn rate |du*/dt| of the steering law u* = m.optimal_control(x, lambda),
+/// with x and lambda the phase's states and costates interpolated through its nodes.
+/// With @p periodic the controls are angles with the period of their bounds and
+/// u* is unwrapped before differencing. Two knots are at least
+/// switch_knot_separation of the duration apart and from the phase's ends; fewer
+/// than @p count come back when the rate has fewer such maxima.
+/// @throws input_error for count < 0 or a phase with fewer than 3 nodes or no costates.
+[[nodiscard]] std::vector<double> steering_switch_knots(const model& m, const ps_phase_result& phase, int count,
+                                                        bool periodic);
+
+/// The control's authority over H at (x, lambda): max over the controls of H minus
+/// min over them (H at the steering law), the maximum over a grid of
+/// authority_grid points per control across its bounds. For the sail it is
+/// proportional to |lambda_v| beta / r^2: zero where the primer vanishes, the
+/// instant at which the steering law may jump without cost.
+/// @throws input_error for a model with more than 2 controls (the grid).
+[[nodiscard]] double control_authority(const model& m, std::span<const double> x, std::span<const double> lambda);
+
+/// A switch of the steering law: where the control's authority over H is least.
+struct switch_point {
+    double time = 0.0;
+    /// The turn's time scale tau = A(t*) / |dA/dt| on its flanks: the primer passes
+    /// the origin at distance |lambda_v|min, and the cone angle turns by most of its
+    /// swing within t* +- a few tau (0 when the authority vanishes: a jump).
+    double width = 0.0;
+};
+
+/// The switch within [around - half_width, around + half_width] (clipped to the
+/// segments): the least control_authority over consecutive @p segments of one phase
+/// (states and costates interpolated per segment), sampled at switch resolution and
+/// refined by the vertex of the V |t - t*| through the smallest sample and its
+/// neighbours (the authority is ~|lambda_v|, linear in t on the flanks of a null).
+[[nodiscard]] switch_point least_authority(const model& m, const std::vector<ps_phase_result>& segments,
+                                           double around, double half_width);
+
+} // namespace ocpaudit::optimizer

@@ -1,0 +1,163 @@
+#include "ocpaudit/optimizer/switch_knots.hpp"
+
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/propagator/interpolant.hpp"
+
+#include <Eigen/QR>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace ocpaudit::optimizer {
+
+namespace {
+
+// NOTE: samples of the steering law per phase. The cycler's turn at its primer
+// minimum takes ~|lambda_v|min / |dlambda_v/dt| = 0.01 / 0.3 = 0.03 TU of a 4.1 TU
+// leg: 4000 intervals put ~30 samples in it. The cost is one interpolation and one
+// optimal_control per sample, milliseconds.
+constexpr int switch_samples = 4000;
+// NOTE: knots closer than 2 % of the duration to each other or to a phase end
+// would give segments of a few LGL spacings; the turns they would resolve are
+// another knot's (the rate peak is one hump, its neighbours are its flanks).
+constexpr double switch_knot_separation = 0.02;
+
+// NOTE: grid points per control for control_authority, an odd count so that the
+// middle of the bounds (alpha = 0, the sail facing the Sun) is on it with both
+// bounds. The sail's H(alpha) is a trigonometric polynomial of degree 3: 65 points
+// find its maximum to ~(pi/64)^2 / 2 = 1.2e-3 of the range in general and exactly
+// for a radial primer (maximum at 0 or at the edge-on bounds), the case of a primer
+// crossing zero; only the argmin of the authority in time is used.
+constexpr int authority_grid = 65;
+
+} // namespace
+
+double control_authority(const model& m, std::span<const double> x, std::span<const double> lambda)
+{
+    const int nu = m.nu();
+    if (nu > 2) throw_input_error(fmt::format("model '{}'", m.id()), fmt::format("{} controls", nu), "1 or 2 for the authority grid");
+    std::vector<double> lo(static_cast<std::size_t>(nu)), hi(lo.size()), u(lo.size());
+    m.control_bounds(lo, hi);
+    m.optimal_control(x, lambda, u);
+    const double h_min = m.hamiltonian(x, u, lambda, 0.0);
+    double h_max = h_min;
+    const int points = nu == 1 ? authority_grid : authority_grid * authority_grid;
+    for (int i = 0; i < points; ++i) {
+        for (int c = 0, rest = i; c < nu; ++c, rest /= authority_grid) {
+            const auto ci = static_cast<std::size_t>(c);
+            u[ci] = lo[ci] + (hi[ci] - lo[ci]) * (rest % authority_grid) / (authority_grid - 1.0);
+        }
+        h_max = std::max(h_max, m.hamiltonian(x, u, lambda, 0.0));
+    }
+    return h_max - h_min;
+}
+
+switch_point least_authority(const model& m, const std::vector<ps_phase_result>& segments, double around,
+                             double half_width)
+{
+    const int nx = m.nx();
+    std::vector<double> ts, as;
+    std::vector<double> x(static_cast<std::size_t>(nx)), lambda(x.size());
+    for (const auto& seg : segments) {
+        const Eigen::Index n = seg.time.size();
+        const double a = std::max(seg.time(0), around - half_width), b = std::min(seg.time(n - 1), around + half_width);
+        if (!(b > a)) continue;
+        if (seg.costates.rows() != n || seg.costates.cols() != nx)
+            throw_input_error("least authority time", "a segment without costates", "states and costates per node");
+        Eigen::MatrixXd values(n, 2 * nx);
+        values << seg.states, seg.costates;
+        const int samples = std::max(8, static_cast<int>(std::ceil(switch_samples * (b - a) / (2.0 * half_width))));
+        const Eigen::VectorXd times = Eigen::VectorXd::LinSpaced(samples + 1, a, b);
+        const Eigen::MatrixXd at = barycentric_lagrange(seg.time, std::move(values)).evaluate_many(times);
+        for (int i = 0; i <= samples; ++i) {
+            for (int j = 0; j < nx; ++j) {
+                x[static_cast<std::size_t>(j)] = at(i, j);
+                lambda[static_cast<std::size_t>(j)] = at(i, nx + j);
+            }
+            ts.push_back(times(i));
+            as.push_back(control_authority(m, x, lambda));
+        }
+    }
+    if (ts.empty()) return {around, 0.0};
+    const auto k = static_cast<std::size_t>(std::min_element(as.begin(), as.end()) - as.begin());
+    // NOTE: near a primer null lambda_v(t) is close to linear, so the authority
+    // A ~ |lambda_v| beta / r^2 obeys A^2 = s^2 ((t - t*)^2 + tau^2): a parabola in t
+    // whose vertex is the switch and whose value there over s^2 is tau^2. Fitted by
+    // least squares over the window (centred on the smallest sample for conditioning).
+    Eigen::MatrixXd design(static_cast<Eigen::Index>(ts.size()), 3);
+    Eigen::VectorXd rhs(design.rows());
+    for (Eigen::Index i = 0; i < design.rows(); ++i) {
+        const double d = ts[static_cast<std::size_t>(i)] - ts[k];
+        design.row(i) << d * d, d, 1.0;
+        rhs(i) = as[static_cast<std::size_t>(i)] * as[static_cast<std::size_t>(i)];
+    }
+    const Eigen::Vector3d c = design.colPivHouseholderQr().solve(rhs);
+    if (!(c(0) > 0.0)) return {ts[k], 0.0};
+    const double vertex = -c(1) / (2.0 * c(0));
+    if (!(std::abs(vertex) <= half_width)) return {ts[k], 0.0};
+    const double tau2 = (c(2) - c(1) * c(1) / (4.0 * c(0))) / c(0);
+    return {ts[k] + vertex, tau2 > 0.0 ? std::sqrt(tau2) : 0.0};
+}
+
+std::vector<double> steering_switch_knots(const model& m, const ps_phase_result& phase, int count, bool periodic)
+{
+    if (count < 0) throw_input_error("switch knots", std::to_string(count), "0 or more per phase");
+    const Eigen::Index n = phase.time.size();
+    const int nx = m.nx(), nu = m.nu();
+    if (n < 3 || phase.states.rows() != n || phase.costates.rows() != n || phase.states.cols() != nx ||
+        phase.costates.cols() != nx)
+        throw_input_error("steering switch knots", fmt::format("a phase of {} nodes, {} x {} costates", n,
+                                                               phase.costates.rows(), phase.costates.cols()),
+                          fmt::format("3 or more nodes with {} states and costates each", nx));
+    std::vector<double> knots;
+    if (count == 0) return knots;
+    const double t0 = phase.time(0), tf = phase.time(n - 1);
+    Eigen::MatrixXd values(n, 2 * nx);
+    values << phase.states, phase.costates;
+    const Eigen::VectorXd times = Eigen::VectorXd::LinSpaced(switch_samples + 1, t0, tf);
+    const Eigen::MatrixXd at = barycentric_lagrange(phase.time, std::move(values)).evaluate_many(times);
+    std::vector<double> lo(static_cast<std::size_t>(nu)), hi(lo.size()), x(static_cast<std::size_t>(nx)),
+        lambda(x.size()), u(lo.size());
+    m.control_bounds(lo, hi);
+    Eigen::MatrixXd steering(switch_samples + 1, nu);
+    for (int i = 0; i <= switch_samples; ++i) {
+        for (int j = 0; j < nx; ++j) {
+            x[static_cast<std::size_t>(j)] = at(i, j);
+            lambda[static_cast<std::size_t>(j)] = at(i, nx + j);
+        }
+        m.optimal_control(x, lambda, u);
+        for (int c = 0; c < nu; ++c) {
+            double v = u[static_cast<std::size_t>(c)];
+            if (periodic && i > 0) {
+                const double period = hi[static_cast<std::size_t>(c)] - lo[static_cast<std::size_t>(c)];
+                v += period * std::round((steering(i - 1, c) - v) / period);
+            }
+            steering(i, c) = v;
+        }
+    }
+    // Turn per sample interval (uniform in time, so proportional to the rate).
+    std::vector<double> turn(static_cast<std::size_t>(switch_samples));
+    for (int i = 0; i < switch_samples; ++i) turn[static_cast<std::size_t>(i)] = (steering.row(i + 1) - steering.row(i)).norm();
+    const auto gap = static_cast<int>(std::ceil(switch_knot_separation * switch_samples));
+    std::vector<bool> blocked(turn.size(), false);
+    for (int i = 0; i < switch_samples; ++i) blocked[static_cast<std::size_t>(i)] = i < gap || i >= switch_samples - gap;
+    while (static_cast<int>(knots.size()) < count) {
+        int best = -1;
+        for (int i = 0; i < switch_samples; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            // A local maximum of the rate, not a flank of a blocked one.
+            const bool peak = i > 0 && i + 1 < switch_samples && turn[k] >= turn[k - 1] && turn[k] >= turn[k + 1];
+            if (!blocked[k] && peak && (best < 0 || turn[k] > turn[static_cast<std::size_t>(best)])) best = i;
+        }
+        if (best < 0 || !(turn[static_cast<std::size_t>(best)] > 0.0)) break;
+        knots.push_back(0.5 * (times(best) + times(best + 1)));
+        for (int i = std::max(0, best - gap); i < std::min(switch_samples, best + gap + 1); ++i)
+            blocked[static_cast<std::size_t>(i)] = true;
+    }
+    std::sort(knots.begin(), knots.end());
+    return knots;
+}
+
+} // namespace ocpaudit::optimizer
