@@ -342,7 +342,11 @@ std::vector<encounter_summary> encounter_table(const solution& sol, const missio
         encounter_summary e;
         e.knot = k;
         e.body = kn.body;
-        e.time_to_body_months = tu_to_months(sol.phases[k].tf() - sol.phases[k].t0());
+        // The leg arriving at the body starts after the previous knot that is not a
+        // continuous one (a leg split into segments by continuous knots is one leg).
+        std::size_t first = k;
+        while (first > 0 && sol.knots[first - 1].kind == knot_kind::continuous) --first;
+        e.time_to_body_months = tu_to_months(sol.phases[k].tf() - sol.phases[first].t0());
         const auto* body = find_body(settings, kn.body);
         auto problem = body_problem(kn, body, settings, true);
         if (problem.empty()) problem = polar_state_problem(sol, k);

@@ -100,6 +100,26 @@ TEST(mission_checks, exact_swingby_passes_with_its_turn_angle_and_periapsis)
     EXPECT_TRUE(table[0].detail.empty());
 }
 
+TEST(mission_checks, encounter_time_spans_the_segments_of_a_leg)
+{
+    // The 4 TU arrival arc split at t = 1.5 by a continuous knot: the leg still lasts
+    // 4 TU (7.639 months), not its last segment's 2.5.
+    auto sol = two_arc_swingby(vinf_minus, rotated(vinf_minus, turn_for(1.27)));
+    const auto row = [](const phase& ph, Eigen::Index i) {
+        return test::polar_state{ph.states(i, 0), ph.states(i, 1), ph.states(i, 2), ph.states(i, 3)};
+    };
+    const auto late = test::kepler_arc(row(sol.phases[0], sol.phases[0].nodes() - 1), test::t_knot, 2.5, true,
+                                       test::arc_nodes);
+    const auto early = test::kepler_arc(row(late, 0), 1.5, 1.5, true, test::arc_nodes);
+    sol.phases = {early, late, sol.phases[1]};
+    sol.knots.insert(sol.knots.begin(), knot{knot_kind::continuous, "", std::nullopt});
+    const auto table = encounter_table(sol, default_mission_settings());
+    ASSERT_EQ(table.size(), 1U);
+    EXPECT_EQ(table[0].knot, 1U);
+    EXPECT_NEAR(table[0].time_to_body_months, 24.0 / units::pi, 1e-12);
+    EXPECT_NEAR(table[0].vinf_km_s, 2.53, 1e-12);
+}
+
 TEST(mission_checks, unequal_vinf_fails_vinf_only)
 {
     // |V_inf+| = 1.001 |V_inf-|: a powered swingby of 2.5 m/s (8.5e-5 VU).

@@ -71,8 +71,10 @@ struct encounter_summary {
     double vinf_plus_km_s = 0.0;
     double periapsis_body_radii = 0.0;
     double turn_angle_deg = 0.0;
-    /// Time of flight of phase k, the phase arriving at the body, in months
-    /// (1/12 of the year of 2 pi TU).
+    /// Time of flight of the leg arriving at the body, in months (1/12 of the year
+    /// of 2 pi TU): from the start of the phase after the previous knot that is not
+    /// continuous (or of phase 0) to the end of phase k, so a leg split into segments
+    /// by continuous knots counts whole.
     double time_to_body_months = 0.0;
     std::string detail; ///< why figures are NaN (unknown body, missing constants), else empty
 };
