@@ -34,16 +34,15 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # 1.2e-5 (stay) and 1.3e-5 (elliptic rendezvous: costates of the closure), 6.8e-10
   # (elliptic flyby). 1e-5 sits far below the distance of a degraded solution (a
   # local optimum of the rendezvous is 1e-2 away, costates without closure 1e-1 to
-  # 1e4). The knotted runs (ps_rendezvous_2x30, ps_cycler_2x30) are NOT rerun: with
-  # tol 1e-11 they land on other local optima (rendezvous 8.2685 TU instead of
-  # 6.9959, a collapsed first segment; cycler 0.1208826 instead of 0.1208788 VU with
-  # other knot times; a rounding-level change of the warm start's interpolation
-  # moved the cycler too), so a rerun there would test IPOPT's path, not the optimizer;
-  # their committed files are still gated by their case verdicts.
+  # 1e4). The free-knot run ps_rendezvous_2x30 is NOT rerun: with tol 1e-11 it
+  # lands on another local optimum (8.2685 TU instead of 6.9959, a collapsed first
+  # segment), so a rerun would test IPOPT's path, not the optimizer; its committed
+  # file is still gated by its case verdict. The cycler on switch knots moves by
+  # 3.6e-7 under tol 1e-11 (same switches to 1e-7 TU) and is rerun.
   set(ocpaudit_optimizer_tolerance 1e-5)
   # problem | optimizer options | committed file | timeout (s) | labels
   # NOTE: every run takes under 3 s on this machine but the refined 10-phase double
-  # rendezvous (~16 s; README.md has the figures).
+  # rendezvous (~16 s) and the cycler on switch knots (~20 s; README.md has the figures).
   set(ocpaudit_optimizer_files
     "earth-mars-flyby|--nodes 16|earth_mars_flyby/ps_flyby_16.h5|60|optimizer"
     "earth-mars-flyby|--nodes 40|earth_mars_flyby/ps_flyby_40.h5|60|optimizer"
@@ -56,7 +55,8 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
     "earth-mars-earth-stay|--nodes 20 --segments 4 --knot-from-nodes 40 --fixed-knots --refine-nodes 1e-6 --refine-passes 2|earth_mars_earth_stay_segmented/ps_stay_4x20_refined.h5|60|optimizer"
     "earth-mars-flyby-elliptic|--nodes 40|earth_mars_flyby_elliptic/ps_flyby_elliptic_40.h5|60|optimizer"
     "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer"
-    "earth-mars-rendezvous-elliptic|--nodes 20 --segments 4 --knot-from-nodes 30 --fixed-knots --refine-nodes 1e-6 --refine-passes 2|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_4x20.h5|60|optimizer")
+    "earth-mars-rendezvous-elliptic|--nodes 20 --segments 4 --knot-from-nodes 30 --fixed-knots --refine-nodes 1e-6 --refine-passes 2|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_4x20.h5|60|optimizer"
+    "synodic-cycler|--nodes 30 --switch-knots 1 --fixed-knots --knot-from-nodes 40 --periodic-controls|synodic_cycler/ps_cycler_switch_30.h5|120|optimizer")
   set(rerun_dir ${CMAKE_CURRENT_BINARY_DIR}/rerun)
   file(MAKE_DIRECTORY ${rerun_dir})
   foreach(entry IN LISTS ocpaudit_optimizer_files)

@@ -323,7 +323,7 @@ std::vector<std::string> problem_names()
 {
     return {"earth-mars-flyby",          "earth-mars-rendezvous",          "earth-mars-earth-rendezvous",
             "earth-mars-earth-stay",     "earth-mars-flyby-elliptic",      "earth-mars-rendezvous-elliptic",
-            "synodic-cycler"};
+            "synodic-cycler",            "earth-mars-earth-stay-total"};
 }
 
 ps_problem problem_by_name(const std::string& name)
@@ -335,6 +335,7 @@ ps_problem problem_by_name(const std::string& name)
     if (name == "earth-mars-flyby-elliptic") return earth_mars_flyby_elliptic();
     if (name == "earth-mars-rendezvous-elliptic") return earth_mars_rendezvous_elliptic();
     if (name == "synodic-cycler") return synodic_cycler();
+    if (name == "earth-mars-earth-stay-total") return double_rendezvous_total_time(0.17);
     throw_input_error("problem", fmt::format("'{}'", name), fmt::format("one of {}", fmt::join(problem_names(), ", ")));
 }
 

@@ -68,6 +68,7 @@ int main(int argc, char** argv)
     std::vector<double> mesh;
     bool fixed_knots = false;
     int switch_knots = 0;
+    double beta = 0.0;
     opt::node_refinement refinement;
     refinement.tolerance = 0.0;
     bool lbfgs = false;
@@ -111,6 +112,8 @@ int main(int argc, char** argv)
     app.add_option("--tol", settings.tolerance, "IPOPT tol")->check(CLI::PositiveNumber);
     app.add_option("--constr-viol-tol", settings.constraint_tolerance, "IPOPT constr_viol_tol")
         ->check(CLI::PositiveNumber);
+    app.add_option("--beta", beta, "The sail's lightness number instead of the problem's (beta = 0.17)")
+        ->check(CLI::Range(1e-3, 10.0));
     app.add_flag("--periodic-controls", settings.periodic_controls,
                  "Controls are angles whose bounds span one period (the sail: alpha and alpha + pi are one sail): "
                  "unbounded in the NLP, wrapped for the model and the file; a cold solve starts bounded");
@@ -143,7 +146,8 @@ int main(int argc, char** argv)
             ocpaudit::write_solution(output, opt::to_solution(problem, settings, m.solution));
             return 0;
         }
-        const auto base = opt::problem_by_name(problem_name);
+        auto base = opt::problem_by_name(problem_name);
+        if (beta > 0.0) base.parameters["beta"] = beta;
         if (fixed_knots) {
             opt::fixed_mesh_settings fm;
             fm.coarse_nodes = knot_nodes;
