@@ -1,4 +1,5 @@
 #include "check_command.hpp"
+#include "ocpaudit/core/command_line.hpp"
 #include "ocpaudit/version.hpp"
 
 #include <fmt/format.h>
@@ -14,18 +15,7 @@ int main(int argc, char** argv)
     app.require_subcommand(1);
     ocpaudit::app::check_options options;
     CLI::App* check = ocpaudit::app::add_check_command(app, options);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        app.exit(e);
-        return 2; // NOTE: usage errors are exit 2, whatever code CLI11 would pick
-    }
+    if (const auto stop = ocpaudit::parse_command_line(app, argc, argv)) return *stop;
     if (check->parsed()) return ocpaudit::app::run_check(options);
     return 2;
 }

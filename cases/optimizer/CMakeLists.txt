@@ -22,6 +22,18 @@ target_link_libraries(ocpaudit_optimizer
 add_executable(ocpaudit_optimize tools/optimize_main.cpp)
 target_link_libraries(ocpaudit_optimize PRIVATE ocpaudit::optimizer ocpaudit::importers CLI11::CLI11 fmt::fmt)
 
+if(OCPAUDIT_BUILD_TESTS)
+  # Usage errors exit 2 (the tools' convention, core/command_line.hpp): an option
+  # that needs another, an unknown option, a value out of range.
+  foreach(args IN ITEMS "synodic-cycler --switch-knots 1 --output u.h5" "synodic-cycler --output u.h5 --frobnicate"
+                        "synodic-cycler --nodes 2 --output u.h5")
+    string(MAKE_C_IDENTIFIER "${args}" id)
+    add_test(NAME optimizer.usage_exits_2.${id}
+      COMMAND sh -c "\"$0\" ${args} >/dev/null 2>&1; test $? -eq 2" $<TARGET_FILE:ocpaudit_optimize>)
+    set_tests_properties(optimizer.usage_exits_2.${id} PROPERTIES LABELS optimizer TIMEOUT 30)
+  endforeach()
+endif()
+
 if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # Reproduction of the committed ps_* files: rerun the optimizer into the build
   # tree (fixture setup), then compare number by number (times, states, controls,

@@ -2,6 +2,7 @@
 // Number-by-number comparison of two solution files; exit 0 when every dataset
 // agrees to T (absolute), 1 otherwise.
 
+#include "ocpaudit/core/command_line.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/generator/solution_compare.hpp"
@@ -19,7 +20,7 @@ int main(int argc, char** argv)
     app.add_option("reference", reference, "The committed file")->required();
     app.add_option("candidate", candidate, "The regenerated file")->required();
     app.add_option("--tolerance", tolerance, "Largest absolute difference accepted")->check(CLI::NonNegativeNumber);
-    CLI11_PARSE(app, argc, argv);
+    if (const auto stop = ocpaudit::parse_command_line(app, argc, argv)) return *stop;
     return ocpaudit::run_tool([&] {
         const auto diff = ocpaudit::generator::compare_solutions(ocpaudit::read_solution_in_process(reference),
                                                                  ocpaudit::read_solution_in_process(candidate));

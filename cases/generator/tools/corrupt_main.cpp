@@ -1,6 +1,7 @@
 // ocpaudit_corrupt <in.h5> <corruption> <out.h5>
 // Writes a copy of a solution file with one deliberate defect (corruption.hpp).
 
+#include "ocpaudit/core/command_line.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/generator/corruption.hpp"
@@ -26,7 +27,7 @@ int main(int argc, char** argv)
     app.add_option("input", input, "Solution file to read")->required();
     app.add_option("corruption", name, help)->required()->check(CLI::IsMember(names));
     app.add_option("output", output, "Corrupted copy to write")->required();
-    CLI11_PARSE(app, argc, argv);
+    if (const auto stop = ocpaudit::parse_command_line(app, argc, argv)) return *stop;
     return ocpaudit::run_tool([&] {
         const gen::corruption& c = gen::find_corruption(name);
         ocpaudit::solution sol = ocpaudit::read_solution_in_process(input);

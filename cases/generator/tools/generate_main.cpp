@@ -2,6 +2,7 @@
 // Solves a minimum-time solar-sail transfer by indirect shooting (Pontryagin) and
 // writes the extremal, sampled at LGL nodes, as a version-1 solution file.
 
+#include "ocpaudit/core/command_line.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/core/units.hpp"
@@ -31,7 +32,7 @@ int main(int argc, char** argv)
     app.add_option("--integration-tolerance", integration_tolerance,
                    "Absolute and relative tolerance of the RKF78 steps (for sensitivity studies)")
         ->check(CLI::Range(1e-16, 1e-6));
-    CLI11_PARSE(app, argc, argv);
+    if (const auto stop = ocpaudit::parse_command_line(app, argc, argv)) return *stop;
 
     return ocpaudit::run_tool([&] {
         const auto start = std::chrono::steady_clock::now();

@@ -2,6 +2,7 @@
 // Solves one of the thesis problems by the Legendre pseudospectral method with
 // IPOPT and writes the solution (format version 1) with covector-mapped costates.
 
+#include "ocpaudit/core/command_line.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/core/units.hpp"
@@ -99,7 +100,8 @@ int main(int argc, char** argv)
     app.add_option("--switch-knots", switch_knots,
                    "With --fixed-knots: this many knots per phase at the steering law's fastest turns (from the "
                    "coarse costates) instead of equidistributed ones")
-        ->check(CLI::Range(1, 20));
+        ->check(CLI::Range(1, 20))
+        ->needs("--fixed-knots");
     app.add_option("--refine-nodes", refinement.tolerance,
                    "p refinement: give the segments whose Legendre tail exceeds this more nodes and solve again")
         ->check(CLI::PositiveNumber);
@@ -126,7 +128,7 @@ int main(int argc, char** argv)
     app.add_flag("--derivative-test", settings.derivative_test,
                  "Run IPOPT's derivative checker at the starting point (use with --print-level 4)");
     app.add_option("--print-level", settings.print_level, "IPOPT print_level")->check(CLI::Range(0, 12));
-    CLI11_PARSE(app, argc, argv);
+    if (const auto stop = ocpaudit::parse_command_line(app, argc, argv)) return *stop;
     settings.newton_hessian = !lbfgs;
     settings.costates = costates == "closure" ? opt::costate_estimate::closure : opt::costate_estimate::multipliers;
     return ocpaudit::run_tool([&] {

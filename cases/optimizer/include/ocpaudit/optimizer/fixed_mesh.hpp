@@ -26,7 +26,7 @@ struct fixed_mesh_settings {
     /// coarse costates (steering_switch_knots) instead of segments - 1 equidistributed ones.
     int switch_knots = 0;
     /// With switch_knots: the most re-solves that move each knot to the least control
-    /// authority next to it (least_authority_time) on the last mesh solution, ending
+    /// authority next to it (least_authority) on the last mesh solution, ending
     /// when no knot moves by more than switch_move_tolerance of its phase.
     int switch_passes = 16;
     double switch_move_tolerance = 1e-6;

@@ -40,17 +40,19 @@ namespace ocpaudit::optimizer {
 /// A switch of the steering law: where the control's authority over H is least.
 struct switch_point {
     double time = 0.0;
-    /// The turn's time scale tau = A(t*) / |dA/dt| on its flanks: the primer passes
-    /// the origin at distance |lambda_v|min, and the cone angle turns by most of its
-    /// swing within t* +- a few tau (0 when the authority vanishes: a jump).
+    /// The turn's time scale tau of the fit A^2 = s^2 ((t - t*)^2 + tau^2) (A(t*) / s:
+    /// the primer passes the origin at distance |lambda_v|min = tau |dlambda_v/dt|,
+    /// and the cone angle turns by most of its swing within t* +- a few tau); 0 when
+    /// the authority vanishes at t* (a jump).
     double width = 0.0;
 };
 
 /// The switch within [around - half_width, around + half_width] (clipped to the
 /// segments): the least control_authority over consecutive @p segments of one phase
-/// (states and costates interpolated per segment), sampled at switch resolution and
-/// refined by the vertex of the V |t - t*| through the smallest sample and its
-/// neighbours (the authority is ~|lambda_v|, linear in t on the flanks of a null).
+/// (states and costates interpolated per segment), sampled at switch resolution, with
+/// t* and tau from a least-squares parabola through A^2 over the window (the
+/// authority is ~|lambda_v|, and lambda_v is close to linear in t near its null).
+/// The smallest sample itself, with tau = 0, when the fit has no minimum inside.
 [[nodiscard]] switch_point least_authority(const model& m, const std::vector<ps_phase_result>& segments,
                                            double around, double half_width);
 
