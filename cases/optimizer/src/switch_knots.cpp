@@ -14,10 +14,12 @@ namespace ocpaudit::optimizer {
 
 namespace {
 
-// NOTE: samples of the steering law per phase. The cycler's turn at its primer
-// minimum takes ~|lambda_v|min / |dlambda_v/dt| = 0.01 / 0.3 = 0.03 TU of a 4.1 TU
-// leg: 4000 intervals put ~30 samples in it. The cost is one interpolation and one
-// optimal_control per sample, milliseconds.
+// NOTE: samples per phase for the detection (the steering law's turn rate) and per
+// search window for least_authority. On the coarse cycler the outbound turn is
+// ~0.3 TU wide (nodes 14 - 16 of 40), ~300 samples of a 4.1 TU leg; on the mesh
+// solutions it narrows to tau = 1e-3 TU, which the +-2 % window (0.16 TU) samples
+// every 4e-5 TU. The cost is one interpolation and one optimal_control (and 65 H
+// evaluations for the authority) per sample: milliseconds.
 constexpr int switch_samples = 4000;
 // NOTE: knots closer than 2 % of the duration to each other or to a phase end
 // would give segments of a few LGL spacings; the turns they would resolve are
