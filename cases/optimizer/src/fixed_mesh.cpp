@@ -4,6 +4,7 @@
 #include "ocpaudit/core/lgl.hpp"
 #include "ocpaudit/core/model_registry.hpp"
 #include "ocpaudit/optimizer/switch_knots.hpp"
+#include "ocpaudit/propagator/interpolant.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -56,6 +57,68 @@ ps_result remesh(const ps_result& old, const std::vector<std::vector<double>>& o
                 seg.controls.row(k) = v.controls.row(0);
             }
             out.phases.push_back(std::move(seg));
+        }
+    }
+    return out;
+}
+
+/// The knots of @p switches in [t0, tf]: each switch's time and, for a turn wider
+/// than @p min_width of the phase, t* -+ factor tau (each at most halfway to the
+/// next switch or the phase's end).
+std::vector<double> bracketed_knots(const std::vector<switch_point>& switches, double t0, double tf, double factor,
+                                    double min_width)
+{
+    std::vector<double> knots;
+    for (std::size_t i = 0; i < switches.size(); ++i) {
+        const double t = switches[i].time, tau = switches[i].width;
+        const double left = i == 0 ? t0 : switches[i - 1].time;
+        const double right = i + 1 == switches.size() ? tf : switches[i + 1].time;
+        const bool wide = factor > 0.0 && tau > min_width * (tf - t0);
+        const double reach = std::min({factor * tau, 0.5 * (t - left), 0.5 * (right - t)});
+        if (wide) knots.push_back(t - reach);
+        knots.push_back(t);
+        if (wide) knots.push_back(t + reach);
+    }
+    return knots;
+}
+
+/// remesh() with every node's control replaced by the steering law of the old
+/// solution's interpolated states and costates (on the branch nearest the
+/// interpolated control when the controls are periodic): the costates are smooth
+/// across a turn whose controls the old mesh did not resolve.
+ps_result steering_remesh(const model& m, const ps_result& old, const std::vector<std::vector<double>>& old_fractions,
+                          const std::vector<std::vector<double>>& knots, int nodes, bool periodic)
+{
+    auto out = remesh(old, old_fractions, knots, nodes);
+    const int nx = m.nx(), nu = m.nu();
+    std::vector<double> lo(static_cast<std::size_t>(nu)), hi(lo.size()), x(static_cast<std::size_t>(nx)),
+        lambda(x.size()), u(lo.size());
+    m.control_bounds(lo, hi);
+    std::size_t index = 0;
+    for (std::size_t p = 0; p < knots.size(); ++p) {
+        const auto segs = phase_segments(old, old_fractions, p);
+        for (std::size_t s = 0; s <= knots[p].size(); ++s, ++index) {
+            auto& seg = out.phases[index];
+            for (Eigen::Index i = 0; i < seg.time.size(); ++i) {
+                std::size_t j = 0;
+                while (j + 1 < segs.size() && seg.time(i) > segs[j].time(segs[j].time.size() - 1)) ++j;
+                Eigen::MatrixXd values(segs[j].time.size(), 2 * nx);
+                values << segs[j].states, segs[j].costates;
+                const Eigen::MatrixXd at =
+                    barycentric_lagrange(segs[j].time, std::move(values)).evaluate_many(Eigen::VectorXd::Constant(1, seg.time(i)));
+                for (int c = 0; c < nx; ++c) {
+                    x[static_cast<std::size_t>(c)] = at(0, c);
+                    lambda[static_cast<std::size_t>(c)] = at(0, nx + c);
+                }
+                m.optimal_control(x, lambda, u);
+                for (int c = 0; c < nu; ++c) {
+                    const auto ci = static_cast<std::size_t>(c);
+                    const double period = hi[ci] - lo[ci];
+                    double v = u[ci];
+                    if (periodic) v += period * std::round((seg.controls(i, c) - v) / period);
+                    seg.controls(i, c) = v;
+                }
+            }
         }
     }
     return out;
@@ -125,6 +188,33 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         first = std::move(next);
         out.fractions = std::move(fractions);
         out.problem = std::move(problem_moved);
+    }
+    if (mesh.switch_knots > 0 && first.converged && mesh.bracket_factor > 0.0) {
+        std::vector<std::vector<double>> knots_b, fractions_b;
+        bool any = false;
+        for (std::size_t p = 0; p < switches.size(); ++p) {
+            const auto segs = phase_segments(first, out.fractions, p);
+            const double t0 = segs.front().time(0), tf = segs.back().time(segs.back().time.size() - 1);
+            knots_b.push_back(bracketed_knots(switches[p], t0, tf, mesh.bracket_factor, mesh.bracket_min_width));
+            any = any || knots_b.back().size() > switches[p].size();
+            auto& f = fractions_b.emplace_back();
+            for (const double t : knots_b.back()) f.push_back((t - t0) / (tf - t0));
+        }
+        if (any) {
+            auto problem_b = meshed(problem, fractions_b);
+            const auto warm_b = steering_remesh(*m, first, out.fractions, knots_b, settings.nodes, settings.periodic_controls);
+            auto bracketed = solve_pseudospectral(problem_b, settings, &warm_b);
+            out.bracket_pass = {{}, 0.0, bracketed.status, bracketed.iterations, bracketed.seconds, bracketed.objective};
+            // NOTE: only Solve_Succeeded is kept, as in refine_nodes: with tol 1e-11 the
+            // cycler's bracketed solve ended at IPOPT's acceptable level after 1157
+            // iterations on a worse point (0.1209030 VU against 0.1208753).
+            if (bracketed.status == "Solve_Succeeded") {
+                first = std::move(bracketed);
+                out.fractions = std::move(fractions_b);
+                out.problem = std::move(problem_b);
+                out.bracketed = true;
+            }
+        }
     }
     if (!first.converged || mesh.refinement.max_passes == 0) {
         out.passes.push_back({{}, 0.0, first.status, first.iterations, first.seconds, first.objective});

@@ -70,6 +70,7 @@ int main(int argc, char** argv)
     bool fixed_knots = false;
     int switch_knots = 0;
     double beta = 0.0;
+    double bracket_factor = 0.0;
     opt::node_refinement refinement;
     refinement.tolerance = 0.0;
     bool lbfgs = false;
@@ -102,6 +103,11 @@ int main(int argc, char** argv)
                    "coarse costates) instead of equidistributed ones")
         ->check(CLI::Range(1, 20))
         ->needs("--fixed-knots");
+    app.add_option("--bracket-factor", bracket_factor,
+                   "With --switch-knots: knots also at t* -+ F tau around a switch whose turn is wider than 1e-3 of "
+                   "its phase, solved once more from the steering law (default 0: none; fragile, README)")
+        ->check(CLI::Range(0.0, 100.0))
+        ->needs("--switch-knots");
     app.add_option("--refine-nodes", refinement.tolerance,
                    "p refinement: give the segments whose Legendre tail exceeds this more nodes and solve again")
         ->check(CLI::PositiveNumber);
@@ -155,6 +161,7 @@ int main(int argc, char** argv)
             fm.coarse_nodes = knot_nodes;
             fm.segments = segments;
             fm.switch_knots = switch_knots;
+            fm.bracket_factor = bracket_factor;
             fm.refinement = refinement;
             if (!(refinement.tolerance > 0.0)) fm.refinement.max_passes = 0; // no --refine-nodes: no refinement
             const auto m = opt::solve_on_fixed_mesh(base, settings, fm);
@@ -162,6 +169,10 @@ int main(int argc, char** argv)
             if (!m.coarse.converged) return 1;
             for (const auto& [move, objective] : m.switch_moves)
                 fmt::print("  switch knots moved by {:.3e} of their phase, objective {:.10f}\n", move, objective);
+            if (m.bracket_pass)
+                fmt::print("  bracketed switches: {} after {} iterations in {:.3f} s, objective {:.10f}{}\n",
+                           m.bracket_pass->status, m.bracket_pass->iterations, m.bracket_pass->seconds,
+                           m.bracket_pass->objective, m.bracketed ? "" : " (not kept)");
             for (std::size_t p = 0; p < m.switches.size(); ++p)
                 for (const auto& sw : m.switches[p])
                     fmt::print("  phase {} switch at t = {:.7f} TU (turn width {:.3e} TU)\n", p, sw.time, sw.width);

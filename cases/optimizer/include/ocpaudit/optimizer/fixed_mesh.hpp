@@ -14,6 +14,7 @@
 #include "ocpaudit/optimizer/pseudospectral.hpp"
 #include "ocpaudit/optimizer/switch_knots.hpp"
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -30,6 +31,21 @@ struct fixed_mesh_settings {
     /// when no knot moves by more than switch_move_tolerance of its phase.
     int switch_passes = 16;
     double switch_move_tolerance = 1e-6;
+    /// With switch_knots, after the knots stop moving: a switch whose turn width tau
+    /// is over bracket_min_width of its phase also gets knots at t* -+ bracket_factor
+    /// tau, and the problem is solved once more from the steering law of the last
+    /// solution's costates (its controls do not resolve the turn, its costates do);
+    /// kept when it ends in Solve_Succeeded. 0 (the default): no brackets.
+    /// NOTE: off by default because it is fragile. Measured on the cycler (factor 4,
+    /// 30 nodes): at tol 1e-10 Solve_Succeeded in 207 iterations, 0.1208753272 VU, and
+    /// the audit's steering law passes (0.135 deg; 1.79 without) with H spread 1.0e-6
+    /// (3.2e-4); factor 6 gives the same objective to 1e-10. At tol 5e-11, 2e-10 and
+    /// 1e-11 the same solve ends at IPOPT's acceptable level (357 - 1247 iterations,
+    /// 0.1208760 - 0.1209116 VU) and is not kept.
+    double bracket_factor = 0.0;
+    /// NOTE: 1e-3: narrower turns (the cycler's outbound one, 2.5e-4 of its leg) are
+    /// jumps to the mesh; bracketing one too sent IPOPT wandering (no end in 240 s).
+    double bracket_min_width = 1e-3;
     /// p refinement after the mesh solve; max_passes = 0 for none.
     node_refinement refinement{1e-6, 2, 80, 1.5};
 };
@@ -46,6 +62,9 @@ struct fixed_mesh_solution {
     std::vector<std::pair<double, double>> switch_moves;
     /// With switch_knots: per phase, the switches of the mesh solved last.
     std::vector<std::vector<switch_point>> switches;
+    /// The bracketed solve, when there was one (no nodes, no tail), and whether it is the result.
+    std::optional<node_refinement_pass> bracket_pass;
+    bool bracketed = false;
 };
 
 /// Solves @p problem on a fixed mesh (see the file comment); settings.nodes is the
