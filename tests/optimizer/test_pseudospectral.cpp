@@ -21,7 +21,8 @@
 // - switch knots: the sail's control authority is beta |lambda_u| / r^2 exactly for a
 //   radial primer; a primer lambda_u = a (t - t*) crossing zero puts the least
 //   authority (and the steering law's fastest turn) at t*, with zero width; a primer
-//   passing the origin at distance d gives a turn of width ~0.77 d / a.
+//   passing the origin at distance d gives a turn of width ~0.77 d / a; a bracket at
+//   t* -+ 4 tau around the rendezvous swing reaches the indirect tf to 1e-7.
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/lgl.hpp"
@@ -460,6 +461,43 @@ TEST(switch_knots, a_primer_passing_the_origin_gives_a_turn_of_width_d_over_a)
     EXPECT_NEAR(sw.time, t_star, 0.1 * d / a);
     EXPECT_GT(sw.width, 0.5 * d / a);
     EXPECT_LT(sw.width, 1.0 * d / a);
+}
+
+// NOTE: measured (20 nodes per segment from 40, periodic): the switch knot alone ends at
+// 6.9959834211 TU (+5.4e-5: the swing of width tau = 0.068 TU is not a primer null, it
+// stays on the segments' ends); bracketed at t* -+ 4 tau, 6.9959289808 TU (+3.4e-8),
+// tails <= 2.9e-5, 0.4 s in all. 1e-7 keeps a factor 3 and is 500 times tighter than
+// the unbracketed result.
+TEST(switch_knots, a_bracket_around_the_rendezvous_swing_reaches_the_indirect_time)
+{
+    opt::ps_settings s;
+    s.nodes = 20;
+    s.periodic_controls = true;
+    opt::fixed_mesh_settings mesh;
+    mesh.coarse_nodes = 40;
+    mesh.switch_knots = 1;
+    mesh.bracket_factor = 4.0;
+    mesh.refinement.max_passes = 0;
+    const auto m = opt::solve_on_fixed_mesh(opt::earth_mars_rendezvous(), s, mesh);
+    ASSERT_TRUE(m.bracket_pass.has_value());
+    EXPECT_EQ(m.bracket_pass->status, "Solve_Succeeded");
+    ASSERT_TRUE(m.bracketed);
+    ASSERT_EQ(m.result.phases.size(), 4u) << "t* - 4 tau, t*, t* + 4 tau";
+    ASSERT_EQ(m.switches.size(), 1u);
+    ASSERT_EQ(m.switches[0].size(), 1u);
+    const auto& sw = m.switches[0][0];
+    EXPECT_GT(sw.width, 1e-3 * 7.0) << "wide enough to be bracketed";
+    // The bracket is symmetric about the switch, and the knots stay at their fractions
+    // of the duration (a fixed mesh).
+    ASSERT_EQ(m.fractions.size(), 1u);
+    ASSERT_EQ(m.fractions[0].size(), 3u);
+    const auto& f = m.fractions[0];
+    EXPECT_NEAR(f[1] - f[0], f[2] - f[1], 1e-12);
+    const double tf = m.result.phases[3].time(19);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(m.result.phases[k].time(19), f[k] * tf, 1e-12) << "knot " << k;
+    const auto ref = ocpaudit::read_solution_in_process(std::string(OCPAUDIT_CASES_DIR) +
+                                                        "/earth_mars_rendezvous/rendezvous_60.h5");
+    EXPECT_NEAR(tf, ref.phases[0].tf(), 1e-7);
 }
 
 TEST(pseudospectral, unknown_problem_names_the_known_ones)
