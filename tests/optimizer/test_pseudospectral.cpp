@@ -480,8 +480,7 @@ TEST(switch_knots, a_bracket_around_the_rendezvous_swing_reaches_the_indirect_ti
     mesh.refinement.max_passes = 0;
     const auto m = opt::solve_on_fixed_mesh(opt::earth_mars_rendezvous(), s, mesh);
     ASSERT_TRUE(m.bracket_pass.has_value());
-    EXPECT_EQ(m.bracket_pass->status, "Solve_Succeeded");
-    ASSERT_TRUE(m.bracketed);
+    ASSERT_EQ(m.bracket_pass->status, "Solve_Succeeded") << "kept as the result";
     ASSERT_EQ(m.result.phases.size(), 4u) << "t* - 4 tau, t*, t* + 4 tau";
     ASSERT_EQ(m.switches.size(), 1u);
     ASSERT_EQ(m.switches[0].size(), 1u);

@@ -30,9 +30,55 @@ std::vector<ps_phase_result> phase_segments(const ps_result& r, const std::vecto
             r.phases.begin() + static_cast<std::ptrdiff_t>(first + fractions[p].size() + 1)};
 }
 
+/// The first and last time of consecutive segments.
+std::pair<double, double> span_of(const std::vector<ps_phase_result>& segs)
+{
+    return {segs.front().time(0), segs.back().time(segs.back().time.size() - 1)};
+}
+
+/// The fractions of [t0, tf] at which @p knots lie.
+std::vector<double> fractions_of(const std::vector<double>& knots, double t0, double tf)
+{
+    std::vector<double> f;
+    for (const double t : knots) f.push_back((t - t0) / (tf - t0));
+    return f;
+}
+
+/// States and controls (by interpolate_phase) and, when the segments have them,
+/// costates (barycentric Lagrange of states and costates) of consecutive segments
+/// @p segs at @p times, each time interpolated in the segment that holds it.
+/// NOTE: one time at a time, in these two column groups, as the warm starts were
+/// built when the committed files were made: evaluating all of a segment's times
+/// at once changes the products' rounding (the cycler file then moved by 2.2e-9 and
+/// its bracketed solve at tol 1e-10 ended at the acceptable level instead of
+/// Solve_Succeeded).
+ps_phase_result sample_segments(const std::vector<ps_phase_result>& segs, const Eigen::VectorXd& times)
+{
+    const auto nx = segs.front().states.cols(), nu = segs.front().controls.cols();
+    const bool costates = segs.front().costates.rows() == segs.front().time.size();
+    ps_phase_result out;
+    out.time = times;
+    out.states.resize(times.size(), nx);
+    out.controls.resize(times.size(), nu);
+    if (costates) out.costates.resize(times.size(), nx);
+    for (Eigen::Index k = 0; k < times.size(); ++k) {
+        std::size_t j = 0;
+        while (j + 1 < segs.size() && times(k) > segs[j].time(segs[j].time.size() - 1)) ++j;
+        const Eigen::VectorXd at = Eigen::VectorXd::Constant(1, times(k));
+        const auto v = interpolate_phase(segs[j], at);
+        out.states.row(k) = v.states.row(0);
+        out.controls.row(k) = v.controls.row(0);
+        if (!costates) continue;
+        Eigen::MatrixXd values(segs[j].time.size(), 2 * nx);
+        values << segs[j].states, segs[j].costates;
+        out.costates.row(k) = barycentric_lagrange(segs[j].time, std::move(values)).evaluate_many(at).rightCols(nx);
+    }
+    return out;
+}
+
 /// A warm start on a new mesh (knot times @p knots per phase) from @p old on the mesh
 /// @p old_fractions: each new segment's LGL times interpolated in the old segment
-/// that holds them.
+/// that holds them (costates too, when @p old has them).
 ps_result remesh(const ps_result& old, const std::vector<std::vector<double>>& old_fractions,
                  const std::vector<std::vector<double>>& knots, int nodes)
 {
@@ -40,24 +86,12 @@ ps_result remesh(const ps_result& old, const std::vector<std::vector<double>>& o
     out.phases.clear();
     for (std::size_t p = 0; p < knots.size(); ++p) {
         const auto segs = phase_segments(old, old_fractions, p);
-        std::vector<double> edges{segs.front().time(0)};
+        const auto [t0, tf] = span_of(segs);
+        std::vector<double> edges{t0};
         edges.insert(edges.end(), knots[p].begin(), knots[p].end());
-        edges.push_back(segs.back().time(segs.back().time.size() - 1));
-        for (std::size_t s = 0; s + 1 < edges.size(); ++s) {
-            const Eigen::VectorXd times = lgl_times(nodes, edges[s], edges[s + 1]);
-            ps_phase_result seg;
-            seg.time = times;
-            seg.states.resize(nodes, segs.front().states.cols());
-            seg.controls.resize(nodes, segs.front().controls.cols());
-            for (int k = 0; k < nodes; ++k) {
-                std::size_t j = 0;
-                while (j + 1 < segs.size() && times(k) > segs[j].time(segs[j].time.size() - 1)) ++j;
-                const auto v = interpolate_phase(segs[j], Eigen::VectorXd::Constant(1, times(k)));
-                seg.states.row(k) = v.states.row(0);
-                seg.controls.row(k) = v.controls.row(0);
-            }
-            out.phases.push_back(std::move(seg));
-        }
+        edges.push_back(tf);
+        for (std::size_t s = 0; s + 1 < edges.size(); ++s)
+            out.phases.push_back(sample_segments(segs, lgl_times(nodes, edges[s], edges[s + 1])));
     }
     return out;
 }
@@ -91,36 +125,17 @@ ps_result steering_remesh(const model& m, const ps_result& old, const std::vecto
 {
     auto out = remesh(old, old_fractions, knots, nodes);
     const int nx = m.nx(), nu = m.nu();
-    std::vector<double> lo(static_cast<std::size_t>(nu)), hi(lo.size()), x(static_cast<std::size_t>(nx)),
-        lambda(x.size()), u(lo.size());
+    std::vector<double> lo(static_cast<std::size_t>(nu)), hi(lo.size()), u(lo.size());
     m.control_bounds(lo, hi);
-    std::size_t index = 0;
-    for (std::size_t p = 0; p < knots.size(); ++p) {
-        const auto segs = phase_segments(old, old_fractions, p);
-        for (std::size_t s = 0; s <= knots[p].size(); ++s, ++index) {
-            auto& seg = out.phases[index];
-            for (Eigen::Index i = 0; i < seg.time.size(); ++i) {
-                std::size_t j = 0;
-                while (j + 1 < segs.size() && seg.time(i) > segs[j].time(segs[j].time.size() - 1)) ++j;
-                Eigen::MatrixXd values(segs[j].time.size(), 2 * nx);
-                values << segs[j].states, segs[j].costates;
-                const Eigen::MatrixXd at =
-                    barycentric_lagrange(segs[j].time, std::move(values)).evaluate_many(Eigen::VectorXd::Constant(1, seg.time(i)));
-                for (int c = 0; c < nx; ++c) {
-                    x[static_cast<std::size_t>(c)] = at(0, c);
-                    lambda[static_cast<std::size_t>(c)] = at(0, nx + c);
-                }
-                m.optimal_control(x, lambda, u);
-                for (int c = 0; c < nu; ++c) {
-                    const auto ci = static_cast<std::size_t>(c);
-                    const double period = hi[ci] - lo[ci];
-                    double v = u[ci];
-                    if (periodic) v += period * std::round((seg.controls(i, c) - v) / period);
-                    seg.controls(i, c) = v;
-                }
+    for (auto& seg : out.phases)
+        for (Eigen::Index i = 0; i < seg.time.size(); ++i) {
+            const Eigen::VectorXd x = seg.states.row(i).transpose(), lambda = seg.costates.row(i).transpose();
+            m.optimal_control({x.data(), static_cast<std::size_t>(nx)}, {lambda.data(), static_cast<std::size_t>(nx)}, u);
+            for (int c = 0; c < nu; ++c) {
+                const auto ci = static_cast<std::size_t>(c);
+                seg.controls(i, c) = periodic ? nearest_branch(u[ci], seg.controls(i, c), lo[ci], hi[ci]) : u[ci];
             }
         }
-    }
     return out;
 }
 
@@ -165,18 +180,15 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         double largest = 0.0;
         for (std::size_t p = 0; p < switches.size(); ++p) {
             const auto segs = phase_segments(first, out.fractions, p);
-            const double t0 = segs.front().time(0), tf = segs.back().time(segs.back().time.size() - 1);
+            const auto [t0, tf] = span_of(segs);
+            auto& k = moved_knots.emplace_back();
             for (auto& sw : switches[p]) {
                 const auto to = least_authority(*m, segs, sw.time, switch_search_half_width * (tf - t0));
                 largest = std::max(largest, std::abs(to.time - sw.time) / (tf - t0));
                 sw = to;
-            }
-            auto& k = moved_knots.emplace_back();
-            auto& f = fractions.emplace_back();
-            for (const auto& sw : switches[p]) {
                 k.push_back(sw.time);
-                f.push_back((sw.time - t0) / (tf - t0));
             }
+            fractions.push_back(fractions_of(k, t0, tf));
         }
         if (largest <= mesh.switch_move_tolerance) break;
         auto problem_moved = meshed(problem, fractions);
@@ -193,12 +205,10 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         std::vector<std::vector<double>> knots_b, fractions_b;
         bool any = false;
         for (std::size_t p = 0; p < switches.size(); ++p) {
-            const auto segs = phase_segments(first, out.fractions, p);
-            const double t0 = segs.front().time(0), tf = segs.back().time(segs.back().time.size() - 1);
+            const auto [t0, tf] = span_of(phase_segments(first, out.fractions, p));
             knots_b.push_back(bracketed_knots(switches[p], t0, tf, mesh.bracket_factor, mesh.bracket_min_width));
             any = any || knots_b.back().size() > switches[p].size();
-            auto& f = fractions_b.emplace_back();
-            for (const double t : knots_b.back()) f.push_back((t - t0) / (tf - t0));
+            fractions_b.push_back(fractions_of(knots_b.back(), t0, tf));
         }
         if (any) {
             auto problem_b = meshed(problem, fractions_b);
@@ -212,7 +222,6 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
                 first = std::move(bracketed);
                 out.fractions = std::move(fractions_b);
                 out.problem = std::move(problem_b);
-                out.bracketed = true;
             }
         }
     }

@@ -593,6 +593,12 @@ double wrap_control(double u, double lo, double hi)
     return lo + (u - lo - period * std::floor((u - lo) / period));
 }
 
+double nearest_branch(double u, double reference, double lo, double hi)
+{
+    const double period = hi - lo;
+    return u + period * std::round((reference - u) / period);
+}
+
 void require_periodic_controls(const model& m, const ps_problem& problem)
 {
     const int nx = m.nx(), nu = m.nu();
@@ -731,9 +737,9 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
         r.costates = settings.costates == costate_estimate::closure ? closure.costates[static_cast<std::size_t>(p)]
                                                                     : r.raw_costates;
         r.hamiltonian.resize(l.n);
+        const Eigen::MatrixXd u_model = model_controls(r.controls, *m, settings.periodic_controls);
         for (int k = 0; k < l.n; ++k) {
-            const Eigen::VectorXd xs = r.states.row(k).transpose(),
-                                  us = model_controls(r.controls, *m, settings.periodic_controls).row(k).transpose(),
+            const Eigen::VectorXd xs = r.states.row(k).transpose(), us = u_model.row(k).transpose(),
                                   ls = r.costates.row(k).transpose();
             r.hamiltonian(k) = m->hamiltonian({xs.data(), static_cast<std::size_t>(nx)},
                                               {us.data(), static_cast<std::size_t>(nu)},

@@ -131,12 +131,8 @@ std::vector<double> steering_switch_knots(const model& m, const ps_phase_result&
         }
         m.optimal_control(x, lambda, u);
         for (int c = 0; c < nu; ++c) {
-            double v = u[static_cast<std::size_t>(c)];
-            if (periodic && i > 0) {
-                const double period = hi[static_cast<std::size_t>(c)] - lo[static_cast<std::size_t>(c)];
-                v += period * std::round((steering(i - 1, c) - v) / period);
-            }
-            steering(i, c) = v;
+            const auto ci = static_cast<std::size_t>(c);
+            steering(i, c) = periodic && i > 0 ? nearest_branch(u[ci], steering(i - 1, c), lo[ci], hi[ci]) : u[ci];
         }
     }
     // Turn per sample interval (uniform in time, so proportional to the rate).

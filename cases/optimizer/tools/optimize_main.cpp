@@ -172,7 +172,8 @@ int main(int argc, char** argv)
             if (m.bracket_pass)
                 fmt::print("  bracketed switches: {} after {} iterations in {:.3f} s, objective {:.10f}{}\n",
                            m.bracket_pass->status, m.bracket_pass->iterations, m.bracket_pass->seconds,
-                           m.bracket_pass->objective, m.bracketed ? "" : " (not kept)");
+                           m.bracket_pass->objective,
+                           m.bracket_pass->status == "Solve_Succeeded" ? "" : " (not kept)");
             for (std::size_t p = 0; p < m.switches.size(); ++p)
                 for (const auto& sw : m.switches[p])
                     fmt::print("  phase {} switch at t = {:.7f} TU (turn width {:.3e} TU)\n", p, sw.time, sw.width);

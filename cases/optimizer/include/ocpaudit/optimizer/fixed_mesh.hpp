@@ -62,9 +62,9 @@ struct fixed_mesh_solution {
     std::vector<std::pair<double, double>> switch_moves;
     /// With switch_knots: per phase, the switches of the mesh solved last.
     std::vector<std::vector<switch_point>> switches;
-    /// The bracketed solve, when there was one (no nodes, no tail), and whether it is the result.
+    /// The bracketed solve, when there was one (no nodes, no tail); it is the result
+    /// when its status is Solve_Succeeded.
     std::optional<node_refinement_pass> bracket_pass;
-    bool bracketed = false;
 };
 
 /// Solves @p problem on a fixed mesh (see the file comment); settings.nodes is the

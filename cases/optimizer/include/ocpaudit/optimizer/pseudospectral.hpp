@@ -61,6 +61,10 @@ struct ps_settings {
 /// @p u wrapped into [lo, lo + (hi - lo)), one period; u itself when it is inside.
 [[nodiscard]] double wrap_control(double u, double lo, double hi);
 
+/// @p u moved by whole periods (hi - lo) to the branch nearest @p reference: the
+/// unwrapping of a periodic control along a sequence.
+[[nodiscard]] double nearest_branch(double u, double reference, double lo, double hi);
+
 /// Whether periodic_controls holds for @p m: at every phase's guess x0 and control,
 /// f and df/du equal with each control at its lower and at its upper bound (the
 /// periodic extension is then continuous and C^1). solve_pseudospectral calls it.
