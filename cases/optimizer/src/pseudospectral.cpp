@@ -564,6 +564,21 @@ closure_system closure_of(ps_nlp& nlp, const solution_point& sp, int phases, int
     return sys;
 }
 
+/// Periodic controls of one phase on one branch: each node's control moved by whole
+/// periods to the one nearest the node before. The NLP sees only f(wrap(u)), so each
+/// node may sit on any branch at no cost (measured: a double-rendezvous segment whose
+/// wrapped cone angle runs smoothly from -0.21 to -0.95 rad had a Legendre tail of
+/// 0.16 on the NLP's values and 7.2e-7 on one branch); interpolating such nodes (a
+/// warm start on a new mesh) or measuring their Legendre tail needs one branch.
+void one_branch(Eigen::MatrixXd& u, const model& m)
+{
+    std::vector<double> lo(static_cast<std::size_t>(u.cols())), hi(lo.size());
+    m.control_bounds(lo, hi);
+    for (Eigen::Index c = 0; c < u.cols(); ++c)
+        for (Eigen::Index k = 1; k < u.rows(); ++k)
+            u(k, c) = nearest_branch(u(k, c), u(k - 1, c), lo[static_cast<std::size_t>(c)], hi[static_cast<std::size_t>(c)]);
+}
+
 /// The NLP's controls as the model takes them: wrapped into the model's bounds
 /// with periodic controls, as they are otherwise.
 Eigen::MatrixXd model_controls(const Eigen::MatrixXd& u, const model& m, bool periodic)
@@ -733,6 +748,7 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
             for (int j = 0; j < nx; ++j) r.states(k, j) = x[static_cast<std::size_t>(nlp->xi(p, k, j))];
             for (int c = 0; c < nu; ++c) r.controls(k, c) = x[static_cast<std::size_t>(nlp->ui(p, k, c))];
         }
+        if (settings.periodic_controls) one_branch(r.controls, *m);
         r.raw_costates = closure.raw_costates[static_cast<std::size_t>(p)];
         r.costates = settings.costates == costate_estimate::closure ? closure.costates[static_cast<std::size_t>(p)]
                                                                     : r.raw_costates;
