@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
+#include <span>
 #include <vector>
 
 namespace ocpaudit {
@@ -16,6 +18,16 @@ namespace {
 /// NOTE: a control within this distance of a bound is treated as on it, where
 /// d2H/du2 >= 0 is not required (the minimum may sit on the bound), rad.
 constexpr double on_bound_margin = 1e-6;
+/// NOTE: d2H/du2 is judged at the node's control and at u -+ this step along each
+/// control, the largest of those smallest eigenvalues counting, rad. Where the
+/// minimum of H is degenerate (d2H/du2 = 0 at u*: the sail at every edge-on crossing,
+/// where the primer points at the Sun and H - H* ~ |alpha - alpha*|^3), a control
+/// off u* by its discretisation error e reads d2H/du2 ~ d3H/du3 e, of either sign
+/// (measured: -1.6e-6 relative at the edge-on knot of a double rendezvous whose
+/// every other check passes). 1e-3 rad (0.06 deg) is a ninth of the steering law's
+/// 0.5 deg tolerance; a maximum or saddle of H keeps d2H/du2 < 0 over a neighbourhood
+/// of O(1) rad (the sail: a quarter period), so it is still caught.
+constexpr double control_accuracy = 1e-3;
 } // namespace
 
 check_result check_second_order(const solution& sol, const model& m, double threshold)
@@ -41,11 +53,25 @@ check_result check_second_order(const solution& sol, const model& m, double thre
                 interior = interior && ui[k] > lower[k] + on_bound_margin && ui[k] < upper[k] - on_bound_margin;
             if (!interior) continue;
             ++off_bound_nodes;
-            m.hamiltonian_hessian_u(x.of(ph.states, i, nx), ui, l.of(*ph.costates, i, nx), hess);
-            const Eigen::Map<const Eigen::MatrixXd> h(hess.data(), nu, nu);
-            const double smallest = nu == 1 ? h(0, 0) : Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(h).eigenvalues()(0);
-            worst.take(smallest, static_cast<int>(p), static_cast<int>(i));
-            largest = std::max(largest, h.cwiseAbs().maxCoeff());
+            const auto xi = x.of(ph.states, i, nx);
+            const auto li = l.of(*ph.costates, i, nx);
+            std::array<double, 16> uk{};
+            std::copy(ui.begin(), ui.end(), uk.begin());
+            // The smallest eigenvalue of d2H/du2 at uk (and its largest entry).
+            const auto smallest_at = [&](std::span<const double> at) {
+                m.hamiltonian_hessian_u(xi, at, li, hess);
+                const Eigen::Map<const Eigen::MatrixXd> h(hess.data(), nu, nu);
+                largest = std::max(largest, h.cwiseAbs().maxCoeff());
+                return nu == 1 ? h(0, 0) : Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(h).eigenvalues()(0);
+            };
+            double best = smallest_at(ui);
+            for (int k = 0; k < nu; ++k)
+                for (const double step : {-control_accuracy, control_accuracy}) {
+                    uk[static_cast<std::size_t>(k)] = ui[k] + step;
+                    best = std::max(best, smallest_at(std::span<const double>(uk.data(), ui.size())));
+                    uk[static_cast<std::size_t>(k)] = ui[k];
+                }
+            worst.take(best, static_cast<int>(p), static_cast<int>(i));
         }
     }
     if (!worst.found())
@@ -54,8 +80,9 @@ check_result check_second_order(const solution& sol, const model& m, double thre
     const double value = worst.value / std::max(largest, std::numeric_limits<double>::min());
     return {name, judge_at_least(value, threshold), value, threshold, unit,
             fmt::format("phase {}, node {}", worst.phase, worst.node),
-            fmt::format("Legendre-Clebsch at {} of {} nodes (controls off their bounds); min d2H/du2 = {:.6g}",
-                        off_bound_nodes, total_nodes, worst.value)};
+            fmt::format("Legendre-Clebsch at {} of {} nodes (controls off their bounds, each judged at its best "
+                        "within {} rad); min d2H/du2 = {:.6g}",
+                        off_bound_nodes, total_nodes, control_accuracy, worst.value)};
 }
 
 } // namespace ocpaudit

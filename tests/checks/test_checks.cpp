@@ -112,9 +112,39 @@ TEST(corrupted, flipped_costates_fail_hamiltonian_and_second_order)
     EXPECT_EQ(find(r, "hamiltonian_zero").status, check_status::fail);
     EXPECT_NEAR(find(r, "hamiltonian_zero").value, 2.0, 1e-6) << "H = 1 - lambda.f = 2 with lambda.f = -1";
     EXPECT_EQ(find(r, "second_order").status, check_status::fail) << "-lambda maximises H";
-    EXPECT_NEAR(find(r, "second_order").value, -1.0, 1e-12) << "d2H/du2 is negated at every node";
+    // NOTE: each node is judged at its best control within 1e-3 rad (a degenerate
+    // minimum's allowance), so the negated d2H/du2 reads -1 + O(1e-3) (measured -0.99887).
+    EXPECT_NEAR(find(r, "second_order").value, -1.0, 2e-3) << "d2H/du2 is negated at every node";
     EXPECT_EQ(find(r, "steering_law").status, check_status::fail);
     EXPECT_EQ(find(r, "hamiltonian_spread").status, check_status::pass) << "H is still constant (= 2)";
+}
+
+// NOTE: a primer pointing almost at the Sun, (lambda_u, lambda_v) = (0.5, -1e-4): the
+// minimum of H is 1.3e-4 rad inside edge-on and nearly degenerate (H - H* ~ |alpha -
+// alpha*|^3); there d2H/du2 = beta/r^2 (6 lambda_u eps + 2 lambda_v) at alpha = pi/2 - eps.
+// A control 1e-5 rad inside edge-on (1.2e-4 rad off the minimum) reads -1.7e-4 beta/r^2,
+// yet it is a minimum to within its accuracy; the same node at the maximum of H is not.
+TEST(second_order, a_control_next_to_a_degenerate_minimum_passes_and_a_maximum_fails)
+{
+    solution sol = flyby_extremal(16);
+    const auto m = make_model(sol.model, sol.parameters);
+    auto& ph = sol.phases[0];
+    const int i = 7;
+    (*ph.costates)(i, 2) = 0.5;
+    (*ph.costates)(i, 3) = -1e-4;
+    ph.controls(i, 0) = units::pi / 2.0 - 1e-5;
+    const std::vector<double> x{ph.states(i, 0), ph.states(i, 1), ph.states(i, 2), ph.states(i, 3)};
+    const std::vector<double> lambda{(*ph.costates)(i, 0), (*ph.costates)(i, 1), 0.5, -1e-4};
+    std::vector<double> u{ph.controls(i, 0)}, hess(1);
+    m->hamiltonian_hessian_u(x, u, lambda, hess);
+    ASSERT_LT(hess[0], 0.0) << "d2H/du2 at the node's own control is negative";
+    const auto near = check_second_order(sol, *m, default_audit_settings().thresholds.second_order);
+    EXPECT_EQ(near.status, check_status::pass) << near.value << " " << near.where;
+    // The maximum of H for this primer: facing the Sun, alpha = 0 (d2H/du2 = -3 lambda_u beta/r^2).
+    ph.controls(i, 0) = 0.0;
+    const auto at_max = check_second_order(sol, *m, default_audit_settings().thresholds.second_order);
+    EXPECT_EQ(at_max.status, check_status::fail) << at_max.value;
+    EXPECT_NE(at_max.where.find("node 7"), std::string::npos) << at_max.where;
 }
 
 TEST(corrupted, control_beyond_its_bound_fails_control_bounds_at_that_node)
