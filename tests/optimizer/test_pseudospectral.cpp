@@ -463,6 +463,34 @@ TEST(switch_knots, a_primer_passing_the_origin_gives_a_turn_of_width_d_over_a)
     EXPECT_LT(sw.width, 1.0 * d / a);
 }
 
+// NOTE: the primer (lambda_u, lambda_v) = (c, a (t - t_w)) points at the Sun at t_w
+// when c > 0 (H is least edge-on there: alpha passes +-pi/2) and away from it when
+// c < 0 (alpha passes 0, no wrap). lambda_v is linear, so the interpolation is exact
+// and the bisection ends at rounding: 1e-12 TU.
+TEST(switch_knots, wrap_crossing_is_where_the_primer_points_at_the_sun)
+{
+    const ocpaudit::sail2d_polar sail(0.17, 1.0);
+    const double t_w = 2.71828;
+    auto phase = [&](double c, double from, double to) {
+        auto ph = primer_phase(30, 0.0, 0.0, 0.0);
+        ph.time = ocpaudit::lgl_times(30, from, to);
+        for (int k = 0; k < 30; ++k) {
+            ph.states(k, 1) = ph.time(k) / std::pow(1.2, 1.5);
+            ph.costates.row(k) << -0.2, 0.1, c, 0.3 * (ph.time(k) - t_w);
+        }
+        return ph;
+    };
+    const auto edge_on = opt::wrap_crossings(sail, {phase(0.05, 0.0, 4.0)}, 0.0, 4.0);
+    ASSERT_EQ(edge_on.size(), 1u);
+    EXPECT_NEAR(edge_on[0], t_w, 1e-12);
+    EXPECT_TRUE(opt::wrap_crossings(sail, {phase(-0.05, 0.0, 4.0)}, 0.0, 4.0).empty()) << "alpha passes 0";
+    EXPECT_TRUE(opt::wrap_crossings(sail, {phase(0.05, 0.0, 4.0)}, 2.8, 4.0).empty()) << "outside the window";
+    // A knot at the crossing (the tracking of a wrap knot): found there, across the segments.
+    const auto at_knot = opt::wrap_crossings(sail, {phase(0.05, 0.0, t_w), phase(0.05, t_w, 4.0)}, 2.6, 2.8);
+    ASSERT_EQ(at_knot.size(), 1u);
+    EXPECT_NEAR(at_knot[0], t_w, 1e-12);
+}
+
 // NOTE: measured (20 nodes per segment from 40, periodic): the switch knot alone ends at
 // 6.9959834211 TU (+5.4e-5: the swing of width tau = 0.068 TU is not a primer null, it
 // stays on the segments' ends); bracketed at t* -+ 4 tau, 6.9959289808 TU (+3.4e-8),

@@ -6,8 +6,11 @@
 #include "ocpaudit/optimizer/switch_knots.hpp"
 #include "ocpaudit/propagator/interpolant.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -19,6 +22,28 @@ namespace {
 // switch_knot_separation of the detection): a move beyond it would be onto another
 // switch.
 constexpr double switch_search_half_width = 0.02;
+
+// NOTE: a wrap crossing closer than this fraction of its phase to a switch replaces
+// it, and knots closer than it to each other or to a phase's end are not made (a
+// segment of 1e-4 of a 1.3 TU leg holds 30 LGL nodes 3e-7 TU apart); the cycler's
+// outbound crossing is 1.4e-3 of its leg before the switch.
+constexpr double wrap_merge_fraction = 1e-4;
+
+/// Ascending @p switches' times and @p wraps together, or nothing when two of them,
+/// or one and an end of [t0, tf], are closer than wrap_merge_fraction of it.
+std::vector<double> merged_knots(std::vector<double> knots, const std::vector<double>& wraps, double t0, double tf)
+{
+    knots.insert(knots.end(), wraps.begin(), wraps.end());
+    std::sort(knots.begin(), knots.end());
+    const double gap = wrap_merge_fraction * (tf - t0);
+    double last = t0;
+    for (const double t : knots) {
+        if (!(t - last > gap)) return {};
+        last = t;
+    }
+    if (!(tf - last > gap)) return {};
+    return knots;
+}
 
 /// The segments of @p r (meshed numbering, fractions[p].size() + 1 per phase) of phase @p p.
 std::vector<ps_phase_result> phase_segments(const ps_result& r, const std::vector<std::vector<double>>& fractions,
@@ -96,6 +121,14 @@ ps_result remesh(const ps_result& old, const std::vector<std::vector<double>>& o
     return out;
 }
 
+/// The times of @p switches.
+std::vector<double> switch_times(const std::vector<switch_point>& switches)
+{
+    std::vector<double> t;
+    for (const auto& x : switches) t.push_back(x.time);
+    return t;
+}
+
 /// The knots of @p switches in [t0, tf]: each switch's time and, for a turn wider
 /// than @p min_width of the phase, t* -+ factor tau (each at most halfway to the
 /// next switch or the phase's end).
@@ -146,6 +179,9 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
 {
     if (mesh.segments < 1) throw_input_error("segments", std::to_string(mesh.segments), "at least 1");
     if (mesh.switch_knots < 0) throw_input_error("switch knots", std::to_string(mesh.switch_knots), "0 or more");
+    if (mesh.wrap_knots && mesh.switch_knots == 0) throw_input_error("wrap knots", "no switch knots", "switch knots");
+    if (mesh.wrap_knots && !settings.periodic_controls)
+        throw_input_error("wrap knots", "controls that are not periodic", "periodic controls");
     fixed_mesh_solution out;
     auto coarse_settings = settings;
     coarse_settings.nodes = mesh.coarse_nodes;
@@ -167,8 +203,7 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         auto& sw = switches.emplace_back();
         for (const double t : steering_switch_knots(*m, ph, mesh.switch_knots, settings.periodic_controls))
             sw.push_back(least_authority(*m, {ph}, t, switch_search_half_width * duration));
-        auto& k = knots.emplace_back();
-        for (const auto& x : sw) k.push_back(x.time);
+        knots.push_back(switch_times(sw));
     }
     out.switches = switches;
     out.fractions = knot_fractions(out.coarse, knots);
@@ -201,16 +236,60 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         out.fractions = std::move(fractions);
         out.problem = std::move(problem_moved);
     }
+    // Wrap knots, once the switches have settled: the crossings of the last solution,
+    // then moved to each new solution's crossing (the switches stay).
+    std::vector<std::vector<double>> wraps(switches.size());
+    bool wrapped = mesh.wrap_knots && first.converged;
+    for (int pass = 0; wrapped && pass <= mesh.switch_passes; ++pass) {
+        std::vector<std::vector<double>> moved_knots, fractions;
+        auto moved = wraps;
+        double largest = 0.0;
+        for (std::size_t p = 0; p < switches.size() && wrapped; ++p) {
+            const auto segs = phase_segments(first, out.fractions, p);
+            const auto [t0, tf] = span_of(segs);
+            if (pass == 0) {
+                const double margin = wrap_merge_fraction * (tf - t0);
+                moved[p] = wrap_crossings(*m, segs, t0 + margin, tf - margin);
+                if (!moved[p].empty()) largest = 1.0;
+            }
+            for (double& w : pass == 0 ? std::span<double>{} : std::span<double>(moved[p])) {
+                const double hw = switch_search_half_width * (tf - t0);
+                const auto found = wrap_crossings(*m, segs, std::max(t0, w - hw), std::min(tf, w + hw));
+                if (found.empty()) continue;
+                const double to = *std::min_element(found.begin(), found.end(), [&](double a, double b) {
+                    return std::abs(a - w) < std::abs(b - w);
+                });
+                largest = std::max(largest, std::abs(to - w) / (tf - t0));
+                w = to;
+            }
+            moved_knots.push_back(merged_knots(switch_times(switches[p]), moved[p], t0, tf));
+            wrapped = !(moved_knots.back().empty() && !(switches[p].empty() && moved[p].empty()));
+            fractions.push_back(fractions_of(moved_knots.back(), t0, tf));
+        }
+        if (!wrapped || largest <= mesh.switch_move_tolerance) break;
+        auto problem_moved = meshed(problem, fractions);
+        const auto warm_moved = remesh(first, out.fractions, moved_knots, settings.nodes);
+        auto next = solve_pseudospectral(problem_moved, settings, &warm_moved);
+        out.wrap_moves.emplace_back(largest, next.objective);
+        if (!next.converged) break;
+        wraps = std::move(moved);
+        out.wraps = wraps;
+        first = std::move(next);
+        out.fractions = std::move(fractions);
+        out.problem = std::move(problem_moved);
+    }
     if (mesh.switch_knots > 0 && first.converged && mesh.bracket_factor > 0.0) {
         std::vector<std::vector<double>> knots_b, fractions_b;
-        bool any = false;
+        bool any = false, clear = true; // clear: no bracket knot within wrap_merge_fraction of a crossing
         for (std::size_t p = 0; p < switches.size(); ++p) {
             const auto [t0, tf] = span_of(phase_segments(first, out.fractions, p));
-            knots_b.push_back(bracketed_knots(switches[p], t0, tf, mesh.bracket_factor, mesh.bracket_min_width));
-            any = any || knots_b.back().size() > switches[p].size();
+            knots_b.push_back(merged_knots(
+                bracketed_knots(switches[p], t0, tf, mesh.bracket_factor, mesh.bracket_min_width), wraps[p], t0, tf));
+            any = any || knots_b.back().size() > switches[p].size() + wraps[p].size();
+            clear = clear && !knots_b.back().empty();
             fractions_b.push_back(fractions_of(knots_b.back(), t0, tf));
         }
-        if (any) {
+        if (any && clear) {
             auto problem_b = meshed(problem, fractions_b);
             const auto warm_b = steering_remesh(*m, first, out.fractions, knots_b, settings.nodes, settings.periodic_controls);
             auto bracketed = solve_pseudospectral(problem_b, settings, &warm_b);

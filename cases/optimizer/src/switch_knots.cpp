@@ -34,6 +34,45 @@ constexpr double switch_knot_separation = 0.02;
 // crossing zero; only the argmin of the authority in time is used.
 constexpr int authority_grid = 65;
 
+// NOTE: bisection steps for a wrap crossing: 60 halvings of a sample interval
+// (~1e-4 of a phase) reach rounding of the time.
+constexpr int wrap_bisection_steps = 60;
+
+/// The steering law along consecutive segments of one phase: states and costates
+/// interpolated in the segment holding each time (the left one at a knot).
+class steering_along {
+public:
+    steering_along(const model& m, const std::vector<ps_phase_result>& segments) : m_(m)
+    {
+        const int nx = m.nx();
+        for (const auto& seg : segments) {
+            const Eigen::Index n = seg.time.size();
+            if (seg.costates.rows() != n || seg.costates.cols() != nx)
+                throw_input_error("wrap crossings", "a segment without costates", "states and costates per node");
+            Eigen::MatrixXd values(n, 2 * nx);
+            values << seg.states, seg.costates;
+            ends_.push_back(seg.time(n - 1));
+            interpolants_.emplace_back(seg.time, std::move(values));
+        }
+        at_.resize(static_cast<std::size_t>(2 * nx));
+    }
+
+    void control(double t, std::span<double> u)
+    {
+        std::size_t j = 0;
+        while (j + 1 < ends_.size() && t > ends_[j]) ++j;
+        interpolants_[j].evaluate(t, at_);
+        const auto nx = static_cast<std::size_t>(m_.nx());
+        m_.optimal_control(std::span<const double>(at_).first(nx), std::span<const double>(at_).subspan(nx, nx), u);
+    }
+
+private:
+    const model& m_;
+    std::vector<double> ends_;
+    std::vector<barycentric_lagrange> interpolants_;
+    std::vector<double> at_;
+};
+
 } // namespace
 
 double control_authority(const model& m, std::span<const double> x, std::span<const double> lambda)
@@ -156,6 +195,48 @@ std::vector<double> steering_switch_knots(const model& m, const ps_phase_result&
     }
     std::sort(knots.begin(), knots.end());
     return knots;
+}
+
+std::vector<double> wrap_crossings(const model& m, const std::vector<ps_phase_result>& segments, double from,
+                                   double to)
+{
+    std::vector<double> out;
+    if (segments.empty() || !(to > from)) return out;
+    const int nu = m.nu();
+    std::vector<double> lo(static_cast<std::size_t>(nu)), hi(lo.size()), ua(lo.size()), ub(lo.size()),
+        um(lo.size());
+    m.control_bounds(lo, hi);
+    steering_along law(m, segments);
+    const double step = (to - from) / switch_samples;
+    law.control(from, ua);
+    for (int i = 1; i <= switch_samples; ++i) {
+        const double tb = i == switch_samples ? to : from + i * step, ta = from + (i - 1) * step;
+        law.control(tb, ub);
+        for (int c = 0; c < nu; ++c) {
+            const auto ci = static_cast<std::size_t>(c);
+            // u* on the branch of the last sample: outside [lo, hi] when a bound was crossed.
+            const double next = nearest_branch(ub[ci], ua[ci], lo[ci], hi[ci]);
+            if (next <= hi[ci] && next >= lo[ci]) continue;
+            const bool upward = next > hi[ci];
+            double left = ta, right = tb, reference = ua[ci];
+            for (int k = 0; k < wrap_bisection_steps && right - left > 0.0; ++k) {
+                const double mid = 0.5 * (left + right);
+                if (!(mid > left && mid < right)) break;
+                law.control(mid, um);
+                const double v = nearest_branch(um[ci], reference, lo[ci], hi[ci]);
+                if (upward ? v <= hi[ci] : v >= lo[ci]) {
+                    left = mid;
+                    reference = v;
+                } else {
+                    right = mid;
+                }
+            }
+            out.push_back(0.5 * (left + right));
+        }
+        ua = ub;
+    }
+    std::sort(out.begin(), out.end());
+    return out;
 }
 
 } // namespace ocpaudit::optimizer

@@ -71,6 +71,7 @@ int main(int argc, char** argv)
     int switch_knots = 0;
     double beta = 0.0;
     double bracket_factor = 0.0;
+    bool wrap_knots = false;
     opt::node_refinement refinement;
     refinement.tolerance = 0.0;
     bool lbfgs = false;
@@ -125,6 +126,12 @@ int main(int argc, char** argv)
     app.add_flag("--periodic-controls", settings.periodic_controls,
                  "Controls are angles whose bounds span one period (the sail: alpha and alpha + pi are one sail): "
                  "unbounded in the NLP, wrapped for the model and the file; a cold solve starts bounded");
+    app.add_flag("--wrap-knots", wrap_knots,
+                 "With --switch-knots and --periodic-controls: knots also where the steering law crosses the "
+                 "control's wrap boundary (the sail edge-on), placed once the switch knots settle and moved to each "
+                 "new solution's crossing")
+        ->needs("--switch-knots")
+        ->needs("--periodic-controls");
     app.add_flag("--limited-memory", lbfgs, "IPOPT's limited-memory Hessian instead of the Newton Hessian");
     app.add_option("--lbfgs-history", settings.lbfgs_history, "IPOPT limited_memory_max_history")
         ->check(CLI::Range(1, 1000));
@@ -162,6 +169,7 @@ int main(int argc, char** argv)
             fm.segments = segments;
             fm.switch_knots = switch_knots;
             fm.bracket_factor = bracket_factor;
+            fm.wrap_knots = wrap_knots;
             fm.refinement = refinement;
             if (!(refinement.tolerance > 0.0)) fm.refinement.max_passes = 0; // no --refine-nodes: no refinement
             const auto m = opt::solve_on_fixed_mesh(base, settings, fm);
@@ -169,6 +177,8 @@ int main(int argc, char** argv)
             if (!m.coarse.converged) return 1;
             for (const auto& [move, objective] : m.switch_moves)
                 fmt::print("  switch knots moved by {:.3e} of their phase, objective {:.10f}\n", move, objective);
+            for (const auto& [move, objective] : m.wrap_moves)
+                fmt::print("  wrap knots moved by {:.3e} of their phase, objective {:.10f}\n", move, objective);
             if (m.bracket_pass)
                 fmt::print("  bracketed switches: {} after {} iterations in {:.3f} s, objective {:.10f}{}\n",
                            m.bracket_pass->status, m.bracket_pass->iterations, m.bracket_pass->seconds,
@@ -177,6 +187,8 @@ int main(int argc, char** argv)
             for (std::size_t p = 0; p < m.switches.size(); ++p)
                 for (const auto& sw : m.switches[p])
                     fmt::print("  phase {} switch at t = {:.7f} TU (turn width {:.3e} TU)\n", p, sw.time, sw.width);
+            for (std::size_t p = 0; p < m.wraps.size(); ++p)
+                for (const double t : m.wraps[p]) fmt::print("  phase {} wrap crossing at t = {:.7f} TU\n", p, t);
             if (refinement.tolerance > 0.0) print_passes(m.passes, m.resolved);
             print_result(m.problem, m.result, settings.nodes);
             if (!m.result.converged || m.result.phases.empty()) return 1;

@@ -46,6 +46,12 @@ struct fixed_mesh_settings {
     /// NOTE: 1e-3: narrower turns (the cycler's outbound one, 2.5e-4 of its leg) are
     /// jumps to the mesh; bracketing one too sent IPOPT wandering (no end in 240 s).
     double bracket_min_width = 1e-3;
+    /// With switch_knots and periodic controls, after the switch knots stop moving: knots
+    /// also where the steering law of that solution's costates crosses a control's wrap
+    /// boundary (wrap_crossings: the sail edge-on), then moved to each new solution's
+    /// crossing (at most switch_passes re-solves, until they move < switch_move_tolerance);
+    /// the switches stay. None when two knots would be within wrap_merge_fraction of a phase.
+    bool wrap_knots = false;
     /// p refinement after the mesh solve; max_passes = 0 for none.
     node_refinement refinement{1e-6, 2, 80, 1.5};
 };
@@ -62,6 +68,11 @@ struct fixed_mesh_solution {
     std::vector<std::pair<double, double>> switch_moves;
     /// With switch_knots: per phase, the switches of the mesh solved last.
     std::vector<std::vector<switch_point>> switches;
+    /// With wrap_knots: per re-solve, the largest move of a wrap knot (1 for the first
+    /// solve with them) and the objective.
+    std::vector<std::pair<double, double>> wrap_moves;
+    /// With wrap_knots: per phase, the wrap crossings (knot times) of the mesh solved last.
+    std::vector<std::vector<double>> wraps;
     /// The bracketed solve, when there was one (no nodes, no tail); it is the result
     /// when its status is Solve_Succeeded.
     std::optional<node_refinement_pass> bracket_pass;
@@ -70,7 +81,8 @@ struct fixed_mesh_solution {
 /// Solves @p problem on a fixed mesh (see the file comment); settings.nodes is the
 /// first node count per segment. @p coarse_warm, when given, starts the coarse
 /// solve. A failed solve is a result (result.converged = false), never thrown.
-/// @throws input_error for settings out of range (segments < 1, as meshed and refine_nodes).
+/// @throws input_error for settings out of range (segments < 1, as meshed and refine_nodes)
+/// and for wrap_knots without switch_knots or without settings.periodic_controls.
 [[nodiscard]] fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_settings& settings,
                                                       const fixed_mesh_settings& mesh,
                                                       const ps_result* coarse_warm = nullptr);

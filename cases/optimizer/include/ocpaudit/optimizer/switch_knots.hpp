@@ -56,4 +56,20 @@ struct switch_point {
 [[nodiscard]] switch_point least_authority(const model& m, const std::vector<ps_phase_result>& segments,
                                            double around, double half_width);
 
+/// The times within [from, to] (ascending) at which the steering law u* of
+/// consecutive @p segments of one phase (states and costates interpolated in the
+/// segment holding each time) crosses the wrap boundary of a periodic control: u*
+/// leaves [lo, hi] through one bound and comes back through the other (the sail:
+/// edge-on, the primer pointing at the Sun). Each is located by bisection to
+/// rounding between samples at switch resolution (switch_samples over [from, to]).
+/// NOTE: why a knot belongs there. The periodic extension of the dynamics is C^1 but
+/// not C^2 in u at the bounds (the sail: d2(cos^2 alpha sin alpha)/dalpha2 is
+/// +2 beta/r^2 just below pi/2 and -2 beta/r^2 just above it, wrapped), and u*
+/// passes the bound at a nonzero rate, so the states' derivatives are only C^1 in
+/// time there: a polynomial across the crossing converges algebraically, one on
+/// each side of a knot at the crossing spectrally.
+/// @throws input_error for segments without costates.
+[[nodiscard]] std::vector<double> wrap_crossings(const model& m, const std::vector<ps_phase_result>& segments,
+                                                 double from, double to);
+
 } // namespace ocpaudit::optimizer
