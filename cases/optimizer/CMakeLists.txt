@@ -17,7 +17,7 @@ target_include_directories(ocpaudit_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(ocpaudit_optimizer
   PUBLIC ocpaudit::core
   PRIVATE ocpaudit::mission ocpaudit::propagator
-  PRIVATE PkgConfig::IPOPT fmt::fmt)
+  PRIVATE PkgConfig::IPOPT Boost::headers fmt::fmt)
 
 add_executable(ocpaudit_optimize tools/optimize_main.cpp)
 target_link_libraries(ocpaudit_optimize PRIVATE ocpaudit::optimizer ocpaudit::importers CLI11::CLI11 fmt::fmt)

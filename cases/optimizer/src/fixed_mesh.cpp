@@ -236,10 +236,58 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         out.fractions = std::move(fractions);
         out.problem = std::move(problem_moved);
     }
-    // Wrap knots, once the switches have settled: the crossings of the last solution,
-    // then moved to each new solution's crossing (the switches stay).
-    std::vector<std::vector<double>> wraps(switches.size());
+    if (mesh.switch_knots > 0 && first.converged && mesh.bracket_factor > 0.0) {
+        std::vector<std::vector<double>> knots_b, fractions_b;
+        bool any = false;
+        for (std::size_t p = 0; p < switches.size(); ++p) {
+            const auto [t0, tf] = span_of(phase_segments(first, out.fractions, p));
+            knots_b.push_back(bracketed_knots(switches[p], t0, tf, mesh.bracket_factor, mesh.bracket_min_width));
+            any = any || knots_b.back().size() > switches[p].size();
+            fractions_b.push_back(fractions_of(knots_b.back(), t0, tf));
+        }
+        if (any) {
+            auto problem_b = meshed(problem, fractions_b);
+            // Two starts: the last solution interpolated (its controls on one branch), and,
+            // when that does not succeed, every node's control from the steering law of its
+            // costates. NOTE: measured with wrap knots, 20 nodes: the double rendezvous at
+            // beta = 0.297 succeeds from the first (46 iterations) and ends at the
+            // acceptable level from the second (35); at 0.300 the second succeeds (27).
+            const auto interpolated = remesh(first, out.fractions, knots_b, settings.nodes);
+            auto bracketed = solve_pseudospectral(problem_b, settings, &interpolated);
+            if (bracketed.status != "Solve_Succeeded") {
+                const auto warm_b =
+                    steering_remesh(*m, first, out.fractions, knots_b, settings.nodes, settings.periodic_controls);
+                auto second = solve_pseudospectral(problem_b, settings, &warm_b);
+                second.iterations += bracketed.iterations;
+                second.seconds += bracketed.seconds;
+                bracketed = std::move(second);
+            }
+            out.bracket_pass = {{}, 0.0, bracketed.status, bracketed.iterations, bracketed.seconds, bracketed.objective};
+            // NOTE: only Solve_Succeeded is kept, as in refine_nodes: with tol 1e-11 the
+            // cycler's bracketed solve ended at IPOPT's acceptable level after 1157
+            // iterations on a worse point (0.1209030 VU against 0.1208753).
+            if (bracketed.status == "Solve_Succeeded") {
+                first = std::move(bracketed);
+                out.fractions = std::move(fractions_b);
+                out.problem = std::move(problem_b);
+            }
+        }
+    }
+    // Wrap knots, once the switches (and their brackets) have settled: the crossings of
+    // the last solution, then moved to each new solution's crossing; the other knots stay.
+    // NOTE: after the brackets because the crossing comes from the costates: on the
+    // unbracketed double rendezvous (closure residual 9e-5) the wrap knots wandered by
+    // 1.4e-4 .. 8.4e-4 of the leg from pass to pass.
+    std::vector<std::vector<double>> wraps(switches.size()), settled(switches.size());
+    for (std::size_t p = 0; p < settled.size(); ++p) {
+        const auto [t0, tf] = span_of(phase_segments(first, out.fractions, p));
+        for (const double f : out.fractions[p]) settled[p].push_back(t0 + f * (tf - t0));
+    }
     bool wrapped = mesh.wrap_knots && first.converged;
+    // On wrap knots every phase's controls stay on one branch (ps_settings::fixed_branches).
+    auto branch_settings = settings;
+    branch_settings.fixed_branches = true;
+    bool on_wrap_knots = false;
     for (int pass = 0; wrapped && pass <= mesh.switch_passes; ++pass) {
         std::vector<std::vector<double>> moved_knots, fractions;
         auto moved = wraps;
@@ -262,54 +310,30 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
                 largest = std::max(largest, std::abs(to - w) / (tf - t0));
                 w = to;
             }
-            moved_knots.push_back(merged_knots(switch_times(switches[p]), moved[p], t0, tf));
-            wrapped = !(moved_knots.back().empty() && !(switches[p].empty() && moved[p].empty()));
+            moved_knots.push_back(merged_knots(settled[p], moved[p], t0, tf));
+            wrapped = !(moved_knots.back().empty() && !(settled[p].empty() && moved[p].empty()));
             fractions.push_back(fractions_of(moved_knots.back(), t0, tf));
         }
-        if (!wrapped || largest <= mesh.switch_move_tolerance) break;
+        if (!wrapped || largest <= mesh.wrap_move_tolerance) break;
         auto problem_moved = meshed(problem, fractions);
         const auto warm_moved = remesh(first, out.fractions, moved_knots, settings.nodes);
-        auto next = solve_pseudospectral(problem_moved, settings, &warm_moved);
+        auto next = solve_pseudospectral(problem_moved, branch_settings, &warm_moved);
         out.wrap_moves.emplace_back(largest, next.objective);
-        if (!next.converged) break;
+        if (next.status != "Solve_Succeeded") break;
         wraps = std::move(moved);
         out.wraps = wraps;
+        on_wrap_knots = true;
         first = std::move(next);
         out.fractions = std::move(fractions);
         out.problem = std::move(problem_moved);
     }
-    if (mesh.switch_knots > 0 && first.converged && mesh.bracket_factor > 0.0) {
-        std::vector<std::vector<double>> knots_b, fractions_b;
-        bool any = false, clear = true; // clear: no bracket knot within wrap_merge_fraction of a crossing
-        for (std::size_t p = 0; p < switches.size(); ++p) {
-            const auto [t0, tf] = span_of(phase_segments(first, out.fractions, p));
-            knots_b.push_back(merged_knots(
-                bracketed_knots(switches[p], t0, tf, mesh.bracket_factor, mesh.bracket_min_width), wraps[p], t0, tf));
-            any = any || knots_b.back().size() > switches[p].size() + wraps[p].size();
-            clear = clear && !knots_b.back().empty();
-            fractions_b.push_back(fractions_of(knots_b.back(), t0, tf));
-        }
-        if (any && clear) {
-            auto problem_b = meshed(problem, fractions_b);
-            const auto warm_b = steering_remesh(*m, first, out.fractions, knots_b, settings.nodes, settings.periodic_controls);
-            auto bracketed = solve_pseudospectral(problem_b, settings, &warm_b);
-            out.bracket_pass = {{}, 0.0, bracketed.status, bracketed.iterations, bracketed.seconds, bracketed.objective};
-            // NOTE: only Solve_Succeeded is kept, as in refine_nodes: with tol 1e-11 the
-            // cycler's bracketed solve ended at IPOPT's acceptable level after 1157
-            // iterations on a worse point (0.1209030 VU against 0.1208753).
-            if (bracketed.status == "Solve_Succeeded") {
-                first = std::move(bracketed);
-                out.fractions = std::move(fractions_b);
-                out.problem = std::move(problem_b);
-            }
-        }
-    }
+    if (!on_wrap_knots) branch_settings = settings;
     if (!first.converged || mesh.refinement.max_passes == 0) {
         out.passes.push_back({{}, 0.0, first.status, first.iterations, first.seconds, first.objective});
         out.result = std::move(first);
         return out;
     }
-    auto refined = refine_nodes(out.problem, settings, std::move(first), mesh.refinement);
+    auto refined = refine_nodes(out.problem, branch_settings, std::move(first), mesh.refinement);
     out.result = std::move(refined.result);
     out.passes = std::move(refined.passes);
     out.resolved = refined.resolved;

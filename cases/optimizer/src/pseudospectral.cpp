@@ -82,6 +82,20 @@ public:
           m_periodic(settings.periodic_controls), m_lo(static_cast<std::size_t>(m_nu)), m_hi(static_cast<std::size_t>(m_nu))
     {
         m.control_bounds(m_lo, m_hi);
+        if (m_periodic && settings.fixed_branches) {
+            if (warm == nullptr || warm->phases.size() != problem.phases.size())
+                throw_input_error("fixed branches", warm == nullptr ? "no warm start" : fmt::format("a warm start of {} phases", warm->phases.size()),
+                                  fmt::format("a warm start of the problem's {} phases", problem.phases.size()));
+            for (const auto& ph : warm->phases) {
+                auto& shift = m_shift.emplace_back(static_cast<std::size_t>(m_nu));
+                const Eigen::Index mid = ph.controls.rows() / 2;
+                for (int c = 0; c < m_nu; ++c) {
+                    const auto i = static_cast<std::size_t>(c);
+                    const double u = ph.controls(mid, c);
+                    shift[i] = u - wrap_control(u, m_lo[i], m_hi[i]);
+                }
+            }
+        }
         Index offset = 0, row = 0;
         for (const auto& spec : problem.phases) {
             phase_layout l;
@@ -125,6 +139,15 @@ public:
     [[nodiscard]] const phase_layout& layout(int p) const { return m_layout[p]; }
     [[nodiscard]] Index event_row() const { return m_event_row; }
     [[nodiscard]] Index param_offset() const { return m_param_offset; }
+    /// The distance of control c at node k of phase p beyond its fixed branch's bounds
+    /// (0 inside them or without fixed branches), rad.
+    [[nodiscard]] double branch_overshoot(int p, int k, int c, const std::vector<double>& x) const
+    {
+        if (m_shift.empty()) return 0.0;
+        const auto i = static_cast<std::size_t>(c);
+        const double v = x[static_cast<std::size_t>(ui(p, k, c))] - m_shift[static_cast<std::size_t>(p)][i];
+        return std::max({0.0, m_lo[i] - v, v - m_hi[i]});
+    }
 
     bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override
     {
@@ -143,11 +166,15 @@ public:
         std::fill(x_l, x_l + n, -no_bound);
         std::fill(x_u, x_u + n, no_bound);
         for (int p = 0; p < m_phases; ++p) {
-            for (int c = 0; c < m_nu && !m_periodic; ++c)
+            // Bounded, unless periodic; on its fixed branch's bounds with fixed branches.
+            for (int c = 0; c < m_nu && (!m_periodic || !m_shift.empty()); ++c) {
+                const auto i = static_cast<std::size_t>(c);
+                const double shift = m_shift.empty() ? 0.0 : m_shift[static_cast<std::size_t>(p)][i];
                 for (int k = 0; k < m_layout[p].n; ++k) {
-                    x_l[ui(p, k, c)] = m_lo[static_cast<std::size_t>(c)];
-                    x_u[ui(p, k, c)] = m_hi[static_cast<std::size_t>(c)];
+                    x_l[ui(p, k, c)] = m_lo[i] + shift;
+                    x_u[ui(p, k, c)] = m_hi[i] + shift;
                 }
+            }
             const auto& spec = m_problem.phases[static_cast<std::size_t>(p)];
             x_l[t0i(p)] = spec.t0_lower;
             x_u[t0i(p)] = spec.t0_upper;
@@ -361,7 +388,8 @@ public:
         for (int j = 0; j < m_nx; ++j) xk[static_cast<std::size_t>(j)] = x[xi(p, k, j)];
         for (int c = 0; c < m_nu; ++c) {
             const auto i = static_cast<std::size_t>(c);
-            uk[i] = m_periodic ? wrap_control(x[ui(p, k, c)], m_lo[i], m_hi[i]) : x[ui(p, k, c)];
+            const double u = x[ui(p, k, c)];
+            uk[i] = !m_periodic ? u : m_shift.empty() ? wrap_control(u, m_lo[i], m_hi[i]) : u - m_shift[static_cast<std::size_t>(p)][i];
         }
     }
 
@@ -466,6 +494,9 @@ private:
     const ps_result* m_warm;
     int m_nx, m_nu, m_phases, m_params;
     bool m_periodic;
+    /// With fixed_branches: per phase and control, the whole periods taken off the
+    /// NLP's controls before the model sees them (empty: wrapped per node).
+    std::vector<std::vector<double>> m_shift;
     std::vector<double> m_lo, m_hi; ///< the model's control bounds
     std::vector<phase_layout> m_layout;
     Index m_param_offset = 0, m_variables = 0, m_event_row = 0, m_events = 0, m_constraints = 0, m_nz = 0;
@@ -661,7 +692,9 @@ std::string producer_text(const ps_settings& s, const std::string& status, const
         s.newton_hessian ? "Hessian of the Lagrangian by central differences of the exact Jacobian"
                          : fmt::format("hessian_approximation limited-memory, history {}", s.lbfgs_history),
         s.tolerance, s.constraint_tolerance, status,
-        s.periodic_controls ? ", controls periodic over their bounds (unbounded in the NLP, wrapped)" : "",
+        !s.periodic_controls ? ""
+        : s.fixed_branches   ? ", controls periodic over their bounds (unbounded in the NLP, one branch per phase)"
+                             : ", controls periodic over their bounds (unbounded in the NLP, wrapped)",
         s.costates == costate_estimate::closure ? " with the closure conditions (least squares over the KKT rows)"
                                                 : " (no closure conditions)");
 }
@@ -749,6 +782,8 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
             for (int c = 0; c < nu; ++c) r.controls(k, c) = x[static_cast<std::size_t>(nlp->ui(p, k, c))];
         }
         if (settings.periodic_controls) one_branch(r.controls, *m);
+        for (int k = 0; k < l.n; ++k)
+            for (int c = 0; c < nu; ++c) out.branch_overshoot = std::max(out.branch_overshoot, nlp->branch_overshoot(p, k, c, x));
         r.raw_costates = closure.raw_costates[static_cast<std::size_t>(p)];
         r.costates = settings.costates == costate_estimate::closure ? closure.costates[static_cast<std::size_t>(p)]
                                                                     : r.raw_costates;
@@ -762,6 +797,10 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
                                               {ls.data(), static_cast<std::size_t>(nx)}, f_run);
         }
         out.phases.push_back(std::move(r));
+    }
+    if (out.branch_overshoot > fixed_branch_margin) {
+        out.converged = false;
+        out.status = fmt::format("{}, but a control {:.3g} rad beyond its fixed branch", out.status, out.branch_overshoot);
     }
     out.parameters.resize(static_cast<Eigen::Index>(problem.free_parameters.size()));
     for (Eigen::Index i = 0; i < out.parameters.size(); ++i)

@@ -72,6 +72,7 @@ int main(int argc, char** argv)
     double beta = 0.0;
     double bracket_factor = 0.0;
     bool wrap_knots = false;
+    std::vector<double> beta_range;
     opt::node_refinement refinement;
     refinement.tolerance = 0.0;
     bool lbfgs = false;
@@ -123,6 +124,11 @@ int main(int argc, char** argv)
         ->check(CLI::PositiveNumber);
     app.add_option("--beta", beta, "The sail's lightness number instead of the problem's (beta = 0.17)")
         ->check(CLI::Range(1e-3, 10.0));
+    app.add_option("--beta-range", beta_range,
+                   "minimum-beta-cycler with --fixed-knots: the bracket [LO, HI] of the root of T(beta) = S "
+                   "(TOMS 748 on mesh solves; default 0.17 0.6)")
+        ->expected(2)
+        ->needs("--fixed-knots");
     app.add_flag("--periodic-controls", settings.periodic_controls,
                  "Controls are angles whose bounds span one period (the sail: alpha and alpha + pi are one sail): "
                  "unbounded in the NLP, wrapped for the model and the file; a cold solve starts bounded");
@@ -144,9 +150,23 @@ int main(int argc, char** argv)
     if (const auto stop = ocpaudit::parse_command_line(app, argc, argv)) return *stop;
     settings.newton_hessian = !lbfgs;
     settings.costates = costates == "closure" ? opt::costate_estimate::closure : opt::costate_estimate::multipliers;
+    const auto mesh_settings = [&] {
+        opt::fixed_mesh_settings fm;
+        fm.coarse_nodes = knot_nodes;
+        fm.segments = segments;
+        fm.switch_knots = switch_knots;
+        fm.bracket_factor = bracket_factor;
+        fm.wrap_knots = wrap_knots;
+        fm.refinement = refinement;
+        if (!(refinement.tolerance > 0.0)) fm.refinement.max_passes = 0; // no --refine-nodes: no refinement
+        return fm;
+    };
     return ocpaudit::run_tool([&] {
         if (problem_name == "minimum-beta-cycler") {
-            const auto m = opt::minimum_lightness_cycler(settings);
+            const auto m = fixed_knots ? opt::minimum_lightness_on_mesh(settings, mesh_settings(),
+                                                                        beta_range.empty() ? 0.17 : beta_range[0],
+                                                                        beta_range.empty() ? 0.6 : beta_range[1])
+                                       : opt::minimum_lightness_cycler(settings);
             for (const auto& st : m.steps)
                 fmt::print("  beta {:.12f}: {} total time {:.10f} TU ({} iterations)\n", st.beta,
                            st.converged ? "converged," : "NOT converged,", st.total_time, st.iterations);
@@ -154,25 +174,16 @@ int main(int argc, char** argv)
                 fmt::print("minimum-beta-cycler: no bracket or a failed solve\n");
                 return 1;
             }
-            const auto problem = opt::double_rendezvous_total_time(m.beta);
-            fmt::print("minimum beta {:.10f}: total time {:.10f} TU against the synodic period {:.10f} TU\n", m.beta,
+            fmt::print("minimum beta {:.16g}: total time {:.10f} TU against the synodic period {:.10f} TU\n", m.beta,
                        m.solution.objective, m.synodic_period);
-            print_result(problem, m.solution, settings.nodes);
-            ocpaudit::write_solution(output, opt::to_solution(problem, settings, m.solution));
+            print_result(m.problem, m.solution, settings.nodes);
+            ocpaudit::write_solution(output, opt::to_solution(m.problem, settings, m.solution));
             return 0;
         }
         auto base = opt::problem_by_name(problem_name);
         if (beta > 0.0) base.parameters["beta"] = beta;
         if (fixed_knots) {
-            opt::fixed_mesh_settings fm;
-            fm.coarse_nodes = knot_nodes;
-            fm.segments = segments;
-            fm.switch_knots = switch_knots;
-            fm.bracket_factor = bracket_factor;
-            fm.wrap_knots = wrap_knots;
-            fm.refinement = refinement;
-            if (!(refinement.tolerance > 0.0)) fm.refinement.max_passes = 0; // no --refine-nodes: no refinement
-            const auto m = opt::solve_on_fixed_mesh(base, settings, fm);
+            const auto m = opt::solve_on_fixed_mesh(base, settings, mesh_settings());
             print_result(base, m.coarse, knot_nodes);
             if (!m.coarse.converged) return 1;
             for (const auto& [move, objective] : m.switch_moves)

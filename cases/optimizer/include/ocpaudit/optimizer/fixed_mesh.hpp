@@ -49,9 +49,17 @@ struct fixed_mesh_settings {
     /// With switch_knots and periodic controls, after the switch knots stop moving: knots
     /// also where the steering law of that solution's costates crosses a control's wrap
     /// boundary (wrap_crossings: the sail edge-on), then moved to each new solution's
-    /// crossing (at most switch_passes re-solves, until they move < switch_move_tolerance);
+    /// crossing (at most switch_passes re-solves, until they move < wrap_move_tolerance);
     /// the switches stay. None when two knots would be within wrap_merge_fraction of a phase.
     bool wrap_knots = false;
+    /// NOTE: the wrap knots stop moving below this fraction of their phase. The
+    /// crossing comes from the costates, whose closure error (~1e-4 before the brackets)
+    /// puts it within ~1e-4 of the phase: measured on the double rendezvous, moves of
+    /// 2.4e-6 .. 9.7e-5 that go up and down from pass to pass. A crossing that far from
+    /// its knot (7e-4 TU of a 6.7 TU leg) leaves a jump of ~2.4 in the dynamics' second
+    /// time derivative inside a segment, an error of ~J delta^2 / 2 = 5e-7 in the
+    /// acceleration over delta, 3e-10 in the velocity: far below the solve's tolerance.
+    double wrap_move_tolerance = 1e-4;
     /// p refinement after the mesh solve; max_passes = 0 for none.
     node_refinement refinement{1e-6, 2, 80, 1.5};
 };
