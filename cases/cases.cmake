@@ -42,7 +42,7 @@ set(ocpaudit_case_timeout 60)
 set(ocpaudit_case_names earth_mars_flyby earth_mars_rendezvous mars_earth_rendezvous
   earth_mars_earth_rendezvous earth_mars_earth_rendezvous_segmented earth_mars_earth_stay
   earth_mars_earth_stay_segmented earth_mars_flyby_elliptic
-  earth_mars_rendezvous_elliptic synodic_cycler minimum_beta_cycler)
+  earth_mars_rendezvous_elliptic synodic_cycler minimum_beta_cycler minimum_beta_cycler_segmented)
 
 if(NOT (TARGET ocpaudit AND TARGET ocpaudit_case_runner))
   message(STATUS "cases: ocpaudit or ocpaudit_case_runner not built; no case tests")

@@ -53,8 +53,9 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # 3.6e-7 under tol 1e-11 (same switches to 1e-7 TU) and is rerun.
   set(ocpaudit_optimizer_tolerance 1e-5)
   # problem | optimizer options | committed file | timeout (s) | labels (comma-separated)
-  # NOTE: the minimum-beta bisection (64 solves, ~4 min) is `slow`: out of the default
-  # test command (ctest -LE slow); run it with ctest -L slow.
+  # NOTE: the minimum-beta bisection (64 solves, ~4 min) and the root on the knotted
+  # mesh (TOMS 748, 7 mesh solves, ~3 min) are `slow`: out of the default test command
+  # (ctest -LE slow); run them with ctest -L slow.
   # NOTE: every run takes under 3 s on this machine but the refined 10-phase double
   # rendezvous (~16 s) and the cycler on switch knots (~20 s; README.md has the figures).
   set(ocpaudit_optimizer_files
@@ -71,7 +72,8 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
     "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer"
     "earth-mars-rendezvous-elliptic|--nodes 20 --segments 4 --knot-from-nodes 30 --fixed-knots --refine-nodes 1e-6 --refine-passes 2|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_4x20.h5|60|optimizer"
     "synodic-cycler|--nodes 30 --switch-knots 1 --fixed-knots --knot-from-nodes 40 --periodic-controls|synodic_cycler/ps_cycler_switch_30.h5|120|optimizer"
-    "minimum-beta-cycler|--nodes 40 --periodic-controls|minimum_beta_cycler/ps_minimum_beta_40.h5|900|optimizer,slow")
+    "minimum-beta-cycler|--nodes 40 --periodic-controls|minimum_beta_cycler/ps_minimum_beta_40.h5|900|optimizer,slow"
+    "minimum-beta-cycler|--nodes 20 --switch-knots 1 --fixed-knots --knot-from-nodes 60 --periodic-controls --wrap-knots --bracket-factor 4 --beta-range 0.295 0.305|minimum_beta_cycler_segmented/ps_minimum_beta_mesh.h5|900|optimizer,slow")
   set(rerun_dir ${CMAKE_CURRENT_BINARY_DIR}/rerun)
   file(MAKE_DIRECTORY ${rerun_dir})
   foreach(entry IN LISTS ocpaudit_optimizer_files)

@@ -320,6 +320,35 @@ TEST(pseudospectral, periodic_cone_angle_leaves_the_edge_on_bound_of_the_16_node
     EXPECT_NE(file.producer.find("periodic"), std::string::npos) << file.producer;
 }
 
+// NOTE: a warm start moved by a whole period (alpha + pi: the same sail) puts a
+// fixed-branch phase on the bounds [-pi/2, pi/2] + pi; the solve must end there and
+// agree with the unshifted one (both from the same 16-node periodic flyby, to the
+// solver's tolerance: 1e-9 TU). (A start with half its nodes a period off is no test:
+// those nodes start on the branch's bound, physically elsewhere, and the solve ends on
+// another extremal, 5.44 TU.)
+TEST(pseudospectral, a_fixed_branch_phase_stays_on_its_warm_starts_branch)
+{
+    opt::ps_settings s;
+    s.nodes = 16;
+    s.periodic_controls = true;
+    auto problem = opt::earth_mars_flyby();
+    const auto periodic = opt::solve_pseudospectral(problem, s);
+    ASSERT_EQ(periodic.status, "Solve_Succeeded");
+    auto shifted = periodic;
+    const double lo = -0.5 * M_PI;
+    const double branch = std::floor((periodic.phases[0].controls(8, 0) - lo) / M_PI); // the middle node's
+    shifted.phases[0].controls.array() += M_PI;
+    problem.phases[0].fixed_branch = true;
+    const auto fixed = opt::solve_pseudospectral(problem, s, &shifted);
+    ASSERT_EQ(fixed.status, "Solve_Succeeded");
+    EXPECT_NEAR(fixed.objective, periodic.objective, 1e-9);
+    EXPECT_LE(fixed.branch_overshoot, opt::fixed_branch_margin);
+    const double bottom = lo + (branch + 1.0) * M_PI;
+    EXPECT_GE(fixed.phases[0].controls.minCoeff(), bottom - 1e-7) << "on the shifted branch's bounds";
+    EXPECT_LE(fixed.phases[0].controls.maxCoeff(), bottom + M_PI + 1e-7);
+    EXPECT_NE(opt::to_solution(problem, s, fixed).producer.find("one branch"), std::string::npos);
+}
+
 namespace {
 
 /// The sail with its cone angle bounded to [-1, 1] rad: not one period.
@@ -489,6 +518,17 @@ TEST(switch_knots, wrap_crossing_is_where_the_primer_points_at_the_sun)
     const auto at_knot = opt::wrap_crossings(sail, {phase(0.05, 0.0, t_w), phase(0.05, t_w, 4.0)}, 2.6, 2.8);
     ASSERT_EQ(at_knot.size(), 1u);
     EXPECT_NEAR(at_knot[0], t_w, 1e-12);
+}
+
+// NOTE: a radial primer lambda_u = a (t - t*): A = beta |lambda_u| / r^2 exactly on the
+// grid, largest at t = 4 (a sample), so the fraction is |t - t*| / (4 - t*) to rounding.
+TEST(switch_knots, authority_fraction_is_relative_to_the_phases_largest)
+{
+    const ocpaudit::sail2d_polar sail(0.17, 1.0);
+    const double t_star = 1.2345678;
+    const auto ph = primer_phase(30, 0.3, t_star, 0.0);
+    for (const double t : {0.0, 0.5, t_star, 2.0, 4.0})
+        EXPECT_NEAR(opt::authority_fraction(sail, {ph}, t), std::abs(t - t_star) / (4.0 - t_star), 1e-12) << t;
 }
 
 // NOTE: measured (20 nodes per segment from 40, periodic): the switch knot alone ends at

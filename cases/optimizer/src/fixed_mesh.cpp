@@ -29,6 +29,14 @@ constexpr double switch_search_half_width = 0.02;
 // outbound crossing is 1.4e-3 of its leg before the switch.
 constexpr double wrap_merge_fraction = 1e-4;
 
+// NOTE: no wrap knot where the control's authority is below this fraction of its
+// phase's largest: such a crossing lies inside a jump of the steering law at a primer
+// null, where the control hardly acts and a knot only adds a segment whose controls
+// the NLP barely sees. Measured on the cycler: its outbound crossing is at 1.25e-4 (a
+// knot there, 1.85e-3 TU before the switch knot, sent the solve from 0.1208754 to
+// 0.12107 VU), its return crossing at 2.6e-2 and the double rendezvous's at 7.5e-2.
+constexpr double wrap_min_authority = 1e-3;
+
 /// Ascending @p switches' times and @p wraps together, or nothing when two of them,
 /// or one and an end of [t0, tf], are closer than wrap_merge_fraction of it.
 std::vector<double> merged_knots(std::vector<double> knots, const std::vector<double>& wraps, double t0, double tf)
@@ -119,6 +127,23 @@ ps_result remesh(const ps_result& old, const std::vector<std::vector<double>>& o
             out.phases.push_back(sample_segments(segs, lgl_times(nodes, edges[s], edges[s + 1])));
     }
     return out;
+}
+
+/// Marks the segments of @p meshed_problem (meshed() on @p knots per phase) that
+/// begin or end at one of @p wraps (the same phase's wrap knots) as on a fixed branch.
+void mark_fixed_branches(ps_problem& meshed_problem, const std::vector<std::vector<double>>& knots,
+                         const std::vector<std::vector<double>>& wraps)
+{
+    std::size_t first = 0;
+    for (std::size_t p = 0; p < knots.size(); ++p) {
+        const auto is_wrap = [&](double t) { return std::find(wraps[p].begin(), wraps[p].end(), t) != wraps[p].end(); };
+        for (std::size_t k = 0; k < knots[p].size(); ++k)
+            if (is_wrap(knots[p][k])) {
+                meshed_problem.phases[first + k].fixed_branch = true;
+                meshed_problem.phases[first + k + 1].fixed_branch = true;
+            }
+        first += knots[p].size() + 1;
+    }
 }
 
 /// The times of @p switches.
@@ -284,10 +309,7 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         for (const double f : out.fractions[p]) settled[p].push_back(t0 + f * (tf - t0));
     }
     bool wrapped = mesh.wrap_knots && first.converged;
-    // On wrap knots every phase's controls stay on one branch (ps_settings::fixed_branches).
-    auto branch_settings = settings;
-    branch_settings.fixed_branches = true;
-    bool on_wrap_knots = false;
+
     for (int pass = 0; wrapped && pass <= mesh.switch_passes; ++pass) {
         std::vector<std::vector<double>> moved_knots, fractions;
         auto moved = wraps;
@@ -298,6 +320,7 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
             if (pass == 0) {
                 const double margin = wrap_merge_fraction * (tf - t0);
                 moved[p] = wrap_crossings(*m, segs, t0 + margin, tf - margin);
+                std::erase_if(moved[p], [&](double t) { return authority_fraction(*m, segs, t) < wrap_min_authority; });
                 if (!moved[p].empty()) largest = 1.0;
             }
             for (double& w : pass == 0 ? std::span<double>{} : std::span<double>(moved[p])) {
@@ -316,24 +339,23 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         }
         if (!wrapped || largest <= mesh.wrap_move_tolerance) break;
         auto problem_moved = meshed(problem, fractions);
+        mark_fixed_branches(problem_moved, moved_knots, moved);
         const auto warm_moved = remesh(first, out.fractions, moved_knots, settings.nodes);
-        auto next = solve_pseudospectral(problem_moved, branch_settings, &warm_moved);
+        auto next = solve_pseudospectral(problem_moved, settings, &warm_moved);
         out.wrap_moves.emplace_back(largest, next.objective);
         if (next.status != "Solve_Succeeded") break;
         wraps = std::move(moved);
         out.wraps = wraps;
-        on_wrap_knots = true;
         first = std::move(next);
         out.fractions = std::move(fractions);
         out.problem = std::move(problem_moved);
     }
-    if (!on_wrap_knots) branch_settings = settings;
     if (!first.converged || mesh.refinement.max_passes == 0) {
         out.passes.push_back({{}, 0.0, first.status, first.iterations, first.seconds, first.objective});
         out.result = std::move(first);
         return out;
     }
-    auto refined = refine_nodes(out.problem, branch_settings, std::move(first), mesh.refinement);
+    auto refined = refine_nodes(out.problem, settings, std::move(first), mesh.refinement);
     out.result = std::move(refined.result);
     out.passes = std::move(refined.passes);
     out.resolved = refined.resolved;

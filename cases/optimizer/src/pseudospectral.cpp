@@ -82,18 +82,19 @@ public:
           m_periodic(settings.periodic_controls), m_lo(static_cast<std::size_t>(m_nu)), m_hi(static_cast<std::size_t>(m_nu))
     {
         m.control_bounds(m_lo, m_hi);
-        if (m_periodic && settings.fixed_branches) {
+        for (std::size_t p = 0; p < problem.phases.size(); ++p) {
+            auto& shift = m_shift.emplace_back();
+            if (!m_periodic || !problem.phases[p].fixed_branch) continue;
             if (warm == nullptr || warm->phases.size() != problem.phases.size())
-                throw_input_error("fixed branches", warm == nullptr ? "no warm start" : fmt::format("a warm start of {} phases", warm->phases.size()),
+                throw_input_error(fmt::format("phase '{}' on a fixed branch", problem.phases[p].name),
+                                  warm == nullptr ? "no warm start" : fmt::format("a warm start of {} phases", warm->phases.size()),
                                   fmt::format("a warm start of the problem's {} phases", problem.phases.size()));
-            for (const auto& ph : warm->phases) {
-                auto& shift = m_shift.emplace_back(static_cast<std::size_t>(m_nu));
-                const Eigen::Index mid = ph.controls.rows() / 2;
-                for (int c = 0; c < m_nu; ++c) {
-                    const auto i = static_cast<std::size_t>(c);
-                    const double u = ph.controls(mid, c);
-                    shift[i] = u - wrap_control(u, m_lo[i], m_hi[i]);
-                }
+            const auto& ph = warm->phases[p];
+            const Eigen::Index mid = ph.controls.rows() / 2;
+            for (int c = 0; c < m_nu; ++c) {
+                const auto i = static_cast<std::size_t>(c);
+                const double u = ph.controls(mid, c);
+                shift.push_back(u - wrap_control(u, m_lo[i], m_hi[i]));
             }
         }
         Index offset = 0, row = 0;
@@ -143,9 +144,10 @@ public:
     /// (0 inside them or without fixed branches), rad.
     [[nodiscard]] double branch_overshoot(int p, int k, int c, const std::vector<double>& x) const
     {
-        if (m_shift.empty()) return 0.0;
+        const auto& branch = m_shift[static_cast<std::size_t>(p)];
+        if (branch.empty()) return 0.0;
         const auto i = static_cast<std::size_t>(c);
-        const double v = x[static_cast<std::size_t>(ui(p, k, c))] - m_shift[static_cast<std::size_t>(p)][i];
+        const double v = x[static_cast<std::size_t>(ui(p, k, c))] - branch[i];
         return std::max({0.0, m_lo[i] - v, v - m_hi[i]});
     }
 
@@ -166,10 +168,11 @@ public:
         std::fill(x_l, x_l + n, -no_bound);
         std::fill(x_u, x_u + n, no_bound);
         for (int p = 0; p < m_phases; ++p) {
-            // Bounded, unless periodic; on its fixed branch's bounds with fixed branches.
-            for (int c = 0; c < m_nu && (!m_periodic || !m_shift.empty()); ++c) {
+            // Bounded, unless periodic; on its branch's bounds on a fixed branch.
+            const auto& branch = m_shift[static_cast<std::size_t>(p)];
+            for (int c = 0; c < m_nu && (!m_periodic || !branch.empty()); ++c) {
                 const auto i = static_cast<std::size_t>(c);
-                const double shift = m_shift.empty() ? 0.0 : m_shift[static_cast<std::size_t>(p)][i];
+                const double shift = branch.empty() ? 0.0 : branch[i];
                 for (int k = 0; k < m_layout[p].n; ++k) {
                     x_l[ui(p, k, c)] = m_lo[i] + shift;
                     x_u[ui(p, k, c)] = m_hi[i] + shift;
@@ -389,7 +392,8 @@ public:
         for (int c = 0; c < m_nu; ++c) {
             const auto i = static_cast<std::size_t>(c);
             const double u = x[ui(p, k, c)];
-            uk[i] = !m_periodic ? u : m_shift.empty() ? wrap_control(u, m_lo[i], m_hi[i]) : u - m_shift[static_cast<std::size_t>(p)][i];
+            const auto& branch = m_shift[static_cast<std::size_t>(p)];
+            uk[i] = !m_periodic ? u : branch.empty() ? wrap_control(u, m_lo[i], m_hi[i]) : u - branch[i];
         }
     }
 
@@ -494,8 +498,8 @@ private:
     const ps_result* m_warm;
     int m_nx, m_nu, m_phases, m_params;
     bool m_periodic;
-    /// With fixed_branches: per phase and control, the whole periods taken off the
-    /// NLP's controls before the model sees them (empty: wrapped per node).
+    /// Per phase: on a fixed branch, per control the whole periods taken off the NLP's
+    /// controls before the model sees them; empty: wrapped per node (or bounded).
     std::vector<std::vector<double>> m_shift;
     std::vector<double> m_lo, m_hi; ///< the model's control bounds
     std::vector<phase_layout> m_layout;
@@ -679,7 +683,8 @@ void require_periodic_controls(const model& m, const ps_problem& problem)
         }
 }
 
-std::string producer_text(const ps_settings& s, const std::string& status, const std::vector<int>& nodes)
+std::string producer_text(const ps_settings& s, const std::string& status, const std::vector<int>& nodes,
+                          bool fixed_branches)
 {
     const bool uniform = std::all_of(nodes.begin(), nodes.end(), [&](int n) { return n == s.nodes; });
     const auto node_text =
@@ -693,7 +698,8 @@ std::string producer_text(const ps_settings& s, const std::string& status, const
                          : fmt::format("hessian_approximation limited-memory, history {}", s.lbfgs_history),
         s.tolerance, s.constraint_tolerance, status,
         !s.periodic_controls ? ""
-        : s.fixed_branches   ? ", controls periodic over their bounds (unbounded in the NLP, one branch per phase)"
+        : fixed_branches     ? ", controls periodic over their bounds (unbounded in the NLP and wrapped, but bounded "
+                               "to one branch on the segments at wrap knots)"
                              : ", controls periodic over their bounds (unbounded in the NLP, wrapped)",
         s.costates == costate_estimate::closure ? " with the closure conditions (least squares over the KKT rows)"
                                                 : " (no closure conditions)");
@@ -821,7 +827,9 @@ solution to_solution(const ps_problem& problem, const ps_settings& settings, con
     sol.cost = problem.cost;
     std::vector<int> nodes;
     for (const auto& ph : result.phases) nodes.push_back(static_cast<int>(ph.time.size()));
-    sol.producer = producer_text(settings, result.status, nodes);
+    sol.producer = producer_text(settings, result.status, nodes,
+                                 std::any_of(problem.phases.begin(), problem.phases.end(),
+                                             [](const ps_phase& ph) { return ph.fixed_branch; }));
     sol.parameters = problem.parameters;
     const auto m = make_model(problem.model, problem.parameters);
     for (std::size_t p = 0; p < result.phases.size(); ++p) {

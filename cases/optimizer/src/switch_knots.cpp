@@ -59,14 +59,30 @@ public:
 
     void control(double t, std::span<double> u)
     {
-        std::size_t j = 0;
-        while (j + 1 < ends_.size() && t > ends_[j]) ++j;
-        interpolants_[j].evaluate(t, at_);
-        const auto nx = static_cast<std::size_t>(m_.nx());
-        m_.optimal_control(std::span<const double>(at_).first(nx), std::span<const double>(at_).subspan(nx, nx), u);
+        sample(t);
+        m_.optimal_control(states(), costates(), u);
+    }
+
+    /// The control's authority over H at t (control_authority).
+    double authority(double t)
+    {
+        sample(t);
+        return control_authority(m_, states(), costates());
     }
 
 private:
+    void sample(double t)
+    {
+        std::size_t j = 0;
+        while (j + 1 < ends_.size() && t > ends_[j]) ++j;
+        interpolants_[j].evaluate(t, at_);
+    }
+    std::span<const double> states() const { return std::span<const double>(at_).first(static_cast<std::size_t>(m_.nx())); }
+    std::span<const double> costates() const
+    {
+        return std::span<const double>(at_).subspan(static_cast<std::size_t>(m_.nx()), static_cast<std::size_t>(m_.nx()));
+    }
+
     const model& m_;
     std::vector<double> ends_;
     std::vector<barycentric_lagrange> interpolants_;
@@ -237,6 +253,16 @@ std::vector<double> wrap_crossings(const model& m, const std::vector<ps_phase_re
     }
     std::sort(out.begin(), out.end());
     return out;
+}
+
+double authority_fraction(const model& m, const std::vector<ps_phase_result>& segments, double t)
+{
+    if (segments.empty()) return 0.0;
+    steering_along law(m, segments);
+    const double t0 = segments.front().time(0), tf = segments.back().time(segments.back().time.size() - 1);
+    double largest = 0.0;
+    for (int i = 0; i <= switch_samples; ++i) largest = std::max(largest, law.authority(t0 + (tf - t0) * i / switch_samples));
+    return largest > 0.0 ? law.authority(t) / largest : 0.0;
 }
 
 } // namespace ocpaudit::optimizer

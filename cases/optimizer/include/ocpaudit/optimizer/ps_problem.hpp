@@ -55,6 +55,21 @@ struct ps_phase {
     /// Guess: states linear in time from guess_x0 to guess_xf, constant control.
     Eigen::VectorXd guess_x0, guess_xf, guess_control;
     double guess_t0 = 0.0, guess_tf = 1.0;
+    /// With ps_settings::periodic_controls and a warm start: this phase's controls
+    /// bounded to one branch, the one holding the warm start's middle node ([lo, hi] +
+    /// k (hi - lo), k fixed per control), the model seeing them less k (hi - lo),
+    /// instead of unbounded and wrapped node by node. For a segment that meets a wrap
+    /// crossing at a knot (fixed_mesh_settings::wrap_knots): it then ends on the bound
+    /// it meets and f stays analytic. NOTE: why, and why only there. The wrap's seam is
+    /// only C^1 (the sail: d2f/dalpha2 jumps by 4 beta/r^2 at edge-on) and a knot at a
+    /// crossing puts nodes on it, where IPOPT's Newton steps straddle the jump
+    /// (measured: re-solves of the double rendezvous on wrap knots ended at the
+    /// acceptable level, 90 - 412 iterations). Unbounded on the branch is no remedy: past
+    /// edge-on f's continuation thrusts toward the Sun, and the solve used it (1e-5 TU
+    /// lower, controls > 1e-2 rad beyond). Bounding every segment brought back the
+    /// bounded cone angle's edge-on traps (at beta = 0.300176 a segment far from any
+    /// crossing ended with a node on the bound, 2.2e-3 TU worse).
+    bool fixed_branch = false;
 };
 
 struct ps_parameter {

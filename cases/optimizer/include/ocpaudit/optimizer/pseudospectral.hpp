@@ -56,23 +56,11 @@ struct ps_settings {
     /// through full thrust; results keep the unwrapped values (smooth in time),
     /// the written file the wrapped ones.
     bool periodic_controls = false;
-    /// With periodic_controls and a warm start: each phase's controls are bounded to
-    /// one branch, the one holding the warm start's middle node ([lo, hi] + k (hi - lo),
-    /// k fixed per phase and control), and the model sees them less k (hi - lo), instead
-    /// of unbounded and wrapped node by node. For phases whose controls cross no bound
-    /// inside them (wrap knots at every crossing): each then ends at the bound it meets
-    /// and f stays analytic. NOTE: why. The wrap's seam is only C^1 (the sail:
-    /// d2f/dalpha2 jumps by 4 beta/r^2 at edge-on), and a knot at a crossing puts nodes
-    /// on the seam, where IPOPT's Newton steps straddle the jump (measured: the double
-    /// rendezvous's re-solves on wrap knots ended at the acceptable level, 90 - 412
-    /// iterations). Unbounded on the branch (f's analytic continuation past the bound)
-    /// is no remedy: past edge-on the continuation thrusts toward the Sun, and the
-    /// solve used it (objective 1e-5 TU lower, controls beyond the bound by > 1e-2 rad).
-    bool fixed_branches = false;
 };
 
-/// NOTE: the most a node's control may lie beyond its fixed branch's bounds, rad: a
-/// guard (IPOPT relaxes bounds by 1e-8 relative); beyond it the result is not converged.
+/// NOTE: the most a node's control may lie beyond its fixed branch's bounds
+/// (ps_phase::fixed_branch), rad: a guard (IPOPT relaxes bounds by 1e-8 relative);
+/// beyond it the result is not converged.
 inline constexpr double fixed_branch_margin = 1e-6;
 
 /// @p u wrapped into [lo, lo + (hi - lo)), one period; u itself when it is inside.
@@ -112,7 +100,7 @@ struct ps_result {
     /// written; canonical costate units per unit of normalised time.
     double closure_residual_multipliers = 0.0;
     double closure_residual = 0.0;
-    /// With fixed_branches: the largest distance of a node's control beyond its
+    /// With fixed-branch phases: the largest distance of a node's control beyond its
     /// branch's bounds, rad (0 otherwise).
     double branch_overshoot = 0.0;
 };
@@ -130,8 +118,9 @@ struct ps_result {
 
 /// The @producer text: optimizer, transcription, the node counts of the phases
 /// (@p nodes; "N per phase" when all are settings.nodes) and IPOPT settings (no
-/// timings, so regenerated files are comparable).
+/// timings, so regenerated files are comparable); @p fixed_branches: some segments
+/// were on a fixed branch (ps_phase::fixed_branch).
 [[nodiscard]] std::string producer_text(const ps_settings& settings, const std::string& status,
-                                        const std::vector<int>& nodes);
+                                        const std::vector<int>& nodes, bool fixed_branches = false);
 
 } // namespace ocpaudit::optimizer

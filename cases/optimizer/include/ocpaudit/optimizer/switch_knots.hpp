@@ -72,4 +72,9 @@ struct switch_point {
 [[nodiscard]] std::vector<double> wrap_crossings(const model& m, const std::vector<ps_phase_result>& segments,
                                                  double from, double to);
 
+/// control_authority at time @p t over consecutive @p segments of one phase (states
+/// and costates interpolated in the segment holding it), relative to its largest
+/// value over them (switch_samples samples); 0 when it vanishes everywhere.
+[[nodiscard]] double authority_fraction(const model& m, const std::vector<ps_phase_result>& segments, double t);
+
 } // namespace ocpaudit::optimizer
