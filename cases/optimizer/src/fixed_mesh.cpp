@@ -32,9 +32,10 @@ constexpr double wrap_merge_fraction = 1e-4;
 // NOTE: no wrap knot where the control's authority is below this fraction of its
 // phase's largest: such a crossing lies inside a jump of the steering law at a primer
 // null, where the control hardly acts and a knot only adds a segment whose controls
-// the NLP barely sees. Measured on the cycler: its outbound crossing is at 1.25e-4 (a
-// knot there, 1.85e-3 TU before the switch knot, sent the solve from 0.1208754 to
-// 0.12107 VU), its return crossing at 2.6e-2 and the double rendezvous's at 7.5e-2.
+// the NLP barely sees. Measured: the cycler's outbound crossing is at 4.6e-5 (a knot
+// there, 1.85e-3 TU before the switch knot, sent the solve from 0.1208754 to 0.12107
+// VU), its return crossing at 6.9e-3 and the double rendezvous's (beta = 0.300176) at
+// 4.7e-2.
 constexpr double wrap_min_authority = 1e-3;
 
 /// Ascending @p switches' times and @p wraps together, or nothing when two of them,
