@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <span>
 #include <string>
 #include <utility>
 
@@ -23,10 +22,10 @@ namespace {
 // switch.
 constexpr double switch_search_half_width = 0.02;
 
-// NOTE: a wrap crossing closer than this fraction of its phase to a switch replaces
-// it, and knots closer than it to each other or to a phase's end are not made (a
-// segment of 1e-4 of a 1.3 TU leg holds 30 LGL nodes 3e-7 TU apart); the cycler's
-// outbound crossing is 1.4e-3 of its leg before the switch.
+// NOTE: knots closer than this fraction of their phase to each other or to a phase's
+// end are not made (a segment of 1e-4 of a 1.3 TU leg holds 30 LGL nodes 3e-7 TU
+// apart); the closest seen, the cycler's outbound crossing, is 1.4e-3 of its leg
+// before the switch.
 constexpr double wrap_merge_fraction = 1e-4;
 
 // NOTE: no wrap knot where the control's authority is below this fraction of its
@@ -310,7 +309,6 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         for (const double f : out.fractions[p]) settled[p].push_back(t0 + f * (tf - t0));
     }
     bool wrapped = mesh.wrap_knots && first.converged;
-
     for (int pass = 0; wrapped && pass <= mesh.switch_passes; ++pass) {
         std::vector<std::vector<double>> moved_knots, fractions;
         auto moved = wraps;
@@ -324,7 +322,8 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
                 std::erase_if(moved[p], [&](double t) { return authority_fraction(*m, segs, t) < wrap_min_authority; });
                 if (!moved[p].empty()) largest = 1.0;
             }
-            for (double& w : pass == 0 ? std::span<double>{} : std::span<double>(moved[p])) {
+            for (std::size_t i = 0; pass > 0 && i < moved[p].size(); ++i) {
+                double& w = moved[p][i];
                 const double hw = switch_search_half_width * (tf - t0);
                 const auto found = wrap_crossings(*m, segs, std::max(t0, w - hw), std::min(tf, w + hw));
                 if (found.empty()) continue;
@@ -335,7 +334,8 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
                 w = to;
             }
             moved_knots.push_back(merged_knots(settled[p], moved[p], t0, tf));
-            wrapped = !(moved_knots.back().empty() && !(settled[p].empty() && moved[p].empty()));
+            // merged_knots refused: two knots within wrap_merge_fraction; no further mesh.
+            if (moved_knots.back().empty() && !(settled[p].empty() && moved[p].empty())) wrapped = false;
             fractions.push_back(fractions_of(moved_knots.back(), t0, tf));
         }
         if (!wrapped || largest <= mesh.wrap_move_tolerance) break;

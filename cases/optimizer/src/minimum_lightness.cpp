@@ -1,8 +1,10 @@
 #include "ocpaudit/optimizer/minimum_lightness.hpp"
 
+#include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/optimizer/ps_problems.hpp"
 
 #include <boost/math/tools/toms748_solve.hpp>
+#include <fmt/format.h>
 
 #include <cmath>
 #include <cstdint>
@@ -66,6 +68,8 @@ lightness_result minimum_lightness_on_mesh(const ps_settings& settings, const fi
                                            double beta_low, double beta_high, double beta_tolerance,
                                            int max_evaluations)
 {
+    if (!(beta_low > 0.0 && beta_low < beta_high))
+        throw_input_error("beta range", fmt::format("[{}, {}]", beta_low, beta_high), "0 < low < high");
     lightness_result out;
     out.synodic_period = earth_mars_synodic_period();
     double best = std::numeric_limits<double>::infinity();

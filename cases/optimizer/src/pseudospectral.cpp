@@ -787,7 +787,9 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
             for (int j = 0; j < nx; ++j) r.states(k, j) = x[static_cast<std::size_t>(nlp->xi(p, k, j))];
             for (int c = 0; c < nu; ++c) r.controls(k, c) = x[static_cast<std::size_t>(nlp->ui(p, k, c))];
         }
-        if (settings.periodic_controls) one_branch(r.controls, *m);
+        // (A fixed-branch phase is on one branch already, within its bounds.)
+        if (settings.periodic_controls && !problem.phases[static_cast<std::size_t>(p)].fixed_branch)
+            one_branch(r.controls, *m);
         for (int k = 0; k < l.n; ++k)
             for (int c = 0; c < nu; ++c) out.branch_overshoot = std::max(out.branch_overshoot, nlp->branch_overshoot(p, k, c, x));
         r.raw_costates = closure.raw_costates[static_cast<std::size_t>(p)];

@@ -42,7 +42,8 @@ struct lightness_result {
 /// [beta_low, beta_high] until the bracket is narrower than @p beta_tolerance or
 /// max_evaluations solves were made. The solution kept is the evaluated one with the
 /// smallest |T - S|, its beta reported; converged = false when an end does not
-/// bracket the root or a solve fails.
+/// bracket the root or a solve fails (a result, not thrown).
+/// @throws input_error unless 0 < beta_low < beta_high.
 [[nodiscard]] lightness_result minimum_lightness_on_mesh(const ps_settings& settings, const fixed_mesh_settings& mesh,
                                                          double beta_low, double beta_high,
                                                          double beta_tolerance = 1e-10, int max_evaluations = 24);
