@@ -26,7 +26,7 @@ struct lightness_result {
     bool converged = false;   ///< a bracket was found and narrowed to the tolerance
     double beta = 0.0;        ///< the feasible end of the final bracket
     double synodic_period = 0.0;
-    ps_result solution;       ///< the double rendezvous at beta (total time <= S)
+    ps_result solution;       ///< the double rendezvous at beta (total time <= S; on a mesh, nearest S)
     ps_problem problem;       ///< the problem solution solves (meshed on a fixed mesh)
     std::vector<lightness_step> steps;
 };
