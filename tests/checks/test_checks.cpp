@@ -147,6 +147,32 @@ TEST(second_order, a_control_next_to_a_degenerate_minimum_passes_and_a_maximum_f
     EXPECT_NE(at_max.where.find("node 7"), std::string::npos) << at_max.where;
 }
 
+// NOTE: the sail's cone angle spans one period: edge-on at -pi/2 and +pi/2 is one sail.
+// With the primer (0.5, -1e-4) the law is alpha* = pi/2 - 1.33e-4; a file control of
+// -pi/2 + 1e-4 is 2.33e-4 rad (0.0134 deg) from it on the circle, not pi - 2.33e-4.
+TEST(steering_law, angles_of_a_periodic_control_are_compared_on_the_circle)
+{
+    solution sol = flyby_extremal(16);
+    const auto m = make_model(sol.model, sol.parameters);
+    auto& ph = sol.phases[0];
+    const int i = 7;
+    (*ph.costates)(i, 2) = 0.5;
+    (*ph.costates)(i, 3) = -1e-4;
+    const std::vector<double> x{ph.states(i, 0), ph.states(i, 1), ph.states(i, 2), ph.states(i, 3)};
+    const std::vector<double> lambda{(*ph.costates)(i, 0), (*ph.costates)(i, 1), 0.5, -1e-4};
+    std::vector<double> law(1);
+    m->optimal_control(x, lambda, law);
+    ASSERT_GT(law[0], units::pi / 2.0 - 2e-4) << "the law is just inside +pi/2";
+    ph.controls(i, 0) = -units::pi / 2.0 + 1e-4;
+    const auto edge_on = check_steering_law(sol, *m, 0.5);
+    EXPECT_EQ(edge_on.status, check_status::pass) << edge_on.value << " " << edge_on.where;
+    EXPECT_NEAR(edge_on.value, units::rad_to_deg(1e-4 + (units::pi / 2.0 - law[0])), 1e-9);
+    ph.controls(i, 0) = 0.0; // facing the Sun: a quarter period away either way
+    const auto facing = check_steering_law(sol, *m, 0.5);
+    EXPECT_EQ(facing.status, check_status::fail);
+    EXPECT_NEAR(facing.value, units::rad_to_deg(law[0]), 1e-9);
+}
+
 TEST(corrupted, control_beyond_its_bound_fails_control_bounds_at_that_node)
 {
     solution sol = flyby_extremal(16);
