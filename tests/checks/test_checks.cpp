@@ -119,6 +119,27 @@ TEST(corrupted, flipped_costates_fail_hamiltonian_and_second_order)
     EXPECT_EQ(find(r, "hamiltonian_spread").status, check_status::pass) << "H is still constant (= 2)";
 }
 
+namespace {
+/// flyby_extremal(16) with node 7's primer set almost at the Sun line,
+/// (lambda_u, lambda_v) = (0.5, -1e-4), and that node's state and costate.
+struct sun_line_node {
+    solution sol = flyby_extremal(16);
+    static constexpr int node = 7;
+    decltype(make_model(sol.model, sol.parameters)) m = make_model(sol.model, sol.parameters);
+    std::vector<double> x, lambda;
+    sun_line_node()
+    {
+        auto& ph = sol.phases[0];
+        (*ph.costates)(node, 2) = 0.5;
+        (*ph.costates)(node, 3) = -1e-4;
+        for (int j = 0; j < 4; ++j) {
+            x.push_back(ph.states(node, j));
+            lambda.push_back((*ph.costates)(node, j));
+        }
+    }
+};
+} // namespace
+
 // NOTE: a primer pointing almost at the Sun, (lambda_u, lambda_v) = (0.5, -1e-4): the
 // minimum of H is 1.3e-4 rad inside edge-on and nearly degenerate (H - H* ~ |alpha -
 // alpha*|^3); there d2H/du2 = beta/r^2 (6 lambda_u eps + 2 lambda_v) at alpha = pi/2 - eps.
@@ -126,23 +147,18 @@ TEST(corrupted, flipped_costates_fail_hamiltonian_and_second_order)
 // yet it is a minimum to within its accuracy; the same node at the maximum of H is not.
 TEST(second_order, a_control_next_to_a_degenerate_minimum_passes_and_a_maximum_fails)
 {
-    solution sol = flyby_extremal(16);
-    const auto m = make_model(sol.model, sol.parameters);
-    auto& ph = sol.phases[0];
-    const int i = 7;
-    (*ph.costates)(i, 2) = 0.5;
-    (*ph.costates)(i, 3) = -1e-4;
+    sun_line_node n;
+    auto& ph = n.sol.phases[0];
+    const int i = sun_line_node::node;
     ph.controls(i, 0) = units::pi / 2.0 - 1e-5;
-    const std::vector<double> x{ph.states(i, 0), ph.states(i, 1), ph.states(i, 2), ph.states(i, 3)};
-    const std::vector<double> lambda{(*ph.costates)(i, 0), (*ph.costates)(i, 1), 0.5, -1e-4};
     std::vector<double> u{ph.controls(i, 0)}, hess(1);
-    m->hamiltonian_hessian_u(x, u, lambda, hess);
+    n.m->hamiltonian_hessian_u(n.x, u, n.lambda, hess);
     ASSERT_LT(hess[0], 0.0) << "d2H/du2 at the node's own control is negative";
-    const auto near = check_second_order(sol, *m, default_audit_settings().thresholds.second_order);
+    const auto near = check_second_order(n.sol, *n.m, default_audit_settings().thresholds.second_order);
     EXPECT_EQ(near.status, check_status::pass) << near.value << " " << near.where;
     // The maximum of H for this primer: facing the Sun, alpha = 0 (d2H/du2 = -3 lambda_u beta/r^2).
     ph.controls(i, 0) = 0.0;
-    const auto at_max = check_second_order(sol, *m, default_audit_settings().thresholds.second_order);
+    const auto at_max = check_second_order(n.sol, *n.m, default_audit_settings().thresholds.second_order);
     EXPECT_EQ(at_max.status, check_status::fail) << at_max.value;
     EXPECT_NE(at_max.where.find("node 7"), std::string::npos) << at_max.where;
 }
@@ -152,23 +168,18 @@ TEST(second_order, a_control_next_to_a_degenerate_minimum_passes_and_a_maximum_f
 // -pi/2 + 1e-4 is 2.33e-4 rad (0.0134 deg) from it on the circle, not pi - 2.33e-4.
 TEST(steering_law, angles_of_a_periodic_control_are_compared_on_the_circle)
 {
-    solution sol = flyby_extremal(16);
-    const auto m = make_model(sol.model, sol.parameters);
-    auto& ph = sol.phases[0];
-    const int i = 7;
-    (*ph.costates)(i, 2) = 0.5;
-    (*ph.costates)(i, 3) = -1e-4;
-    const std::vector<double> x{ph.states(i, 0), ph.states(i, 1), ph.states(i, 2), ph.states(i, 3)};
-    const std::vector<double> lambda{(*ph.costates)(i, 0), (*ph.costates)(i, 1), 0.5, -1e-4};
+    sun_line_node n;
+    auto& ph = n.sol.phases[0];
+    const int i = sun_line_node::node;
     std::vector<double> law(1);
-    m->optimal_control(x, lambda, law);
+    n.m->optimal_control(n.x, n.lambda, law);
     ASSERT_GT(law[0], units::pi / 2.0 - 2e-4) << "the law is just inside +pi/2";
     ph.controls(i, 0) = -units::pi / 2.0 + 1e-4;
-    const auto edge_on = check_steering_law(sol, *m, 0.5);
+    const auto edge_on = check_steering_law(n.sol, *n.m, 0.5);
     EXPECT_EQ(edge_on.status, check_status::pass) << edge_on.value << " " << edge_on.where;
     EXPECT_NEAR(edge_on.value, units::rad_to_deg(1e-4 + (units::pi / 2.0 - law[0])), 1e-9);
     ph.controls(i, 0) = 0.0; // facing the Sun: a quarter period away either way
-    const auto facing = check_steering_law(sol, *m, 0.5);
+    const auto facing = check_steering_law(n.sol, *n.m, 0.5);
     EXPECT_EQ(facing.status, check_status::fail);
     EXPECT_NEAR(facing.value, units::rad_to_deg(law[0]), 1e-9);
 }
