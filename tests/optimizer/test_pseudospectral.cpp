@@ -522,13 +522,16 @@ TEST(switch_knots, wrap_crossing_is_where_the_primer_points_at_the_sun)
 
 // NOTE: a radial primer lambda_u = a (t - t*): A = beta |lambda_u| / r^2 exactly on the
 // grid, largest at t = 4 (a sample), so the fraction is |t - t*| / (4 - t*) to rounding.
-TEST(switch_knots, authority_fraction_is_relative_to_the_phases_largest)
+TEST(switch_knots, authority_fractions_are_relative_to_the_phases_largest)
 {
     const ocpaudit::sail2d_polar sail(0.17, 1.0);
     const double t_star = 1.2345678;
     const auto ph = primer_phase(30, 0.3, t_star, 0.0);
-    for (const double t : {0.0, 0.5, t_star, 2.0, 4.0})
-        EXPECT_NEAR(opt::authority_fraction(sail, {ph}, t), std::abs(t - t_star) / (4.0 - t_star), 1e-12) << t;
+    const std::vector<double> times{0.0, 0.5, t_star, 2.0, 4.0};
+    const auto fractions = opt::authority_fractions(sail, {ph}, times);
+    ASSERT_EQ(fractions.size(), times.size());
+    for (std::size_t i = 0; i < times.size(); ++i)
+        EXPECT_NEAR(fractions[i], std::abs(times[i] - t_star) / (4.0 - t_star), 1e-12) << times[i];
 }
 
 // NOTE: measured (20 nodes per segment from 40, periodic): the switch knot alone ends at

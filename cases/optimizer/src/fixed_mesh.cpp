@@ -6,10 +6,13 @@
 #include "ocpaudit/optimizer/switch_knots.hpp"
 #include "ocpaudit/propagator/interpolant.hpp"
 
+#include "states_and_costates.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -37,19 +40,20 @@ constexpr double wrap_merge_fraction = 1e-4;
 // 4.7e-2.
 constexpr double wrap_min_authority = 1e-3;
 
-/// Ascending @p switches' times and @p wraps together, or nothing when two of them,
-/// or one and an end of [t0, tf], are closer than wrap_merge_fraction of it.
-std::vector<double> merged_knots(std::vector<double> knots, const std::vector<double>& wraps, double t0, double tf)
+/// @p knots and @p wraps together, ascending; none when two of them, or one and an
+/// end of [t0, tf], are closer than wrap_merge_fraction of it.
+std::optional<std::vector<double>> merged_knots(std::vector<double> knots, const std::vector<double>& wraps,
+                                                double t0, double tf)
 {
     knots.insert(knots.end(), wraps.begin(), wraps.end());
     std::sort(knots.begin(), knots.end());
     const double gap = wrap_merge_fraction * (tf - t0);
     double last = t0;
     for (const double t : knots) {
-        if (!(t - last > gap)) return {};
+        if (!(t - last > gap)) return std::nullopt;
         last = t;
     }
-    if (!(tf - last > gap)) return {};
+    if (!(tf - last > gap)) return std::nullopt;
     return knots;
 }
 
@@ -93,7 +97,11 @@ ps_phase_result sample_segments(const std::vector<ps_phase_result>& segs, const 
     out.time = times;
     out.states.resize(times.size(), nx);
     out.controls.resize(times.size(), nu);
-    if (costates) out.costates.resize(times.size(), nx);
+    std::vector<barycentric_lagrange> with_costates;
+    if (costates) {
+        out.costates.resize(times.size(), nx);
+        for (const auto& seg : segs) with_costates.push_back(states_and_costates(seg));
+    }
     for (Eigen::Index k = 0; k < times.size(); ++k) {
         std::size_t j = 0;
         while (j + 1 < segs.size() && times(k) > segs[j].time(segs[j].time.size() - 1)) ++j;
@@ -101,10 +109,7 @@ ps_phase_result sample_segments(const std::vector<ps_phase_result>& segs, const 
         const auto v = interpolate_phase(segs[j], at);
         out.states.row(k) = v.states.row(0);
         out.controls.row(k) = v.controls.row(0);
-        if (!costates) continue;
-        Eigen::MatrixXd values(segs[j].time.size(), 2 * nx);
-        values << segs[j].states, segs[j].costates;
-        out.costates.row(k) = barycentric_lagrange(segs[j].time, std::move(values)).evaluate_many(at).rightCols(nx);
+        if (costates) out.costates.row(k) = with_costates[j].evaluate_many(at).rightCols(nx);
     }
     return out;
 }
@@ -313,13 +318,16 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         std::vector<std::vector<double>> moved_knots, fractions;
         auto moved = wraps;
         double largest = 0.0;
-        for (std::size_t p = 0; p < switches.size() && wrapped; ++p) {
+        for (std::size_t p = 0; p < switches.size(); ++p) {
             const auto segs = phase_segments(first, out.fractions, p);
             const auto [t0, tf] = span_of(segs);
             if (pass == 0) {
                 const double margin = wrap_merge_fraction * (tf - t0);
-                moved[p] = wrap_crossings(*m, segs, t0 + margin, tf - margin);
-                std::erase_if(moved[p], [&](double t) { return authority_fraction(*m, segs, t) < wrap_min_authority; });
+                const auto crossings = wrap_crossings(*m, segs, t0 + margin, tf - margin);
+                const auto authority = authority_fractions(*m, segs, crossings);
+                moved[p].clear();
+                for (std::size_t i = 0; i < crossings.size(); ++i)
+                    if (authority[i] >= wrap_min_authority) moved[p].push_back(crossings[i]);
                 if (!moved[p].empty()) largest = 1.0;
             }
             for (std::size_t i = 0; pass > 0 && i < moved[p].size(); ++i) {
@@ -333,10 +341,13 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
                 largest = std::max(largest, std::abs(to - w) / (tf - t0));
                 w = to;
             }
-            moved_knots.push_back(merged_knots(settled[p], moved[p], t0, tf));
-            // merged_knots refused: two knots within wrap_merge_fraction; no further mesh.
-            if (moved_knots.back().empty() && !(settled[p].empty() && moved[p].empty())) wrapped = false;
-            fractions.push_back(fractions_of(moved_knots.back(), t0, tf));
+            auto k = merged_knots(settled[p], moved[p], t0, tf);
+            if (!k) {
+                wrapped = false; // two knots within wrap_merge_fraction: no further mesh
+                break;
+            }
+            fractions.push_back(fractions_of(*k, t0, tf));
+            moved_knots.push_back(std::move(*k));
         }
         if (!wrapped || largest <= mesh.wrap_move_tolerance) break;
         auto problem_moved = meshed(problem, fractions);

@@ -1,5 +1,7 @@
 #include "ocpaudit/optimizer/switch_knots.hpp"
 
+#include "states_and_costates.hpp"
+
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/propagator/interpolant.hpp"
 
@@ -48,11 +50,10 @@ public:
         for (const auto& seg : segments) {
             const Eigen::Index n = seg.time.size();
             if (seg.costates.rows() != n || seg.costates.cols() != nx)
-                throw_input_error("wrap crossings", "a segment without costates", "states and costates per node");
-            Eigen::MatrixXd values(n, 2 * nx);
-            values << seg.states, seg.costates;
+                throw_input_error("steering law along segments", "a segment without costates",
+                                  "states and costates per node");
             ends_.push_back(seg.time(n - 1));
-            interpolants_.emplace_back(seg.time, std::move(values));
+            interpolants_.push_back(states_and_costates(seg));
         }
         at_.resize(static_cast<std::size_t>(2 * nx));
     }
@@ -123,11 +124,9 @@ switch_point least_authority(const model& m, const std::vector<ps_phase_result>&
         if (!(b > a)) continue;
         if (seg.costates.rows() != n || seg.costates.cols() != nx)
             throw_input_error("least authority time", "a segment without costates", "states and costates per node");
-        Eigen::MatrixXd values(n, 2 * nx);
-        values << seg.states, seg.costates;
         const int samples = std::max(8, static_cast<int>(std::ceil(switch_samples * (b - a) / (2.0 * half_width))));
         const Eigen::VectorXd times = Eigen::VectorXd::LinSpaced(samples + 1, a, b);
-        const Eigen::MatrixXd at = barycentric_lagrange(seg.time, std::move(values)).evaluate_many(times);
+        const Eigen::MatrixXd at = states_and_costates(seg).evaluate_many(times);
         for (int i = 0; i <= samples; ++i) {
             for (int j = 0; j < nx; ++j) {
                 x[static_cast<std::size_t>(j)] = at(i, j);
@@ -171,10 +170,8 @@ std::vector<double> steering_switch_knots(const model& m, const ps_phase_result&
     std::vector<double> knots;
     if (count == 0) return knots;
     const double t0 = phase.time(0), tf = phase.time(n - 1);
-    Eigen::MatrixXd values(n, 2 * nx);
-    values << phase.states, phase.costates;
     const Eigen::VectorXd times = Eigen::VectorXd::LinSpaced(switch_samples + 1, t0, tf);
-    const Eigen::MatrixXd at = barycentric_lagrange(phase.time, std::move(values)).evaluate_many(times);
+    const Eigen::MatrixXd at = states_and_costates(phase).evaluate_many(times);
     std::vector<double> lo(static_cast<std::size_t>(nu)), hi(lo.size()), x(static_cast<std::size_t>(nx)),
         lambda(x.size()), u(lo.size());
     m.control_bounds(lo, hi);
@@ -255,14 +252,18 @@ std::vector<double> wrap_crossings(const model& m, const std::vector<ps_phase_re
     return out;
 }
 
-double authority_fraction(const model& m, const std::vector<ps_phase_result>& segments, double t)
+std::vector<double> authority_fractions(const model& m, const std::vector<ps_phase_result>& segments,
+                                        const std::vector<double>& times)
 {
-    if (segments.empty()) return 0.0;
+    std::vector<double> out(times.size(), 0.0);
+    if (segments.empty()) return out;
     steering_along law(m, segments);
     const double t0 = segments.front().time(0), tf = segments.back().time(segments.back().time.size() - 1);
     double largest = 0.0;
     for (int i = 0; i <= switch_samples; ++i) largest = std::max(largest, law.authority(t0 + (tf - t0) * i / switch_samples));
-    return largest > 0.0 ? law.authority(t) / largest : 0.0;
+    if (largest > 0.0)
+        for (std::size_t i = 0; i < times.size(); ++i) out[i] = law.authority(times[i]) / largest;
+    return out;
 }
 
 } // namespace ocpaudit::optimizer

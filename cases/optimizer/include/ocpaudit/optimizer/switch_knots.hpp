@@ -72,9 +72,11 @@ struct switch_point {
 [[nodiscard]] std::vector<double> wrap_crossings(const model& m, const std::vector<ps_phase_result>& segments,
                                                  double from, double to);
 
-/// control_authority at time @p t over consecutive @p segments of one phase (states
-/// and costates interpolated in the segment holding it), relative to its largest
-/// value over them (switch_samples samples); 0 when it vanishes everywhere.
-[[nodiscard]] double authority_fraction(const model& m, const std::vector<ps_phase_result>& segments, double t);
+/// control_authority at each of @p times over consecutive @p segments of one phase
+/// (states and costates interpolated in the segment holding it), relative to its
+/// largest value over them (switch_samples samples, taken once); 0 when it vanishes
+/// everywhere.
+[[nodiscard]] std::vector<double> authority_fractions(const model& m, const std::vector<ps_phase_result>& segments,
+                                                      const std::vector<double>& times);
 
 } // namespace ocpaudit::optimizer
