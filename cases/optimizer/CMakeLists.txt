@@ -42,7 +42,9 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # Reproduction of the committed ps_* files: rerun the optimizer into the build
   # tree (fixture setup), then compare number by number (times, states, controls,
   # costates, hamiltonian) with the committed file.
-  # NOTE: 1e-5 absolute. On this build every rerun is bit-identical (difference 0).
+  # NOTE: 1e-5 absolute. On this build every rerun is bit-identical (difference 0) but
+  # the two periodic-control files made before results were put on one branch
+  # (2e99d09): the cycler moved by 3.5e-7, the 40-node minimum beta by 1.4e-12.
   # IPOPT stops at its tolerance, not at a unique point: rerun with tol 1e-11
   # instead of 1e-10 (a far larger perturbation of the iteration path than another
   # machine's rounding), the files moved by 1.1e-10 (flyby 16), 5.1e-10 (flyby 40),
