@@ -43,8 +43,8 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # tree (fixture setup), then compare number by number (times, states, controls,
   # costates, hamiltonian) with the committed file.
   # NOTE: 1e-5 absolute. On this build every rerun is bit-identical (difference 0) but
-  # the two periodic-control files made before results were put on one branch
-  # (2e99d09): the cycler moved by 3.5e-7, the 40-node minimum beta by 1.4e-12.
+  # the 40-node minimum beta, made before results were put on one branch (2e99d09),
+  # which moved by 1.4e-12.
   # IPOPT stops at its tolerance, not at a unique point: rerun with tol 1e-11
   # instead of 1e-10 (a far larger perturbation of the iteration path than another
   # machine's rounding), the files moved by 1.1e-10 (flyby 16), 5.1e-10 (flyby 40),
@@ -55,15 +55,17 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # 1e4). The free-knot run ps_rendezvous_2x30 is NOT rerun: with tol 1e-11 it
   # lands on another local optimum (8.2685 TU instead of 6.9959, a collapsed first
   # segment), so a rerun would test IPOPT's path, not the optimizer; its committed
-  # file is still gated by its case verdict. The cycler on switch knots moves by
-  # 3.6e-7 under tol 1e-11 (same switches to 1e-7 TU) and is rerun.
+  # file is still gated by its case verdict. The p-refined cycler on switch knots is
+  # rerun (slow) though it is path-sensitive: under tol 1e-11 its first knot move after
+  # the refinement ends at the acceptable level and is dropped, and the file moves by
+  # 4.7e-3 (cases/optimizer/README.md); its case verdict is the gate.
   set(ocpaudit_optimizer_tolerance 1e-5)
   # problem | optimizer options | committed file | timeout (s) | labels (comma-separated)
-  # NOTE: the minimum-beta bisection (64 solves, ~4 min) and the root on the knotted
-  # mesh (TOMS 748, 7 mesh solves, ~3 min) are `slow`: out of the default test command
-  # (ctest -LE slow); run them with ctest -L slow.
-  # NOTE: every run takes under 3 s on this machine but the refined 10-phase double
-  # rendezvous (~16 s) and the cycler on switch knots (~20 s; README.md has the figures).
+  # NOTE: the minimum-beta bisection (64 solves, ~4 min), the root on the knotted
+  # mesh (TOMS 748, 8 mesh solves, ~2.5 min) and the p-refined cycler (~2.5 min) are
+  # `slow`: out of the default test command (ctest -LE slow); run them with ctest -L slow.
+  # NOTE: every other run takes under 3 s on this machine but the refined 10-phase
+  # double rendezvous (~16 s; README.md has the figures).
   set(ocpaudit_optimizer_files
     "earth-mars-flyby|--nodes 16|earth_mars_flyby/ps_flyby_16.h5|60|optimizer"
     "earth-mars-flyby|--nodes 40|earth_mars_flyby/ps_flyby_40.h5|60|optimizer"
@@ -77,7 +79,7 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
     "earth-mars-flyby-elliptic|--nodes 40|earth_mars_flyby_elliptic/ps_flyby_elliptic_40.h5|60|optimizer"
     "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer"
     "earth-mars-rendezvous-elliptic|--nodes 20 --segments 4 --knot-from-nodes 30 --fixed-knots --refine-nodes 1e-6 --refine-passes 2|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_4x20.h5|60|optimizer"
-    "synodic-cycler|--nodes 30 --switch-knots 1 --fixed-knots --knot-from-nodes 40 --periodic-controls|synodic_cycler/ps_cycler_switch_30.h5|120|optimizer"
+    "synodic-cycler|--nodes 30 --switch-knots 1 --fixed-knots --knot-from-nodes 40 --periodic-controls --refine-nodes 1e-4 --refine-passes 4 --refine-max-nodes 90|synodic_cycler/ps_cycler_switch_refined.h5|600|optimizer,slow"
     "minimum-beta-cycler|--nodes 40 --periodic-controls|minimum_beta_cycler/ps_minimum_beta_40.h5|900|optimizer,slow"
     "minimum-beta-cycler|--nodes 20 --switch-knots 1 --fixed-knots --knot-from-nodes 60 --periodic-controls --wrap-knots --bracket-factor 4 --beta-range 0.295 0.305|minimum_beta_cycler_segmented/ps_minimum_beta_mesh.h5|900|optimizer,slow")
   set(rerun_dir ${CMAKE_CURRENT_BINARY_DIR}/rerun)

@@ -38,6 +38,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace opt = ocpaudit::optimizer;
@@ -479,6 +480,25 @@ TEST(switch_knots, least_authority_is_where_the_primer_crosses_zero)
     EXPECT_NEAR(knots[0], t_star, 4.0 / 4000.0) << "one sample interval";
 }
 
+// NOTE: the primer (a s + b s^2, 0), s = t - t*, is curved: A^2 ~ a^2 s^2 + 2ab s^3 +
+// b^2 s^4, which a parabola through the whole +-0.1 TU window fits with its vertex
+// about 6 (b / a) w^2 away for a half-width w (the s^3 term projects onto s as
+// 3 w^2 / 5): 6e-2 TU there. Refitted within 16 samples (w = 8e-4 TU), the bias is
+// 6 * 10 * 6.4e-7 = 3.8e-6 TU.
+TEST(switch_knots, least_authority_of_a_curved_primer_is_fitted_near_its_null)
+{
+    const ocpaudit::sail2d_polar sail(0.17, 1.0);
+    const double a = 0.3, b = 3.0, t_star = 1.2345678;
+    auto ph = primer_phase(30, a, t_star, 0.0);
+    for (Eigen::Index k = 0; k < ph.time.size(); ++k) {
+        const double s = ph.time(k) - t_star;
+        ph.costates(k, 2) = a * s + b * s * s;
+    }
+    const auto sw = opt::least_authority(sail, {ph}, 1.25, 0.1);
+    EXPECT_NEAR(sw.time, t_star, 5e-6);
+    EXPECT_LT(sw.width, 1e-4);
+}
+
 // NOTE: for the primer (a s, d), A = max - min of a s cos^3 + d cos^2 sin over alpha,
 // which is 0.7698 d at s = 0 (sin alpha = +-1/sqrt(3)) and a |s| far away: the
 // hyperbola fit gives tau between 0.5 and 1 of d / a (measured 0.77).
@@ -539,7 +559,11 @@ TEST(switch_knots, authority_fractions_are_relative_to_the_phases_largest)
 // stays on the segments' ends); bracketed at t* -+ 4 tau, 6.9959289808 TU (+3.4e-8),
 // tails <= 2.9e-5, 0.4 s in all. 1e-7 keeps a factor 3 and is 500 times tighter than
 // the unbracketed result.
-TEST(switch_knots, a_bracket_around_the_rendezvous_swing_reaches_the_indirect_time)
+namespace {
+
+/// The rendezvous on one switch knot: 20 nodes per segment from a 40-node coarse
+/// solve, periodic cone angle.
+std::pair<opt::ps_settings, opt::fixed_mesh_settings> rendezvous_on_a_switch_knot()
 {
     opt::ps_settings s;
     s.nodes = 20;
@@ -547,6 +571,14 @@ TEST(switch_knots, a_bracket_around_the_rendezvous_swing_reaches_the_indirect_ti
     opt::fixed_mesh_settings mesh;
     mesh.coarse_nodes = 40;
     mesh.switch_knots = 1;
+    return {s, mesh};
+}
+
+} // namespace
+
+TEST(switch_knots, a_bracket_around_the_rendezvous_swing_reaches_the_indirect_time)
+{
+    auto [s, mesh] = rendezvous_on_a_switch_knot();
     mesh.bracket_factor = 4.0;
     mesh.refinement.max_passes = 0;
     const auto m = opt::solve_on_fixed_mesh(opt::earth_mars_rendezvous(), s, mesh);
@@ -568,6 +600,23 @@ TEST(switch_knots, a_bracket_around_the_rendezvous_swing_reaches_the_indirect_ti
     const auto ref = ocpaudit::read_solution_in_process(std::string(OCPAUDIT_CASES_DIR) +
                                                         "/earth_mars_rendezvous/rendezvous_60.h5");
     EXPECT_NEAR(tf, ref.phases[0].tf(), 1e-7);
+}
+
+// The knots a p refinement leaves are at the refined solution's switch: each refinement
+// that grows a segment is followed by knot moves at the new node counts.
+TEST(switch_knots, after_a_p_refinement_the_switch_knot_is_at_the_refined_solutions_switch)
+{
+    auto [s, mesh] = rendezvous_on_a_switch_knot();
+    mesh.refinement = {1e-8, 2, 45, 1.5};
+    const auto m = opt::solve_on_fixed_mesh(opt::earth_mars_rendezvous(), s, mesh);
+    ASSERT_TRUE(m.result.converged);
+    ASSERT_EQ(m.result.phases.size(), 2u);
+    const auto n0 = m.result.phases[0].time.size(), n1 = m.result.phases[1].time.size();
+    ASSERT_TRUE(n0 > 20 || n1 > 20) << "the refinement grew a segment";
+    const double tf = m.result.phases[1].time(n1 - 1), knot = m.result.phases[0].time(n0 - 1);
+    const auto sw = opt::least_authority(ocpaudit::sail2d_polar(0.17, 1.0), m.result.phases, knot, 0.02 * tf);
+    EXPECT_LE(std::abs(sw.time - knot), mesh.switch_move_tolerance * tf) << "knot " << knot << ", switch " << sw.time;
+    EXPECT_NEAR(m.switches[0][0].time, knot, 1e-12);
 }
 
 TEST(pseudospectral, unknown_problem_names_the_known_ones)

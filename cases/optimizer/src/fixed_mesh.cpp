@@ -40,6 +40,14 @@ constexpr double wrap_merge_fraction = 1e-4;
 // 4.7e-2.
 constexpr double wrap_min_authority = 1e-3;
 
+// NOTE: a wrap re-solve whose objective is worse than the solution it would replace
+// by more than this fraction of |objective| is not kept (see its use). Measured on the
+// double rendezvous with a free stay (20 nodes, brackets): at beta = 0.300124975861 the
+// wrap knots took the total time from 13.4119569223 to 13.4119568498 TU (-5.4e-9 of it,
+// the same optimum), at 0.300124977110 from 13.4119569109 to 13.4119945649 TU (+2.8e-6,
+// another local optimum); 1e-7 is about their geometric mean (18x and 28x from each).
+constexpr double wrap_objective_tolerance = 1e-7;
+
 /// @p knots and @p wraps together, ascending; none when two of them, or one and an
 /// end of [t0, tf], are closer than wrap_merge_fraction of it.
 std::optional<std::vector<double>> merged_knots(std::vector<double> knots, const std::vector<double>& wraps,
@@ -115,10 +123,11 @@ ps_phase_result sample_segments(const std::vector<ps_phase_result>& segs, const 
 }
 
 /// A warm start on a new mesh (knot times @p knots per phase) from @p old on the mesh
-/// @p old_fractions: each new segment's LGL times interpolated in the old segment
-/// that holds them (costates too, when @p old has them).
+/// @p old_fractions: each new segment's LGL times (nodes[i] of them for segment i,
+/// meshed numbering) interpolated in the old segment that holds them (costates too,
+/// when @p old has them).
 ps_result remesh(const ps_result& old, const std::vector<std::vector<double>>& old_fractions,
-                 const std::vector<std::vector<double>>& knots, int nodes)
+                 const std::vector<std::vector<double>>& knots, const std::vector<int>& nodes)
 {
     ps_result out = old;
     out.phases.clear();
@@ -129,9 +138,18 @@ ps_result remesh(const ps_result& old, const std::vector<std::vector<double>>& o
         edges.insert(edges.end(), knots[p].begin(), knots[p].end());
         edges.push_back(tf);
         for (std::size_t s = 0; s + 1 < edges.size(); ++s)
-            out.phases.push_back(sample_segments(segs, lgl_times(nodes, edges[s], edges[s + 1])));
+            out.phases.push_back(sample_segments(segs, lgl_times(nodes.at(out.phases.size()), edges[s], edges[s + 1])));
     }
     return out;
+}
+
+/// remesh() with @p nodes on every segment.
+ps_result remesh(const ps_result& old, const std::vector<std::vector<double>>& old_fractions,
+                 const std::vector<std::vector<double>>& knots, int nodes)
+{
+    std::size_t segments = 0;
+    for (const auto& k : knots) segments += k.size() + 1;
+    return remesh(old, old_fractions, knots, std::vector<int>(segments, nodes));
 }
 
 /// Marks the segments of @p meshed_problem (meshed() on @p knots per phase) that
@@ -202,6 +220,67 @@ ps_result steering_remesh(const model& m, const ps_result& old, const std::vecto
     return out;
 }
 
+/// A solve on a fixed mesh: the meshed problem (segments with their node counts and
+/// branches), its solution, and its knots' fractions per phase.
+struct mesh_state {
+    ps_problem problem;
+    ps_result result;
+    std::vector<std::vector<double>> fractions;
+};
+
+/// Moves each switch knot of @p state (the knot nearest each of @p switches, the other
+/// knots staying) to the least control authority of its solution and solves again on
+/// the moved mesh, each segment keeping its node count and branch, until no knot moves
+/// by more than mesh.switch_move_tolerance of its phase (at most mesh.switch_passes
+/// solves; a solve that does not converge, or with @p succeeded_only does not end in
+/// Solve_Succeeded, ends it, the last one that did stands). Each solve is appended to
+/// @p moves; false when none was made.
+bool settle_switches(const model& m, const ps_problem& problem, const ps_settings& settings,
+                     const fixed_mesh_settings& mesh, std::vector<std::vector<switch_point>>& switches,
+                     mesh_state& state, std::vector<knot_move>& moves, bool succeeded_only)
+{
+    bool solved = false;
+    for (int pass = 0; state.result.converged && pass < mesh.switch_passes; ++pass) {
+        std::vector<std::vector<double>> moved_knots, fractions;
+        auto moved_switches = switches;
+        double largest = 0.0;
+        for (std::size_t p = 0; p < switches.size(); ++p) {
+            const auto segs = phase_segments(state.result, state.fractions, p);
+            const auto [t0, tf] = span_of(segs);
+            auto& k = moved_knots.emplace_back();
+            for (const double f : state.fractions[p]) k.push_back(t0 + f * (tf - t0));
+            for (auto& sw : moved_switches[p]) {
+                const auto to = least_authority(m, segs, sw.time, switch_search_half_width * (tf - t0));
+                const auto nearest = std::min_element(k.begin(), k.end(), [&](double a, double b) {
+                    return std::abs(a - sw.time) < std::abs(b - sw.time);
+                });
+                largest = std::max(largest, std::abs(to.time - *nearest) / (tf - t0));
+                *nearest = to.time;
+                sw = to;
+            }
+            if (!std::is_sorted(k.begin(), k.end())) return solved; // a switch moved past another knot
+            fractions.push_back(fractions_of(k, t0, tf));
+        }
+        if (largest <= mesh.switch_move_tolerance) break;
+        auto problem_moved = meshed(problem, fractions);
+        std::vector<int> nodes;
+        for (std::size_t i = 0; i < problem_moved.phases.size(); ++i) {
+            problem_moved.phases[i].nodes = state.problem.phases[i].nodes;
+            problem_moved.phases[i].fixed_branch = state.problem.phases[i].fixed_branch;
+            nodes.push_back(static_cast<int>(state.result.phases[i].time.size()));
+        }
+        const auto warm_moved = remesh(state.result, state.fractions, moved_knots, nodes);
+        auto next = solve_pseudospectral(problem_moved, settings, &warm_moved);
+        const bool kept = next.converged && (!succeeded_only || next.status == "Solve_Succeeded");
+        moves.push_back({largest, next.status, next.iterations, next.objective, kept});
+        solved = true;
+        if (!kept) break;
+        switches = std::move(moved_switches);
+        state = {std::move(problem_moved), std::move(next), std::move(fractions)};
+    }
+    return solved;
+}
+
 } // namespace
 
 fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_settings& settings,
@@ -239,33 +318,12 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
     out.fractions = knot_fractions(out.coarse, knots);
     out.problem = meshed(problem, out.fractions);
     const auto warm = split_result(out.coarse, knots, settings.nodes);
-    auto first = solve_pseudospectral(out.problem, settings, &warm);
-    for (int pass = 0; mesh.switch_knots > 0 && first.converged && pass < mesh.switch_passes; ++pass) {
-        std::vector<std::vector<double>> moved_knots, fractions;
-        double largest = 0.0;
-        for (std::size_t p = 0; p < switches.size(); ++p) {
-            const auto segs = phase_segments(first, out.fractions, p);
-            const auto [t0, tf] = span_of(segs);
-            auto& k = moved_knots.emplace_back();
-            for (auto& sw : switches[p]) {
-                const auto to = least_authority(*m, segs, sw.time, switch_search_half_width * (tf - t0));
-                largest = std::max(largest, std::abs(to.time - sw.time) / (tf - t0));
-                sw = to;
-                k.push_back(sw.time);
-            }
-            fractions.push_back(fractions_of(k, t0, tf));
-        }
-        if (largest <= mesh.switch_move_tolerance) break;
-        auto problem_moved = meshed(problem, fractions);
-        const auto warm_moved = remesh(first, out.fractions, moved_knots, settings.nodes);
-        auto next = solve_pseudospectral(problem_moved, settings, &warm_moved);
-        out.switch_moves.emplace_back(largest, next.objective);
-        if (!next.converged) break;
-        out.switches = switches;
-        first = std::move(next);
-        out.fractions = std::move(fractions);
-        out.problem = std::move(problem_moved);
-    }
+    mesh_state state{out.problem, solve_pseudospectral(out.problem, settings, &warm), out.fractions};
+    if (mesh.switch_knots > 0) settle_switches(*m, problem, settings, mesh, switches, state, out.switch_moves, false);
+    out.switches = switches;
+    out.problem = std::move(state.problem);
+    out.fractions = std::move(state.fractions);
+    auto first = std::move(state.result);
     if (mesh.switch_knots > 0 && first.converged && mesh.bracket_factor > 0.0) {
         std::vector<std::vector<double>> knots_b, fractions_b;
         bool any = false;
@@ -354,8 +412,13 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         mark_fixed_branches(problem_moved, moved_knots, moved);
         const auto warm_moved = remesh(first, out.fractions, moved_knots, settings.nodes);
         auto next = solve_pseudospectral(problem_moved, settings, &warm_moved);
-        out.wrap_moves.emplace_back(largest, next.objective);
-        if (next.status != "Solve_Succeeded") break;
+        // A wrap knot refines the mesh where the dynamics are only C^1: it must not move
+        // the optimum by more than the discretisation error, so a re-solve worse by more
+        // than wrap_objective_tolerance fell into another local optimum.
+        const bool worse = next.objective - first.objective > wrap_objective_tolerance * std::abs(first.objective);
+        out.wrap_moves.push_back({largest, next.status, next.iterations, next.objective,
+                                  next.status == "Solve_Succeeded" && !worse});
+        if (!out.wrap_moves.back().kept) break;
         wraps = std::move(moved);
         out.wraps = wraps;
         first = std::move(next);
@@ -367,10 +430,32 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         out.result = std::move(first);
         return out;
     }
-    auto refined = refine_nodes(out.problem, settings, std::move(first), mesh.refinement);
-    out.result = std::move(refined.result);
-    out.passes = std::move(refined.passes);
-    out.resolved = refined.resolved;
+    // p refinement; with switch knots, each refinement that grew a segment moves the
+    // switch knots to the refined solution's switches (their node counts kept) and is
+    // refined again, until the knots stay or no segment grows.
+    // NOTE: a switch narrower than the LGL spacing moves with the resolution: on the
+    // cycler (outbound tau = 1.4e-4 TU) the 30-node switch knot sat 6.6e-5 TU after
+    // the primer null of the 68-node solution, which left 1.1e-5 in the propagated
+    // velocity and d2H/du2 < 0 at the knot node.
+    state = mesh_state{std::move(out.problem), std::move(first), std::move(out.fractions)};
+    for (int round = 0;; ++round) {
+        std::vector<int> before;
+        for (const auto& ph : state.result.phases) before.push_back(static_cast<int>(ph.time.size()));
+        auto refined = refine_nodes(state.problem, settings, std::move(state.result), mesh.refinement);
+        out.passes.insert(out.passes.end(), refined.passes.begin(), refined.passes.end());
+        out.resolved = refined.resolved;
+        state.result = std::move(refined.result);
+        std::vector<int> after;
+        for (const auto& ph : state.result.phases) after.push_back(static_cast<int>(ph.time.size()));
+        if (mesh.switch_knots == 0 || after == before || round == mesh.refinement.max_passes) break;
+        // NOTE: only Solve_Succeeded, as in refine_nodes: on the cycler refined to 68 - 90
+        // nodes the moved solves ended at the acceptable level (90 - 708 iterations).
+        if (!settle_switches(*m, problem, settings, mesh, switches, state, out.switch_moves, true)) break;
+        out.switches = switches;
+    }
+    out.result = std::move(state.result);
+    out.problem = std::move(state.problem);
+    out.fractions = std::move(state.fractions);
     return out;
 }
 

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace ocpaudit::optimizer {
@@ -35,6 +36,14 @@ constexpr double switch_knot_separation = 0.02;
 // for a radial primer (maximum at 0 or at the edge-on bounds), the case of a primer
 // crossing zero; only the argmin of the authority in time is used.
 constexpr int authority_grid = 65;
+
+// NOTE: the local refit of least_authority's parabola: over +- local_fit_widths tau
+// around the last vertex (the turn and its flanks, where lambda_v is still close to
+// linear), and at least +- local_fit_samples sample intervals (when the primer passes
+// the origin closer than one sample), at most local_fit_passes times.
+constexpr double local_fit_widths = 4.0;
+constexpr double local_fit_samples = 16.0;
+constexpr int local_fit_passes = 10;
 
 // NOTE: bisection steps for a wrap crossing: 60 halvings of a sample interval
 // (~1e-4 of a phase) reach rounding of the time.
@@ -141,20 +150,53 @@ switch_point least_authority(const model& m, const std::vector<ps_phase_result>&
     // NOTE: near a primer null lambda_v(t) is close to linear, so the authority
     // A ~ |lambda_v| beta / r^2 obeys A^2 = s^2 ((t - t*)^2 + tau^2): a parabola in t
     // whose vertex is the switch and whose value there over s^2 is tau^2. Fitted by
-    // least squares over the window (centred on the smallest sample for conditioning).
-    Eigen::MatrixXd design(static_cast<Eigen::Index>(ts.size()), 3);
-    Eigen::VectorXd rhs(design.rows());
-    for (Eigen::Index i = 0; i < design.rows(); ++i) {
-        const double d = ts[static_cast<std::size_t>(i)] - ts[k];
-        design.row(i) << d * d, d, 1.0;
-        rhs(i) = as[static_cast<std::size_t>(i)] * as[static_cast<std::size_t>(i)];
+    // least squares over the samples within @p reach of @p centre (centred there for
+    // conditioning); false when fewer than 5 samples or no minimum.
+    struct fit_result {
+        double vertex = 0.0, tau2 = 0.0;
+    };
+    const auto fit = [&](double centre, double reach) -> std::optional<fit_result> {
+        std::vector<std::size_t> in;
+        for (std::size_t i = 0; i < ts.size(); ++i)
+            if (std::abs(ts[i] - centre) <= reach) in.push_back(i);
+        if (in.size() < 5) return std::nullopt;
+        Eigen::MatrixXd design(static_cast<Eigen::Index>(in.size()), 3);
+        Eigen::VectorXd rhs(design.rows());
+        for (Eigen::Index r = 0; r < design.rows(); ++r) {
+            const std::size_t i = in[static_cast<std::size_t>(r)];
+            const double d = ts[i] - centre;
+            design.row(r) << d * d, d, 1.0;
+            rhs(r) = as[i] * as[i];
+        }
+        const Eigen::Vector3d c = design.colPivHouseholderQr().solve(rhs);
+        if (!(c(0) > 0.0)) return std::nullopt;
+        return fit_result{centre - c(1) / (2.0 * c(0)), (c(2) - c(1) * c(1) / (4.0 * c(0))) / c(0)};
+    };
+    // NOTE: the parabola holds only while lambda_v is close to linear, within a few tau
+    // of t*: over the whole window its curvature biases the fit. Measured on the
+    // committed cycler's outbound switch (tau ~ 1e-3 TU in a +-0.08 TU window): the
+    // whole-window vertex sat 2.1e-3 TU after the primer's closest approach (2e-5,
+    // against 4.7e-4 at the vertex), between the last two nodes of the segment, and
+    // the knot converged there. So the fit starts from the smallest sample within
+    // local_fit_samples intervals, and is repeated around each vertex within
+    // local_fit_widths tau (local_fit_samples intervals at least) until the vertex
+    // moves by less than a thousandth of a sample interval.
+    const double spacing = 2.0 * half_width / switch_samples;
+    double centre = ts[k], reach = local_fit_samples * spacing;
+    std::optional<fit_result> best;
+    for (int pass = 0; pass < local_fit_passes; ++pass) {
+        const auto local = fit(centre, reach);
+        if (!local || !(std::abs(local->vertex - ts[k]) <= half_width)) break;
+        best = local;
+        const double tau = local->tau2 > 0.0 ? std::sqrt(local->tau2) : 0.0;
+        const double next_reach = std::max(local_fit_widths * tau, local_fit_samples * spacing);
+        const bool settled = std::abs(local->vertex - centre) < 1e-3 * spacing && next_reach <= reach;
+        centre = local->vertex;
+        reach = next_reach;
+        if (settled) break;
     }
-    const Eigen::Vector3d c = design.colPivHouseholderQr().solve(rhs);
-    if (!(c(0) > 0.0)) return {ts[k], 0.0};
-    const double vertex = -c(1) / (2.0 * c(0));
-    if (!(std::abs(vertex) <= half_width)) return {ts[k], 0.0};
-    const double tau2 = (c(2) - c(1) * c(1) / (4.0 * c(0))) / c(0);
-    return {ts[k] + vertex, tau2 > 0.0 ? std::sqrt(tau2) : 0.0};
+    if (!best) return {ts[k], 0.0};
+    return {best->vertex, best->tau2 > 0.0 ? std::sqrt(best->tau2) : 0.0};
 }
 
 std::vector<double> steering_switch_knots(const model& m, const ps_phase_result& phase, int count, bool periodic)

@@ -15,6 +15,7 @@
 #include "ocpaudit/optimizer/switch_knots.hpp"
 
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -37,14 +38,16 @@ struct fixed_mesh_settings {
     /// solution's costates (its controls do not resolve the turn, its costates do);
     /// kept when it ends in Solve_Succeeded. 0 (the default): no brackets.
     /// NOTE: off by default because it is fragile. Measured on the cycler (factor 4,
-    /// 30 nodes): at tol 1e-10 Solve_Succeeded in 207 iterations, 0.1208753272 VU, and
-    /// the audit's steering law passes (0.135 deg; 1.79 without) with H spread 1.0e-6
-    /// (3.2e-4); factor 6 gives the same objective to 1e-10. At tol 5e-11, 2e-10 and
-    /// 1e-11 the same solve ends at IPOPT's acceptable level (357 - 1247 iterations,
-    /// 0.1208760 - 0.1209116 VU) and is not kept.
+    /// 30 nodes) with the switches of the whole-window least-authority fit: at tol 1e-10
+    /// Solve_Succeeded in 207 iterations, 0.1208753272 VU, and the audit's steering law
+    /// passes (0.135 deg; 1.79 without) with H spread 1.0e-6 (3.2e-4); factor 6 gives the
+    /// same objective to 1e-10. At tol 5e-11, 2e-10 and 1e-11 the same solve ends at
+    /// IPOPT's acceptable level (357 - 1247 iterations, 0.1208760 - 0.1209116 VU) and is
+    /// not kept. With the local fit (the switches now) it ends at the acceptable level at
+    /// tol 1e-10 too (832 iterations, 0.1208753123 VU).
     double bracket_factor = 0.0;
-    /// NOTE: 1e-3: narrower turns (the cycler's outbound one, 2.5e-4 of its leg) are
-    /// jumps to the mesh; bracketing one too sent IPOPT wandering (no end in 240 s).
+    /// NOTE: 1e-3: narrower turns (the cycler's outbound one, 1.4e-4 TU = 3.4e-5 of its
+    /// leg) are jumps to the mesh; bracketing one too sent IPOPT wandering (no end in 240 s).
     double bracket_min_width = 1e-3;
     /// With switch_knots and periodic controls, after the switch knots stop moving: knots
     /// also where the steering law of that solution's costates crosses a control's wrap
@@ -60,8 +63,21 @@ struct fixed_mesh_settings {
     /// time derivative inside a segment, an error of ~J delta^2 / 2 = 5e-7 in the
     /// acceleration over delta, 3e-10 in the velocity: far below the solve's tolerance.
     double wrap_move_tolerance = 1e-4;
-    /// p refinement after the mesh solve; max_passes = 0 for none.
+    /// p refinement after the mesh solve; max_passes = 0 for none. With switch_knots,
+    /// each refinement that grows a segment is followed by the knot moves above at the
+    /// refined node counts (each kept only on Solve_Succeeded) and refined again.
     node_refinement refinement{1e-6, 2, 80, 1.5};
+};
+
+/// One re-solve after knots moved: the largest move (fraction of its phase's
+/// duration; 1 for the first solve with wrap knots), how the solve ended, and
+/// whether its solution was kept.
+struct knot_move {
+    double move = 0.0;
+    std::string status;
+    int iterations = 0;
+    double objective = 0.0;
+    bool kept = false;
 };
 
 struct fixed_mesh_solution {
@@ -71,14 +87,13 @@ struct fixed_mesh_solution {
     ps_result result;             ///< the solution on the mesh (after refinement)
     std::vector<node_refinement_pass> passes;   ///< the mesh solve first, then each refinement solve
     bool resolved = false;        ///< every segment within the refinement tolerance
-    /// With switch_knots: per knot-moving pass, the largest move (fraction of its
-    /// phase's duration) and the objective of the solve on the moved mesh.
-    std::vector<std::pair<double, double>> switch_moves;
+    /// With switch_knots: per knot-moving pass, the solve on the moved mesh.
+    std::vector<knot_move> switch_moves;
     /// With switch_knots: per phase, the switches of the mesh solved last.
     std::vector<std::vector<switch_point>> switches;
-    /// With wrap_knots: per re-solve, the largest move of a wrap knot (1 for the first
-    /// solve with them) and the objective.
-    std::vector<std::pair<double, double>> wrap_moves;
+    /// With wrap_knots: per re-solve (kept on Solve_Succeeded and an objective no worse
+    /// than the last one's by more than 1e-7 of it), its wrap knots' move.
+    std::vector<knot_move> wrap_moves;
     /// With wrap_knots: per phase, the wrap crossings (knot times) of the mesh solved last.
     std::vector<std::vector<double>> wraps;
     /// The bracketed solve, when there was one (no nodes, no tail); it is the result

@@ -50,9 +50,10 @@ struct switch_point {
 /// The switch within [around - half_width, around + half_width] (clipped to the
 /// segments): the least control_authority over consecutive @p segments of one phase
 /// (states and costates interpolated per segment), sampled at switch resolution, with
-/// t* and tau from a least-squares parabola through A^2 over the window (the
-/// authority is ~|lambda_v|, and lambda_v is close to linear in t near its null).
-/// The smallest sample itself, with tau = 0, when the fit has no minimum inside.
+/// t* and tau from a least-squares parabola through A^2 near the smallest sample (the
+/// authority is ~|lambda_v|, and lambda_v is close to linear in t near its null):
+/// within 4 tau of the vertex, 16 sample intervals at least, refitted until the vertex
+/// settles. The smallest sample itself, with tau = 0, when the fit has no minimum inside.
 [[nodiscard]] switch_point least_authority(const model& m, const std::vector<ps_phase_result>& segments,
                                            double around, double half_width);
 
