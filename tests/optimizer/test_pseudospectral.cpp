@@ -554,11 +554,6 @@ TEST(switch_knots, authority_fractions_are_relative_to_the_phases_largest)
         EXPECT_NEAR(fractions[i], std::abs(times[i] - t_star) / (4.0 - t_star), 1e-12) << times[i];
 }
 
-// NOTE: measured (20 nodes per segment from 40, periodic): the switch knot alone ends at
-// 6.9959834211 TU (+5.4e-5: the swing of width tau = 0.068 TU is not a primer null, it
-// stays on the segments' ends); bracketed at t* -+ 4 tau, 6.9959289808 TU (+3.4e-8),
-// tails <= 2.9e-5, 0.4 s in all. 1e-7 keeps a factor 3 and is 500 times tighter than
-// the unbracketed result.
 namespace {
 
 /// The rendezvous on one switch knot: 20 nodes per segment from a 40-node coarse
@@ -576,6 +571,11 @@ std::pair<opt::ps_settings, opt::fixed_mesh_settings> rendezvous_on_a_switch_kno
 
 } // namespace
 
+// NOTE: measured (20 nodes per segment from 40, periodic): the switch knot alone ends at
+// 6.9959834211 TU (+5.4e-5: the swing of width tau = 0.068 TU is not a primer null, it
+// stays on the segments' ends); bracketed at t* -+ 4 tau, 6.9959289808 TU (+3.4e-8),
+// tails <= 2.9e-5, 0.4 s in all. 1e-7 keeps a factor 3 and is 500 times tighter than
+// the unbracketed result.
 TEST(switch_knots, a_bracket_around_the_rendezvous_swing_reaches_the_indirect_time)
 {
     auto [s, mesh] = rendezvous_on_a_switch_knot();

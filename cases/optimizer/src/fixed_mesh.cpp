@@ -220,6 +220,14 @@ ps_result steering_remesh(const model& m, const ps_result& old, const std::vecto
     return out;
 }
 
+/// The node count of each phase of @p r.
+std::vector<int> node_counts(const ps_result& r)
+{
+    std::vector<int> n;
+    for (const auto& ph : r.phases) n.push_back(static_cast<int>(ph.time.size()));
+    return n;
+}
+
 /// A solve on a fixed mesh: the meshed problem (segments with their node counts and
 /// branches), its solution, and its knots' fractions per phase.
 struct mesh_state {
@@ -263,13 +271,11 @@ bool settle_switches(const model& m, const ps_problem& problem, const ps_setting
         }
         if (largest <= mesh.switch_move_tolerance) break;
         auto problem_moved = meshed(problem, fractions);
-        std::vector<int> nodes;
         for (std::size_t i = 0; i < problem_moved.phases.size(); ++i) {
             problem_moved.phases[i].nodes = state.problem.phases[i].nodes;
             problem_moved.phases[i].fixed_branch = state.problem.phases[i].fixed_branch;
-            nodes.push_back(static_cast<int>(state.result.phases[i].time.size()));
         }
-        const auto warm_moved = remesh(state.result, state.fractions, moved_knots, nodes);
+        const auto warm_moved = remesh(state.result, state.fractions, moved_knots, node_counts(state.result));
         auto next = solve_pseudospectral(problem_moved, settings, &warm_moved);
         const bool kept = next.converged && (!succeeded_only || next.status == "Solve_Succeeded");
         moves.push_back({largest, next.status, next.iterations, next.objective, kept});
@@ -318,7 +324,8 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
     out.fractions = knot_fractions(out.coarse, knots);
     out.problem = meshed(problem, out.fractions);
     const auto warm = split_result(out.coarse, knots, settings.nodes);
-    mesh_state state{out.problem, solve_pseudospectral(out.problem, settings, &warm), out.fractions};
+    auto solved = solve_pseudospectral(out.problem, settings, &warm);
+    mesh_state state{std::move(out.problem), std::move(solved), std::move(out.fractions)};
     if (mesh.switch_knots > 0) settle_switches(*m, problem, settings, mesh, switches, state, out.switch_moves, false);
     out.switches = switches;
     out.problem = std::move(state.problem);
@@ -439,15 +446,12 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
     // velocity and d2H/du2 < 0 at the knot node.
     state = mesh_state{std::move(out.problem), std::move(first), std::move(out.fractions)};
     for (int round = 0;; ++round) {
-        std::vector<int> before;
-        for (const auto& ph : state.result.phases) before.push_back(static_cast<int>(ph.time.size()));
+        const auto before = node_counts(state.result);
         auto refined = refine_nodes(state.problem, settings, std::move(state.result), mesh.refinement);
         out.passes.insert(out.passes.end(), refined.passes.begin(), refined.passes.end());
         out.resolved = refined.resolved;
         state.result = std::move(refined.result);
-        std::vector<int> after;
-        for (const auto& ph : state.result.phases) after.push_back(static_cast<int>(ph.time.size()));
-        if (mesh.switch_knots == 0 || after == before || round == mesh.refinement.max_passes) break;
+        if (mesh.switch_knots == 0 || node_counts(state.result) == before || round == mesh.refinement.max_passes) break;
         // NOTE: only Solve_Succeeded, as in refine_nodes: on the cycler refined to 68 - 90
         // nodes the moved solves ended at the acceptable level (90 - 708 iterations).
         if (!settle_switches(*m, problem, settings, mesh, switches, state, out.switch_moves, true)) break;

@@ -65,7 +65,8 @@ struct fixed_mesh_settings {
     double wrap_move_tolerance = 1e-4;
     /// p refinement after the mesh solve; max_passes = 0 for none. With switch_knots,
     /// each refinement that grows a segment is followed by the knot moves above at the
-    /// refined node counts (each kept only on Solve_Succeeded) and refined again.
+    /// refined node counts (each kept only on Solve_Succeeded) and refined again, at
+    /// most refinement.max_passes times.
     node_refinement refinement{1e-6, 2, 80, 1.5};
 };
 
