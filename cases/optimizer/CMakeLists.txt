@@ -30,7 +30,9 @@ if(OCPAUDIT_BUILD_TESTS)
                         "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --wrap-knots --output u.h5"
                         "minimum-beta-cycler --beta-range 0.29 0.31 --output u.h5"
                         "minimum-beta-cycler --beta-range 0.29 --output u.h5"
-                        "minimum-beta-cycler --fixed-knots --knot-from-nodes 40 --beta-range 0.31 0.29 --output u.h5")
+                        "minimum-beta-cycler --fixed-knots --knot-from-nodes 40 --beta-range 0.31 0.29 --output u.h5"
+                        "synodic-cycler --bracket-min-width 1e-5 --output u.h5"
+                        "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --bracket-factor 4 --bracket-min-width 0 --output u.h5")
     string(MAKE_C_IDENTIFIER "${args}" id)
     add_test(NAME optimizer.usage_exits_2.${id}
       COMMAND sh -c "\"$0\" ${args} >/dev/null 2>&1; test $? -eq 2" $<TARGET_FILE:ocpaudit_optimize>)

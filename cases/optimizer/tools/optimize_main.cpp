@@ -71,6 +71,7 @@ int main(int argc, char** argv)
     int switch_knots = 0;
     double beta = 0.0;
     double bracket_factor = 0.0;
+    double bracket_min_width = opt::fixed_mesh_settings{}.bracket_min_width;
     bool wrap_knots = false;
     std::vector<double> beta_range;
     opt::node_refinement refinement;
@@ -110,6 +111,11 @@ int main(int argc, char** argv)
                    "its phase, solved once more from the steering law (default 0: none; fragile, README)")
         ->check(CLI::Range(0.0, 100.0))
         ->needs("--switch-knots");
+    app.add_option("--bracket-min-width", bracket_min_width,
+                   "With --bracket-factor: bracket only the switches whose turn is wider than this fraction of "
+                   "their phase (default 1e-3)")
+        ->check(CLI::PositiveNumber)
+        ->needs("--bracket-factor");
     app.add_option("--refine-nodes", refinement.tolerance,
                    "p refinement: give the segments whose Legendre tail exceeds this more nodes and solve again")
         ->check(CLI::PositiveNumber);
@@ -156,6 +162,7 @@ int main(int argc, char** argv)
         fm.segments = segments;
         fm.switch_knots = switch_knots;
         fm.bracket_factor = bracket_factor;
+        fm.bracket_min_width = bracket_min_width;
         fm.wrap_knots = wrap_knots;
         fm.refinement = refinement;
         if (!(refinement.tolerance > 0.0)) fm.refinement.max_passes = 0; // no --refine-nodes: no refinement
