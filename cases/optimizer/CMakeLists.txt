@@ -106,5 +106,8 @@ if(OCPAUDIT_BUILD_TESTS)
   target_link_libraries(test_optimizer PRIVATE ocpaudit::optimizer ocpaudit::importers GTest::gtest_main)
   target_compile_definitions(test_optimizer PRIVATE OCPAUDIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
   gtest_discover_tests(test_optimizer PROPERTIES LABELS optimizer TIMEOUT 120)
+  add_executable(test_minimum_lightness ${PROJECT_SOURCE_DIR}/tests/optimizer/test_minimum_lightness.cpp)
+  target_link_libraries(test_minimum_lightness PRIVATE ocpaudit::optimizer GTest::gtest_main)
+  gtest_discover_tests(test_minimum_lightness PROPERTIES LABELS optimizer TIMEOUT 120)
 endif()
 
