@@ -58,13 +58,13 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # lands on another local optimum (8.2685 TU instead of 6.9959, a collapsed first
   # segment), so a rerun would test IPOPT's path, not the optimizer; its committed
   # file is still gated by its case verdict. The p-refined cycler on switch knots is
-  # rerun (slow) though it is path-sensitive: under tol 1e-11 its first knot move after
-  # the refinement ends at the acceptable level and is dropped, and the file moves by
-  # 4.7e-3 (cases/optimizer/README.md); its case verdict is the gate.
+  # rerun (slow): under tol 1e-11 it moves by 1.6e-8 in the controls (4.7e-3 before its
+  # knot moves were warm-started by extrapolation, moved_warm_start, when one of them
+  # ended at the acceptable level and was dropped; cases/optimizer/README.md).
   set(ocpaudit_optimizer_tolerance 1e-5)
   # problem | optimizer options | committed file | timeout (s) | labels (comma-separated)
   # NOTE: the minimum-beta bisection (64 solves, ~4 min), the root on the knotted
-  # mesh (TOMS 748, 8 mesh solves, ~2.5 min) and the p-refined cycler (~2.5 min) are
+  # mesh (TOMS 748, 6 mesh solves, ~2.5 min) and the p-refined cycler (~2.5 min) are
   # `slow`: out of the default test command (ctest -LE slow); run them with ctest -L slow.
   # NOTE: every other run takes under 3 s on this machine but the refined 10-phase
   # double rendezvous (~16 s; README.md has the figures).

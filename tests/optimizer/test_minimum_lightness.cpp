@@ -49,10 +49,10 @@ opt::fixed_mesh_settings coarse_mesh()
 constexpr double slope_bound = 2.0 * 9.2;
 constexpr double beta_tolerance = 1e-7;
 
-// NOTE: the committed root on the finer mesh is 0.3001249758730965 (cases README); this
+// NOTE: the committed root on the finer mesh is 0.3001249758609262 (cases README); this
 // mesh's root is 0.3001260842 (measured at tol 1e-10 in beta): 1.1e-6 apart, the
 // discretisation difference of 16 against 20 nodes per segment without the wrap knots.
-constexpr double committed_root = 0.3001249758730965;
+constexpr double committed_root = 0.3001249758609262;
 constexpr double discretisation_bound = 1e-5;
 
 } // namespace

@@ -228,6 +228,41 @@ std::vector<int> node_counts(const ps_result& r)
     return n;
 }
 
+/// The warm start for @p old on the same segments with their knots moved to @p knots
+/// (per phase, as many as before): each segment of @p old evaluated at its own new
+/// LGL times (as many nodes as before), extrapolated across a knot that moved outward.
+/// NOTE: not remesh(), which samples each new time in the old segment that holds it: a
+/// moved switch knot then puts a segment's last nodes on the other side of the old
+/// knot, where the control jumps and the states' derivative kinks, and the spectral
+/// derivative of those samples misses the dynamics. Measured on the cycler: the knot
+/// moves started 3.8e-2 - 9.6e-2 infeasible (radial-velocity defects of the end nodes
+/// beside the switch knots) and took 48 - 220 IPOPT iterations, one ending at the
+/// acceptable level (dropped); extrapolated, the first four (moves of 2.1e-3 .. 5.5e-5 of
+/// the phase) start 4.4e-3, 2.2e-3, 8.5e-4 and 2.4e-4 infeasible, and all take 17 - 66,
+/// Solve_Succeeded, to the same objectives (to 1e-10).
+ps_result moved_warm_start(const ps_result& old, const std::vector<std::vector<double>>& knots)
+{
+    ps_result out = old;
+    std::size_t i = 0;
+    for (const auto& k : knots) {
+        const double t0 = old.phases[i].time(0);
+        const auto& last = old.phases[i + k.size()];
+        const double tf = last.time(last.time.size() - 1);
+        std::vector<double> edges{t0};
+        edges.insert(edges.end(), k.begin(), k.end());
+        edges.push_back(tf);
+        for (std::size_t s = 0; s + 1 < edges.size(); ++s, ++i) {
+            const auto& seg = old.phases[i];
+            const Eigen::VectorXd t = lgl_times(static_cast<int>(seg.time.size()), edges[s], edges[s + 1]);
+            auto moved = interpolate_phase(seg, t);
+            if (seg.costates.rows() == seg.time.size())
+                moved.costates = states_and_costates(seg).evaluate_many(t).rightCols(seg.states.cols());
+            out.phases[i] = std::move(moved);
+        }
+    }
+    return out;
+}
+
 /// A solve on a fixed mesh: the meshed problem (segments with their node counts and
 /// branches), its solution, and its knots' fractions per phase.
 struct mesh_state {
@@ -275,7 +310,7 @@ bool settle_switches(const model& m, const ps_problem& problem, const ps_setting
             problem_moved.phases[i].nodes = state.problem.phases[i].nodes;
             problem_moved.phases[i].fixed_branch = state.problem.phases[i].fixed_branch;
         }
-        const auto warm_moved = remesh(state.result, state.fractions, moved_knots, node_counts(state.result));
+        const auto warm_moved = moved_warm_start(state.result, moved_knots);
         auto next = solve_pseudospectral(problem_moved, settings, &warm_moved);
         const bool kept = next.converged && (!succeeded_only || next.status == "Solve_Succeeded");
         moves.push_back({largest, next.status, next.iterations, next.objective, kept});
