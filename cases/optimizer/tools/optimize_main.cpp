@@ -193,12 +193,13 @@ int main(int argc, char** argv)
             const auto m = opt::solve_on_fixed_mesh(base, settings, mesh_settings());
             print_result(base, m.coarse, knot_nodes);
             if (!m.coarse.converged) return 1;
-            for (const auto& mv : m.switch_moves)
-                fmt::print("  switch knots moved by {:.3e} of their phase: {} after {} iterations, objective {:.10f}{}\n",
-                           mv.move, mv.status, mv.iterations, mv.objective, mv.kept ? "" : " (not kept)");
-            for (const auto& mv : m.wrap_moves)
-                fmt::print("  wrap knots moved by {:.3e} of their phase: {} after {} iterations, objective {:.10f}{}\n",
-                           mv.move, mv.status, mv.iterations, mv.objective, mv.kept ? "" : " (not kept)");
+            const auto print_moves = [](const char* which, const std::vector<opt::knot_move>& moves) {
+                for (const auto& mv : moves)
+                    fmt::print("  {} knots moved by {:.3e} of their phase: {} after {} iterations, objective {:.10f}{}\n",
+                               which, mv.move, mv.status, mv.iterations, mv.objective, mv.kept ? "" : " (not kept)");
+            };
+            print_moves("switch", m.switch_moves);
+            print_moves("wrap", m.wrap_moves);
             if (m.bracket_pass)
                 fmt::print("  bracketed switches: {} after {} iterations in {:.3f} s, objective {:.10f}{}\n",
                            m.bracket_pass->status, m.bracket_pass->iterations, m.bracket_pass->seconds,
