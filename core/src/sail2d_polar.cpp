@@ -1,6 +1,7 @@
 #include "ocpaudit/core/sail2d_polar.hpp"
 
 #include <array>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -135,6 +136,29 @@ void sail2d_polar::optimal_control(std::span<const double> /*x*/, std::span<cons
     // NOTE: when no interior root makes g negative, H is least edge-on; of the
     // two bounds (equal H) the lower one is returned, as before.
     u[0] = interior ? std::atan(best_t) : -half_pi;
+}
+
+bool sail2d_polar::optimal_control_jacobian(std::span<const double> x, std::span<const double> lambda,
+                                           std::span<double> du_dx, std::span<double> du_dlambda) const
+{
+    const double lu = lambda[2], lv = lambda[3];
+    std::array<double, 1> u{};
+    optimal_control(x, lambda, u);
+    // NOTE: dH/dalpha = (beta mu / r^2) (-cos(alpha)) F with
+    // F = 2 lv sin^2 + 3 lu sin cos - lv cos^2, so the law is F(alpha*, lambda) = 0 also
+    // at edge-on (cos = 0), where dH/dalpha's own alpha derivative vanishes with lv.
+    // Implicitly, dalpha*/dlambda = -dF/dlambda / dF/dalpha, with
+    // dF/dalpha = 3 (lu cos 2 alpha + lv sin 2 alpha): at edge-on -3 lu, so there
+    // dalpha*/dlv = 2 / (3 lu) (the law's slope through the wrap).
+    const double c = std::cos(u[0]), s = std::sin(u[0]);
+    const double f_alpha = 3.0 * (lu * (c * c - s * s) + lv * 2.0 * s * c);
+    if (f_alpha == 0.0 || (lu == 0.0 && lv == 0.0)) return false;
+    std::fill(du_dx.begin(), du_dx.begin() + 4, 0.0);
+    du_dlambda[0] = 0.0;
+    du_dlambda[1] = 0.0;
+    du_dlambda[2] = -3.0 * s * c / f_alpha;
+    du_dlambda[3] = -(2.0 * s * s - c * c) / f_alpha;
+    return true;
 }
 
 void sail2d_polar::control_bounds(std::span<double> lower, std::span<double> upper) const

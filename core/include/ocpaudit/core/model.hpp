@@ -48,6 +48,15 @@ public:
     /// The control minimising H over the admissible set (the steering law).
     virtual void optimal_control(std::span<const double> x, std::span<const double> lambda,
                                  std::span<double> u) const = 0;
+    /// The derivatives of optimal_control at (x, lambda): du*/dx and du*/dlambda, nu x nx
+    /// entries each, row-major (du_dx[c * nx + j] = du*_c/dx_j).
+    /// @return false, leaving both untouched, when the model has no analytic derivative of
+    ///         its steering law (the default) or it is not differentiable at (x, lambda).
+    virtual bool optimal_control_jacobian(std::span<const double> /*x*/, std::span<const double> /*lambda*/,
+                                          std::span<double> /*du_dx*/, std::span<double> /*du_dlambda*/) const
+    {
+        return false;
+    }
     /// Box bounds of the controls, nu entries each.
     virtual void control_bounds(std::span<double> lower, std::span<double> upper) const = 0;
 };

@@ -41,6 +41,12 @@ public:
     /// roots and the edge-on bounds alpha = +-pi/2, the one with the least H.
     void optimal_control(std::span<const double> x, std::span<const double> lambda,
                          std::span<double> u) const override;
+    /// du*/dx = 0 (the law sees only lambda_u and lambda_v); du*/dlambda by implicit
+    /// differentiation of dH/dalpha = 0 written without the cos(alpha) factor (smooth
+    /// through edge-on, where the law passes from -pi/2 to pi/2 continuously modulo pi).
+    /// False where lambda_u = lambda_v = 0 (the law is undefined there).
+    bool optimal_control_jacobian(std::span<const double> x, std::span<const double> lambda,
+                                  std::span<double> du_dx, std::span<double> du_dlambda) const override;
     void control_bounds(std::span<double> lower, std::span<double> upper) const override;
 
     [[nodiscard]] double beta() const { return m_beta; }
