@@ -32,7 +32,9 @@ if(OCPAUDIT_BUILD_TESTS)
                         "minimum-beta-cycler --beta-range 0.29 --output u.h5"
                         "minimum-beta-cycler --fixed-knots --knot-from-nodes 40 --beta-range 0.31 0.29 --output u.h5"
                         "synodic-cycler --bracket-min-width 1e-5 --output u.h5"
-                        "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --bracket-factor 4 --bracket-min-width 0 --output u.h5")
+                        "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --bracket-factor 4 --bracket-min-width 0 --output u.h5"
+                        "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --primer-bracket-nodes 20 --output u.h5"
+                        "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --primer-brackets 8 --primer-bracket-nodes 2 --output u.h5")
     string(MAKE_C_IDENTIFIER "${args}" id)
     add_test(NAME optimizer.usage_exits_2.${id}
       COMMAND sh -c "\"$0\" ${args} >/dev/null 2>&1; test $? -eq 2" $<TARGET_FILE:ocpaudit_optimize>)
@@ -57,14 +59,15 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
   # 1e4). The free-knot run ps_rendezvous_2x30 is NOT rerun: with tol 1e-11 it
   # lands on another local optimum (8.2685 TU instead of 6.9959, a collapsed first
   # segment), so a rerun would test IPOPT's path, not the optimizer; its committed
-  # file is still gated by its case verdict. The p-refined cycler on switch knots is
-  # rerun (slow): under tol 1e-11 it moves by 1.6e-8 in the controls (4.7e-3 before its
-  # knot moves were warm-started by extrapolation, moved_warm_start, when one of them
-  # ended at the acceptable level and was dropped; cases/optimizer/README.md).
+  # file is still gated by its case verdict. The p-refined cycler on switch knots with
+  # its primer bracket is rerun (slow), bit-identical on this build; NOTE: it is
+  # path-sensitive: under tol 1e-11 its bracket solve ends at IPOPT's acceptable level
+  # (69 iterations) and is not kept, so the run falls back to the unbracketed mesh
+  # (cases/optimizer/README.md, "Not done").
   set(ocpaudit_optimizer_tolerance 1e-5)
   # problem | optimizer options | committed file | timeout (s) | labels (comma-separated)
   # NOTE: the minimum-beta bisection (64 solves, ~4 min), the root on the knotted
-  # mesh (TOMS 748, 6 mesh solves, ~2.5 min) and the p-refined cycler (~2.5 min) are
+  # mesh (TOMS 748, 6 mesh solves, ~2.5 min) and the p-refined cycler (~2 min) are
   # `slow`: out of the default test command (ctest -LE slow); run them with ctest -L slow.
   # NOTE: every other run takes under 3 s on this machine but the refined 10-phase
   # double rendezvous (~16 s; README.md has the figures).
@@ -81,7 +84,7 @@ if(OCPAUDIT_BUILD_TESTS AND TARGET ocpaudit_compare_solutions)
     "earth-mars-flyby-elliptic|--nodes 40|earth_mars_flyby_elliptic/ps_flyby_elliptic_40.h5|60|optimizer"
     "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer"
     "earth-mars-rendezvous-elliptic|--nodes 20 --segments 4 --knot-from-nodes 30 --fixed-knots --refine-nodes 1e-6 --refine-passes 2|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_4x20.h5|60|optimizer"
-    "synodic-cycler|--nodes 30 --switch-knots 1 --fixed-knots --knot-from-nodes 40 --periodic-controls --refine-nodes 1e-4 --refine-passes 4 --refine-max-nodes 90|synodic_cycler/ps_cycler_switch_refined.h5|600|optimizer,slow"
+    "synodic-cycler|--nodes 30 --switch-knots 1 --fixed-knots --knot-from-nodes 40 --periodic-controls --refine-nodes 1e-4 --refine-passes 4 --refine-max-nodes 90 --primer-brackets 30 --primer-bracket-nodes 160|synodic_cycler/ps_cycler_primer_bracket.h5|600|optimizer,slow"
     "minimum-beta-cycler|--nodes 40 --periodic-controls|minimum_beta_cycler/ps_minimum_beta_40.h5|900|optimizer,slow"
     "minimum-beta-cycler|--nodes 20 --switch-knots 1 --fixed-knots --knot-from-nodes 60 --periodic-controls --wrap-knots --bracket-factor 4 --beta-range 0.295 0.305|minimum_beta_cycler_segmented/ps_minimum_beta_mesh.h5|900|optimizer,slow")
   set(rerun_dir ${CMAKE_CURRENT_BINARY_DIR}/rerun)

@@ -34,9 +34,13 @@
 #include "ocpaudit/optimizer/pseudospectral.hpp"
 #include "ocpaudit/optimizer/switch_knots.hpp"
 
+#include <Eigen/QR>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <array>
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -629,4 +633,78 @@ TEST(pseudospectral, unknown_problem_names_the_known_ones)
         EXPECT_NE(m.find("earth-venus"), std::string::npos) << m;
         EXPECT_NE(m.find("earth-mars-earth-stay"), std::string::npos) << m;
     }
+}
+
+// A segment whose controls are the steering law of a costate line (ps_phase::steering):
+// on the flyby's mesh [0, 0.49, 0.51, 1] the middle segment's primer is close to a
+// line over its 0.057 TU. With the slopes held at the costate equation's (dlambda/dt at
+// the segment's middle node) and the values free, the NLP lands next to the
+// free-control optimum, and the segment's costates (fitted to the line and to the
+// neighbours) keep the Hamiltonian of its neighbours and agree with its controls.
+TEST(pseudospectral, a_steering_line_segment_lands_next_to_the_free_control_optimum)
+{
+    opt::ps_settings s;
+    s.nodes = 16;
+    auto problem = opt::meshed(opt::earth_mars_flyby(), {{0.49, 0.51}});
+    const auto free = opt::solve_pseudospectral(problem, s);
+    ASSERT_TRUE(free.converged) << free.status;
+    const auto& mid = free.phases[1];
+    const int n = static_cast<int>(mid.time.size()), k0 = n / 2;
+    const ocpaudit::sail2d_polar m(0.17, 1.0);
+    std::array<double, 4> x{}, lam{}, dl{};
+    std::array<double, 1> u{mid.controls(k0, 0)};
+    for (int j = 0; j < 4; ++j) {
+        x[static_cast<std::size_t>(j)] = mid.states(k0, j);
+        lam[static_cast<std::size_t>(j)] = mid.costates(k0, j);
+    }
+    m.costate_dynamics(x, u, lam, dl);
+    opt::steering_line line;
+    line.components = {2, 3};
+    line.costate = mid.costates.row(k0).transpose();
+    line.t_ref = mid.time(k0);
+    line.value = mid.costates.row(k0).rightCols(2).transpose();
+    line.slope = Eigen::Vector2d(dl[2], dl[3]);
+    line.held = {2, 3};
+    problem.phases[1].steering = line;
+    s.mu_init = 1e-9; // a warm start next to the optimum, as the primer brackets take it
+    const auto r = opt::solve_pseudospectral(problem, s, &free);
+    ASSERT_EQ(r.status, "Solve_Succeeded");
+    EXPECT_LT(r.iterations, 30);
+    EXPECT_LT(r.max_violation, 1e-10);
+    // NOTE: restricting a fiftieth of the phase to a line's law can only lengthen the
+    // minimum time, by a second-order amount in the primer's curvature there
+    // (measured: see the printout); 1e-7 TU is 8 minutes.
+    std::printf("[steering line] free %.10f TU, on the line %.10f TU (+%.2e), %d iterations\n", free.objective,
+                r.objective, r.objective - free.objective, r.iterations);
+    EXPECT_GE(r.objective, free.objective - 1e-9);
+    EXPECT_LT(r.objective - free.objective, 1e-7);
+    const auto& seg = r.phases[1];
+    ASSERT_EQ(seg.line_value.size(), 2);
+    EXPECT_EQ(seg.line_slope, line.slope) << "held";
+    double worst_h = 0.0, worst_angle = 0.0;
+    const double h_ref = r.phases[0].hamiltonian(0);
+    for (int k = 0; k < n; ++k) {
+        worst_h = std::max(worst_h, std::abs(seg.hamiltonian(k) - h_ref)); // relative to F = 1
+        for (int j = 0; j < 4; ++j) {
+            x[static_cast<std::size_t>(j)] = seg.states(k, j);
+            lam[static_cast<std::size_t>(j)] = seg.costates(k, j);
+        }
+        m.optimal_control(x, lam, u);
+        worst_angle = std::max(worst_angle, std::abs(std::remainder(u[0] - seg.controls(k, 0), 3.141592653589793)));
+    }
+    // The costates around the segment are the free solution's: the line carries their
+    // scale (minimum time: H = 0 sets it) from one neighbour to the other.
+    double worst_costate = 0.0;
+    for (const int ph : {0, 2})
+        worst_costate = std::max(worst_costate, (r.phases[static_cast<std::size_t>(ph)].costates - free.phases[static_cast<std::size_t>(ph)].costates).cwiseAbs().maxCoeff() /
+                                                    free.phases[static_cast<std::size_t>(ph)].costates.cwiseAbs().maxCoeff());
+    std::printf("[steering line] segment H off the first phase's by %.2e (F = 1), law of its costates off its controls by %.2e rad, "
+                "neighbours' costates off the free solution's by %.2e relative\n", worst_h, worst_angle, worst_costate);
+    EXPECT_LT(worst_costate, 1e-3);
+    // NOTE: the neighbours' Hamiltonian to 1e-6 (the audit's spread threshold) and the
+    // law to 1e-3 rad (0.06 deg; the audit allows 0.5 deg): the line's curvature error
+    // over the segment's half width h, p'' h^2 / (2 |p|), is ~1e-3 rad at 0.029 TU
+    // (1.3e-2 rad measured over [0.45, 0.55], h = 0.14 TU).
+    EXPECT_LT(worst_h, 1e-6);
+    EXPECT_LT(worst_angle, 1e-3);
 }

@@ -43,9 +43,10 @@ closure_result close_costates(const closure_system& sys)
     std::vector<double> factor(column.size(), 0.0);
     for (std::size_t p = 0; p < sys.phases.size(); ++p) {
         const auto& ph = sys.phases[p];
+        const int m = ph.collocated > 0 ? ph.collocated : ph.nodes;
         for (int j = 0; j < nx; ++j)
-            for (int k = 0; k < ph.nodes; ++k) {
-                const auto r = static_cast<std::size_t>(ph.defect_row + j * ph.nodes + k);
+            for (int k = 0; k < m; ++k) {
+                const auto r = static_cast<std::size_t>(ph.defect_row + j * m + k);
                 column[r] = lambda_offset[p] + j * ph.nodes + k;
                 factor[r] = -ph.weights(k);
             }
@@ -55,11 +56,17 @@ closure_result close_costates(const closure_system& sys)
         factor[static_cast<std::size_t>(sys.event_rows[static_cast<std::size_t>(e)])] = 1.0;
     }
 
+    // The costate unknowns of a phase carried by a link (see closure_link).
+    std::vector<const closure_link*> carried(static_cast<std::size_t>(n_unknown), nullptr);
+    for (const auto& link : sys.links)
+        for (int i = 0; i < nx * sys.phases[static_cast<std::size_t>(link.through)].nodes; ++i)
+            carried[static_cast<std::size_t>(lambda_offset[static_cast<std::size_t>(link.through)] + i)] = &link;
+
     // KKT rows: d(objective)/dv + sum_c multiplier_c dg_c/dv = 0 for each free v.
     std::vector<Eigen::Index> free_rows;
     for (Eigen::Index v = 0; v < n_var; ++v)
         if (sys.free_variable[static_cast<std::size_t>(v)]) free_rows.push_back(v);
-    const int n_closure = 2 * nx * static_cast<int>(sys.phases.size());
+    const int n_closure = nx * static_cast<int>(2 * sys.phases.size() + sys.links.size());
     const auto n_kkt = static_cast<Eigen::Index>(free_rows.size());
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n_kkt + n_closure, n_unknown);
     Eigen::VectorXd b = Eigen::VectorXd::Zero(n_kkt + n_closure);
@@ -71,9 +78,33 @@ closure_result close_costates(const closure_system& sys)
             const Eigen::Index r = row_of[static_cast<std::size_t>(it.row())];
             const int col = column[static_cast<std::size_t>(c)];
             if (r < 0 || col < 0) continue;
-            a(r, col) += factor[static_cast<std::size_t>(c)] * it.value();
+            const double v = factor[static_cast<std::size_t>(c)] * it.value();
+            if (const auto* link = carried[static_cast<std::size_t>(col)]) {
+                if (it.row() == link->t0_variable || it.row() == link->tf_variable) continue; // see closure_link
+                // lambda(through, k, j) = sum_i T_k(j, i) lambda(from, last, i)
+                const auto& from = sys.phases[static_cast<std::size_t>(link->from)];
+                const int local = col - lambda_offset[static_cast<std::size_t>(link->through)];
+                const int n_through = sys.phases[static_cast<std::size_t>(link->through)].nodes;
+                const int j = local / n_through, k = local % n_through;
+                for (int i = 0; i < nx; ++i)
+                    a(r, lambda_offset[static_cast<std::size_t>(link->from)] + i * from.nodes + from.nodes - 1) +=
+                        v * link->transitions[static_cast<std::size_t>(k)](j, i);
+                continue;
+            }
+            a(r, col) += v;
         }
     for (Eigen::Index i = 0; i < n_kkt; ++i) b(i) = -sys.objective_gradient(free_rows[static_cast<std::size_t>(i)]);
+    for (const auto& link : sys.links) {
+        const auto& from = sys.phases[static_cast<std::size_t>(link.from)];
+        const Eigen::RowVectorXd h_first = -link.f_first.transpose(),
+                                 h_last = link.f_last.transpose() * link.transitions.back();
+        for (const auto& [v, h] : {std::pair{link.t0_variable, h_first}, std::pair{link.tf_variable, h_last}}) {
+            const Eigen::Index r = v < 0 ? -1 : row_of[static_cast<std::size_t>(v)];
+            if (r < 0) continue;
+            for (int i = 0; i < nx; ++i)
+                a(r, lambda_offset[static_cast<std::size_t>(link.from)] + i * from.nodes + from.nodes - 1) += h(i);
+        }
+    }
 
     // NOTE: the closure rows are weighted by w_end like the KKT rows of the end
     // nodes (w_k times the costate-equation residual), so both measure the same
@@ -92,11 +123,35 @@ closure_result close_costates(const closure_system& sys)
         }
     }
 
-    Eigen::VectorXd raw(n_unknown);
+    for (const auto& link : sys.links) {
+        const auto& from = sys.phases[static_cast<std::size_t>(link.from)];
+        const auto& to = sys.phases[static_cast<std::size_t>(link.to)];
+        const double w = from.weights(from.nodes - 1);
+        for (int i = 0; i < nx; ++i, ++r) {
+            closure_weight(r - n_kkt) = w;
+            a(r, lambda_offset[static_cast<std::size_t>(link.to)] + i * to.nodes) += w;
+            for (int j = 0; j < nx; ++j)
+                a(r, lambda_offset[static_cast<std::size_t>(link.from)] + j * from.nodes + from.nodes - 1) -=
+                    w * link.transitions.back()(i, j);
+        }
+    }
+    Eigen::VectorXd raw = Eigen::VectorXd::Zero(n_unknown); // 0 where a node has no multiplier
     for (std::size_t c = 0; c < column.size(); ++c)
         if (column[c] >= 0) raw(column[c]) = sys.multipliers(static_cast<Eigen::Index>(c)) / factor[c];
     const Eigen::VectorXd closed = a.completeOrthogonalDecomposition().solve(b);
 
+    // A carried phase's costates from its link (its own unknowns are in no row).
+    Eigen::VectorXd closed_all = closed;
+    for (const auto& link : sys.links) {
+        const auto& from = sys.phases[static_cast<std::size_t>(link.from)];
+        const int n_through = sys.phases[static_cast<std::size_t>(link.through)].nodes;
+        Eigen::VectorXd start(nx);
+        for (int i = 0; i < nx; ++i) start(i) = closed(lambda_offset[static_cast<std::size_t>(link.from)] + i * from.nodes + from.nodes - 1);
+        for (int k = 0; k < n_through; ++k) {
+            const Eigen::VectorXd l = link.transitions[static_cast<std::size_t>(k)] * start;
+            for (int j = 0; j < nx; ++j) closed_all(lambda_offset[static_cast<std::size_t>(link.through)] + j * n_through + k) = l(j);
+        }
+    }
     closure_result out;
     const auto closure_max = [&](const Eigen::VectorXd& x) {
         return n_closure == 0 ? 0.0 : (a.bottomRows(n_closure) * x).cwiseQuotient(closure_weight).cwiseAbs().maxCoeff();
@@ -110,7 +165,7 @@ closure_result close_costates(const closure_system& sys)
         for (int j = 0; j < nx; ++j)
             for (int k = 0; k < ph.nodes; ++k) {
                 l0(k, j) = raw(lambda_offset[p] + j * ph.nodes + k);
-                l1(k, j) = closed(lambda_offset[p] + j * ph.nodes + k);
+                l1(k, j) = closed_all(lambda_offset[p] + j * ph.nodes + k);
             }
         out.raw_costates.push_back(std::move(l0));
         out.costates.push_back(std::move(l1));

@@ -6,7 +6,9 @@
 #include "ocpaudit/core/model_registry.hpp"
 #include "ocpaudit/optimizer/costate_closure.hpp"
 #include "ocpaudit/optimizer/ps_segments.hpp"
+#include "ocpaudit/propagator/interpolant.hpp"
 
+#include <Eigen/QR>
 #include <IpIpoptApplication.hpp>
 #include <IpIpoptData.hpp>
 #include <IpTNLP.hpp>
@@ -66,14 +68,40 @@ struct phase_layout {
     int n = 0;
     Index offset = 0;      ///< first variable of the phase
     Index defect_row = 0;  ///< first defect row
+    /// The nodes whose defects are rows: all n, or the first n - 1 on a steering-line
+    /// phase (see ps_nlp).
+    int collocated = 0;
     Eigen::VectorXd tau, w;
     Eigen::MatrixXd d;
+    /// A steering-line phase: its line's first variable (the values over the line's
+    /// components, then the free slopes) and its first steering row (control c, node k
+    /// at steering_row(p, c, k)); -1 otherwise.
+    Index line_offset = -1, steering_row = -1;
 };
 
 /// The transcribed NLP. Variables per phase: X(k, j) at offset + j N + k, U(k, c)
-/// at offset + nx N + c N + k, t0 and tf after them; the free parameters last.
-/// Rows: the defects of each phase (state j, node k at defect_row + j N + k), then
-/// the problem's events, then one duration row per phase.
+/// at offset + nx N + c N + k, t0 and tf after them; then the free parameters; then the
+/// lines of the steering-line phases (ps_phase::steering).
+/// Rows: the defects of each phase (state j, node k at defect_row + j M + k, M = N
+/// collocated nodes, N - 1 on a steering-line phase), then
+/// the problem's events, then one duration row per phase, then the steering rows of the
+/// steering-line phases: u_k - u*(x_k, lambda(t_k)) = 0 (with periodic controls, the
+/// difference taken modulo the period).
+/// NOTE: a steering-line phase collocates the dynamics at its first N - 1 nodes only,
+/// and its costates do not come from the covector mapping (solve_pseudospectral).
+/// With all N LGL defects, its states (N per component, the first one fixed by the
+/// knot before it) would have to meet N defects each through the line's few free
+/// numbers alone: at least nx - 3 more conditions than unknowns, which free controls
+/// absorb and a line cannot (measured on the rendezvous's bracket: the constraint
+/// Jacobian's smallest singular values fell from 4.5e-4 to 1.8e-9 and 1.9e-7, on
+/// alternating multipliers of the bracket's r and theta defects, and IPOPT ended
+/// 0.17 TU long; free controls at the end nodes as absorbers have no authority over the
+/// cost there, and IPOPT ended at the acceptable level). Interpolating N nodes and
+/// collocating N - 1 from the knot, the segment is an initial-value problem in the
+/// line's numbers (of order N - 1). The LGL covector mapping needs all N defects (its
+/// quadrature is exact to degree 2 N - 3; on N - 1 of the nodes only to N - 2): on the
+/// cycler it gave a closure residual of 0.46 over every phase, so the steering-line
+/// phase is left out of the closure and its costates are fitted (line_costates).
 class ps_nlp final : public Ipopt::TNLP {
 public:
     ps_nlp(const ps_problem& problem, const model& m, const ps_settings& settings, const ps_result* warm)
@@ -105,11 +133,12 @@ public:
                                            "at least 3 LGL nodes");
             l.offset = offset;
             l.defect_row = row;
+            l.collocated = spec.steering ? l.n - 1 : l.n;
             l.tau = lgl_nodes(l.n);
             l.w = lgl_weights(l.n);
             l.d = lgl_differentiation_matrix(l.n);
             offset += (m_nx + m_nu) * l.n + 2;
-            row += m_nx * l.n;
+            row += m_nx * l.collocated;
             m_layout.push_back(std::move(l));
         }
         m_param_offset = offset;
@@ -117,6 +146,16 @@ public:
         m_event_row = row;
         m_events = static_cast<Index>(problem.constraints.size()) + m_phases;
         m_constraints = row + m_events;
+        for (int p = 0; p < m_phases; ++p) {
+            const auto& spec = problem.phases[static_cast<std::size_t>(p)];
+            if (!spec.steering) continue;
+            require_steering_line(p);
+            auto& l = m_layout[p];
+            l.line_offset = m_variables;
+            m_variables += line_variables(p);
+            l.steering_row = m_constraints;
+            m_constraints += m_nu * l.n;
+        }
         m_nz = m_phases * (2 * m_nx + 2) + m_params;
         for (int p = 0; p < m_phases; ++p) {
             for (int j = 0; j < m_nx; ++j) m_z_index.push_back(xi(p, 0, j));
@@ -135,10 +174,89 @@ public:
     }
     [[nodiscard]] Index t0i(int p) const { return m_layout[p].offset + (m_nx + m_nu) * m_layout[p].n; }
     [[nodiscard]] Index tfi(int p) const { return t0i(p) + 1; }
+    [[nodiscard]] static bool is_held(const steering_line& line, int i)
+    {
+        return std::find(line.held.begin(), line.held.end(), i) != line.held.end();
+    }
+    /// The steering row of control c at node k of steering-line phase p.
+    [[nodiscard]] Index steering_row(int p, int c, int k) const
+    {
+        return m_layout[p].steering_row + c * m_layout[p].n + k;
+    }
+    /// The number of line variables of steering-line phase p: 2 n less the held ones.
+    [[nodiscard]] int line_variables(int p) const
+    {
+        const auto& line = *m_problem.phases[static_cast<std::size_t>(p)].steering;
+        return 2 * static_cast<int>(line.components.size()) - static_cast<int>(line.held.size());
+    }
+    /// The variables a steering row of node k of phase p depends on through u*: x_k,
+    /// the line, t0 and tf (i = 0 .. nx + line_variables + 1).
+    [[nodiscard]] Index steering_index(int p, int k, int i) const
+    {
+        const int nl = line_variables(p);
+        if (i < m_nx) return xi(p, k, i);
+        if (i < m_nx + nl) return m_layout[p].line_offset + (i - m_nx);
+        return i == m_nx + nl ? t0i(p) : tfi(p);
+    }
+    /// The line of steering-line phase p at the variables @p x: value and slope over its components.
+    void line_at(int p, const Number* x, Eigen::VectorXd& value, Eigen::VectorXd& slope) const
+    {
+        const auto& line = *m_problem.phases[static_cast<std::size_t>(p)].steering;
+        const auto n = static_cast<int>(line.components.size());
+        const Index o = m_layout[p].line_offset;
+        value = line.value;
+        slope = line.slope;
+        for (int i = 0, free = 0; i < 2 * n; ++i)
+            if (!is_held(line, i)) (i < n ? value(i) : slope(i - n)) = x[o + free++];
+    }
+    /// u*_c at node k of steering-line phase p and its gradient over steering_index(p, k, .).
+    double steering_law(int p, int k, int c, const Number* x, Eigen::VectorXd* gradient) const
+    {
+        const auto& line = *m_problem.phases[static_cast<std::size_t>(p)].steering;
+        const auto& l = m_layout[p];
+        const auto n = static_cast<int>(line.components.size());
+        Eigen::VectorXd value, slope;
+        line_at(p, x, value, slope);
+        const double t0 = x[t0i(p)], tf = x[tfi(p)], s = 0.5 * (l.tau(k) + 1.0), t = t0 + s * (tf - t0);
+        std::vector<double> xk(static_cast<std::size_t>(m_nx)), lambda(line.costate.data(), line.costate.data() + m_nx),
+            u(static_cast<std::size_t>(m_nu)), du_dx(static_cast<std::size_t>(m_nu * m_nx)), du_dl(du_dx.size());
+        for (int j = 0; j < m_nx; ++j) xk[static_cast<std::size_t>(j)] = x[xi(p, k, j)];
+        for (int i = 0; i < n; ++i)
+            lambda[static_cast<std::size_t>(line.components[static_cast<std::size_t>(i)])] = value(i) + (t - line.t_ref) * slope(i);
+        m_model.optimal_control(xk, lambda, u);
+        if (gradient == nullptr) return u[static_cast<std::size_t>(c)];
+        if (!m_model.optimal_control_jacobian(xk, lambda, du_dx, du_dl))
+            throw_input_error(fmt::format("model '{}', phase '{}' node {}", m_model.id(),
+                                          m_problem.phases[static_cast<std::size_t>(p)].name, k),
+                              "no derivative of the steering law there",
+                              "a model with an analytic optimal_control_jacobian and a line off the law's singular points");
+        auto& g = *gradient;
+        const int nl = line_variables(p);
+        g = Eigen::VectorXd::Zero(m_nx + nl + 2);
+        const auto row = static_cast<std::size_t>(c * m_nx);
+        for (int j = 0; j < m_nx; ++j) g(j) = du_dx[row + static_cast<std::size_t>(j)];
+        double dt = 0.0; // du*_c / dt along the line
+        for (int i = 0, free = 0; i < 2 * n; ++i) {
+            const double d = du_dl[row + static_cast<std::size_t>(line.components[static_cast<std::size_t>(i % n)])];
+            if (i < n) dt += d * slope(i);
+            if (!is_held(line, i)) g(m_nx + free++) = i < n ? d : d * (t - line.t_ref);
+        }
+        g(m_nx + nl) = dt * (1.0 - s);
+        g(m_nx + nl + 1) = dt * s;
+        return u[static_cast<std::size_t>(c)];
+    }
+    /// The steering row's value: u - u*, modulo the period with periodic controls.
+    [[nodiscard]] double steering_residual(int c, double u, double u_star) const
+    {
+        const auto i = static_cast<std::size_t>(c);
+        return m_periodic ? std::remainder(u - u_star, m_hi[i] - m_lo[i]) : u - u_star;
+    }
     [[nodiscard]] Index variables() const { return m_variables; }
     [[nodiscard]] Index constraints() const { return m_constraints; }
     [[nodiscard]] const phase_layout& layout(int p) const { return m_layout[p]; }
     [[nodiscard]] Index event_row() const { return m_event_row; }
+    /// The first steering row (the constraint count without steering-line phases).
+    [[nodiscard]] Index first_steering_row() const { return m_event_row + m_events; }
     [[nodiscard]] Index param_offset() const { return m_param_offset; }
     /// The distance of control c at node k of phase p beyond its fixed branch's bounds
     /// (0 inside them or without fixed branches), rad.
@@ -156,8 +274,10 @@ public:
         n = m_variables;
         m = m_constraints;
         nnz_jac_g = 0;
-        for (const auto& l : m_layout) nnz_jac_g += m_nx * l.n * (l.n + (m_nx - 1) + m_nu + 2);
+        for (const auto& l : m_layout) nnz_jac_g += m_nx * l.collocated * (l.n + (m_nx - 1) + m_nu + 2);
         nnz_jac_g += m_events * m_nz;
+        for (int p = 0; p < m_phases; ++p)
+            if (m_layout[p].steering_row >= 0) nnz_jac_g += m_nu * m_layout[p].n * (1 + m_nx + line_variables(p) + 2);
         nnz_h_lag = static_cast<Index>(m_hessian_entries.size());
         style = C_STYLE;
         return true;
@@ -199,6 +319,8 @@ public:
             g_u[row] = spec.duration_upper;
             ++row;
         }
+        std::fill(g_l + row, g_l + m_constraints, 0.0);
+        std::fill(g_u + row, g_u + m_constraints, 0.0);
         return true;
     }
 
@@ -220,6 +342,13 @@ public:
             }
             x[t0i(p)] = spec.guess_t0;
             x[tfi(p)] = spec.guess_tf;
+        }
+        for (int p = 0; p < m_phases; ++p) {
+            if (m_layout[p].line_offset < 0) continue;
+            const auto& line = *m_problem.phases[static_cast<std::size_t>(p)].steering;
+            const auto n = static_cast<int>(line.components.size());
+            for (int i = 0, free = 0; i < 2 * n; ++i)
+                if (!is_held(line, i)) x[m_layout[p].line_offset + free++] = i < n ? line.value(i) : line.slope(i - n);
         }
         for (int i = 0; i < m_params; ++i)
             x[m_param_offset + i] = m_warm != nullptr && m_warm->parameters.size() == m_params
@@ -250,18 +379,25 @@ public:
         for (int p = 0; p < m_phases; ++p) {
             const auto& l = m_layout[p];
             const double half = 0.5 * (x[tfi(p)] - x[t0i(p)]);
-            for (int k = 0; k < l.n; ++k) {
+            for (int k = 0; k < l.collocated; ++k) {
                 node_values(p, k, x, xk, uk);
                 m_model.dynamics(xk, uk, fk);
                 for (int j = 0; j < m_nx; ++j) {
                     double dx = 0.0;
                     for (int i = 0; i < l.n; ++i) dx += l.d(k, i) * x[xi(p, i, j)];
-                    g[l.defect_row + j * l.n + k] = dx - half * fk[static_cast<std::size_t>(j)];
+                    g[l.defect_row + j * l.collocated + k] = dx - half * fk[static_cast<std::size_t>(j)];
                 }
             }
         }
         const auto e = events_ad(x);
         for (std::size_t i = 0; i < e.size(); ++i) g[m_event_row + static_cast<Index>(i)] = e[i].value();
+        for (int p = 0; p < m_phases; ++p) {
+            const auto& l = m_layout[p];
+            if (l.steering_row < 0) continue;
+            for (int c = 0; c < m_nu; ++c)
+                for (int k = 0; k < l.n; ++k)
+                    g[steering_row(p, c, k)] = steering_residual(c, x[ui(p, k, c)], steering_law(p, k, c, x, nullptr));
+        }
         return true;
     }
 
@@ -284,10 +420,10 @@ public:
         for (int p = 0; p < m_phases; ++p) {
             const auto& l = m_layout[p];
             const double half = structure ? 0.0 : 0.5 * (x[tfi(p)] - x[t0i(p)]);
-            for (int k = 0; k < l.n; ++k) {
+            for (int k = 0; k < l.collocated; ++k) {
                 if (!structure) node_jacobian(p, k, x, f, a, b);
                 for (int j = 0; j < m_nx; ++j) {
-                    const Index row = l.defect_row + j * l.n + k;
+                    const Index row = l.defect_row + j * l.collocated + k;
                     for (int i = 0; i < l.n; ++i)
                         put(row, xi(p, i, j), structure ? 0.0 : l.d(k, i) - (i == k ? half * a(j, j) : 0.0));
                     for (int s = 0; s < m_nx; ++s)
@@ -307,6 +443,19 @@ public:
                     v = ev[static_cast<std::size_t>(r)].derivatives()(i);
                 put(m_event_row + r, m_z_index[static_cast<std::size_t>(i)], v);
             }
+        Eigen::VectorXd grad;
+        for (int p = 0; p < m_phases; ++p) {
+            const auto& l = m_layout[p];
+            if (l.steering_row < 0) continue;
+            const int nv = m_nx + line_variables(p) + 2;
+            for (int c = 0; c < m_nu; ++c)
+                for (int k = 0; k < l.n; ++k) {
+                    const Index row = steering_row(p, c, k);
+                    if (!structure) steering_law(p, k, c, x, &grad);
+                    put(row, ui(p, k, c), 1.0);
+                    for (int i = 0; i < nv; ++i) put(row, steering_index(p, k, i), structure ? 0.0 : -grad(i));
+                }
+        }
         return true;
     }
 
@@ -333,8 +482,8 @@ public:
         for (int p = 0; p < m_phases; ++p) {
             const auto& l = m_layout[p];
             const double half = 0.5 * (x[tfi(p)] - x[t0i(p)]);
-            for (int k = 0; k < l.n; ++k) {
-                for (int j = 0; j < m_nx; ++j) nu(j) = lambda[l.defect_row + j * l.n + k];
+            for (int k = 0; k < l.collocated; ++k) {
+                for (int j = 0; j < m_nx; ++j) nu(j) = lambda[l.defect_row + j * l.collocated + k];
                 const auto index = [&](int i) { return i < m_nx ? xi(p, k, i) : ui(p, k, i - m_nx); };
                 const auto gradient = [&](const std::vector<double>& at) {
                     node_jacobian(p, k, at.data(), f, a, b);
@@ -350,6 +499,26 @@ public:
                     add(t0i(p), index(i), 0.5 * g0(i));
                 }
             }
+        }
+        // Steering rows: -mu u*_c(x_k, lambda(t_k)), differences of its exact gradient.
+        for (int p = 0; p < m_phases; ++p) {
+            const auto& l = m_layout[p];
+            if (l.steering_row < 0) continue;
+            const int nv = m_nx + line_variables(p) + 2;
+            for (int c = 0; c < m_nu; ++c)
+                for (int k = 0; k < l.n; ++k) {
+                    const double mu = lambda[steering_row(p, c, k)];
+                    if (mu == 0.0) continue;
+                    const auto index = [&](int i) { return steering_index(p, k, i); };
+                    const auto gradient = [&](const std::vector<double>& at) {
+                        Eigen::VectorXd g;
+                        steering_law(p, k, c, at.data(), &g);
+                        return g;
+                    };
+                    const Eigen::MatrixXd hs = differenced_hessian(xs, nv, index, gradient);
+                    for (int i = 0; i < nv; ++i)
+                        for (int j = 0; j <= i; ++j) add(index(i), index(j), -mu * hs(i, j));
+                }
         }
         // Objective and events: differences of their AutoDiff gradients in z.
         const auto boundary_gradient = [&](const std::vector<double>& at) {
@@ -456,6 +625,30 @@ public:
     [[nodiscard]] const std::vector<Index>& z_index() const { return m_z_index; }
 
 private:
+    /// @throws input_error for a steering line that does not fit the model or the phase.
+    void require_steering_line(int p) const
+    {
+        const auto& spec = m_problem.phases[static_cast<std::size_t>(p)];
+        const auto& line = *spec.steering;
+        const auto n = static_cast<Eigen::Index>(line.components.size());
+        const auto where = fmt::format("problem '{}', phase '{}', steering line", m_problem.name, spec.name);
+        if (n < 1 || line.value.size() != n || line.slope.size() != n || line.costate.size() != m_nx)
+            throw_input_error(where, fmt::format("{} components, {} values, {} slopes, {} costates", n,
+                                                 line.value.size(), line.slope.size(), line.costate.size()),
+                              fmt::format("one or more components, a value and a slope each, {} held costates", m_nx));
+        for (const int j : line.components)
+            if (j < 0 || j >= m_nx) throw_input_error(where, fmt::format("component {}", j), fmt::format("0 .. {}", m_nx - 1));
+        bool gauge = false;
+        for (const int i : line.held) {
+            if (i < 0 || i >= 2 * n) throw_input_error(where, fmt::format("held coefficient {}", i), fmt::format("0 .. {}", 2 * n - 1));
+            gauge = gauge || (i < n ? line.value(i) : line.slope(i - n)) != 0.0;
+        }
+        if (!gauge || static_cast<int>(line.held.size()) >= 2 * n)
+            throw_input_error(where, fmt::format("{} held coefficients", line.held.size()),
+                              "at least one nonzero (the law's scale gauge) and at least one free");
+        if (spec.fixed_branch) throw_input_error(where, "a fixed branch as well", "one of the two");
+    }
+
     void build_hessian_structure()
     {
         std::vector<std::pair<Index, Index>> entries;
@@ -472,6 +665,13 @@ private:
         for (Index i = 0; i < m_nz; ++i)
             for (Index c = 0; c <= i; ++c)
                 entries.emplace_back(m_z_index[static_cast<std::size_t>(i)], m_z_index[static_cast<std::size_t>(c)]);
+        for (int p = 0; p < m_phases; ++p) {
+            if (m_layout[p].steering_row < 0) continue;
+            const int nv = m_nx + line_variables(p) + 2;
+            for (int k = 0; k < m_layout[p].n; ++k)
+                for (int i = 0; i < nv; ++i)
+                    for (int c = 0; c <= i; ++c) entries.emplace_back(steering_index(p, k, i), steering_index(p, k, c));
+        }
         for (auto [r, c] : entries) {
             if (r < c) std::swap(r, c);
             if (m_hessian_index.emplace(std::make_pair(r, c), static_cast<Index>(m_hessian_entries.size())).second)
@@ -577,6 +777,7 @@ closure_system closure_of(ps_nlp& nlp, const solution_point& sp, int phases, int
         closure_phase ph;
         ph.nodes = l.n;
         ph.defect_row = static_cast<int>(l.defect_row);
+        ph.collocated = l.collocated;
         ph.duration = x[static_cast<std::size_t>(nlp.tfi(p))] - x[static_cast<std::size_t>(nlp.t0i(p))];
         ph.weights = l.w;
         ph.differentiation = l.d;
@@ -589,7 +790,16 @@ closure_system closure_of(ps_nlp& nlp, const solution_point& sp, int phases, int
     // NOTE: only equality and active inequality events carry a multiplier; an
     // inactive one has mu = 0 (complementarity) and is left out, or its column
     // could absorb any KKT row it enters (a duration bound would absorb d/dtf).
-    for (Index r = nlp.event_row(); r < m; ++r) {
+    // A steering-line phase is left out (see ps_nlp): the KKT rows of its variables and
+    // its steering rows; its costates are integrated after the closure.
+    for (int p = 0; p < phases; ++p) {
+        const auto& l = nlp.layout(p);
+        if (l.line_offset < 0) continue;
+        for (Index v = l.offset; v < nlp.t0i(p); ++v) sys.free_variable[static_cast<std::size_t>(v)] = false;
+        for (int i = 0; i < nlp.line_variables(p); ++i)
+            sys.free_variable[static_cast<std::size_t>(l.line_offset + i)] = false;
+    }
+    for (Index r = nlp.event_row(); r < nlp.first_steering_row(); ++r) {
         const auto i = static_cast<std::size_t>(r);
         if (sp.gl[i] == sp.gu[i] || sp.g[i] - sp.gl[i] < active_bound_distance ||
             sp.gu[i] - sp.g[i] < active_bound_distance)
@@ -597,6 +807,111 @@ closure_system closure_of(ps_nlp& nlp, const solution_point& sp, int phases, int
     }
     sys.multipliers = Eigen::Map<const Eigen::VectorXd>(nlp.multipliers().data(), m);
     return sys;
+}
+
+/// The costates of steering-line phase @p seg (states at its nodes, controls on
+/// @p line's law) by the costate equation lambda' = -dH/dx integrated from @p start,
+/// the costate at its first node (@p forward) or at its last: classical Runge-Kutta,
+/// costate_substeps steps per node interval, the states Lagrange-interpolated through
+/// the nodes and the control the law of the line at each time.
+Eigen::MatrixXd integrated_costates(const model& m, const ps_phase_result& seg, const steering_line& line,
+                                    const Eigen::VectorXd& start, bool forward)
+{
+    // NOTE: 400 steps per node interval: the turn (tau ~1e-4 TU on the cycler) spans a
+    // few of the 16 intervals of its bracket, so a step is < 1e-6 TU; RK4's error then
+    // ~(h / tau)^4 ~ 1e-10 relative, far below the costates' own accuracy.
+    constexpr int costate_substeps = 400;
+    const int nx = m.nx(), nu = m.nu();
+    const barycentric_lagrange states(seg.time, seg.states);
+    std::vector<double> x(static_cast<std::size_t>(nx)), u(static_cast<std::size_t>(nu)), lam(x.size()),
+        dl(x.size());
+    const auto rate = [&](double t, const Eigen::VectorXd& l) {
+        states.evaluate(t, x);
+        std::vector<double> on_line(line.costate.data(), line.costate.data() + nx);
+        for (std::size_t c = 0; c < line.components.size(); ++c)
+            on_line[static_cast<std::size_t>(line.components[c])] =
+                line.value(static_cast<Eigen::Index>(c)) + (t - line.t_ref) * line.slope(static_cast<Eigen::Index>(c));
+        m.optimal_control(x, on_line, u);
+        for (int j = 0; j < nx; ++j) lam[static_cast<std::size_t>(j)] = l(j);
+        m.costate_dynamics(x, u, lam, dl);
+        return Eigen::Map<const Eigen::VectorXd>(dl.data(), nx).eval();
+    };
+    const auto n = seg.time.size();
+    Eigen::MatrixXd out(n, nx);
+    Eigen::VectorXd l = start;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::Index k = forward ? i : n - 1 - i;
+        if (i > 0) {
+            const Eigen::Index from = forward ? k - 1 : k + 1;
+            const double h = (seg.time(k) - seg.time(from)) / costate_substeps;
+            double t = seg.time(from);
+            for (int s = 0; s < costate_substeps; ++s, t += h) {
+                const Eigen::VectorXd k1 = rate(t, l), k2 = rate(t + 0.5 * h, l + 0.5 * h * k1),
+                                      k3 = rate(t + 0.5 * h, l + 0.5 * h * k2), k4 = rate(t + h, l + h * k3);
+                l += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+            }
+        }
+        out.row(k) = l.transpose();
+    }
+    return out;
+}
+
+/// NOTE: the weight of the knot rows in line_costates, against the line's angle-like
+/// rows. At 1 (1e-6 of costate mismatch at a knot weighing as 1e-6 rad of the law's
+/// argument) the fit bent lambda_r to follow the line's slope on the flyby's middle
+/// fiftieth: H 1.7e-4 off its neighbours'; at 100, 3.5e-7 there and on the cycler's
+/// bracket the same audit as at 1 (steering 0.135 deg, H within 4.3e-6); at 1e4 the
+/// costates are the neighbours' carried and the law moves 5.8 deg off the line at the
+/// cycler's turn (|p|min = 2e-5 there).
+constexpr double line_fit_knot_weight = 100.0;
+
+/// The costates of steering-line phase @p seg: the solution of the costate equation
+/// through it (integrated_costates, linear in its first costate lambda_0) that agrees
+/// best, in least squares, with the NLP's line on the line's components (up to the
+/// line's scale c > 0, its gauge) and with the neighbouring phases' costates at the two
+/// knots. Unknowns lambda_0 and c; rows: at each node and line component, the angle-like
+/// residual ((Phi lambda_0)_j - c line_j) / |line|, and at each knot the costate
+/// difference relative to the neighbour's |lambda|, times line_fit_knot_weight.
+/// NOTE: why not the neighbours' costates carried alone: the law's angle moves by
+/// delta p / |p|min at the turn's core, so 1e-6 in the primer is degrees there.
+/// @throws input_error for a phase without neighbours.
+Eigen::MatrixXd line_costates(const model& m, const ps_phase_result& seg, const steering_line& line,
+                              const ps_phase_result* before, const ps_phase_result* after)
+{
+    if (before == nullptr && after == nullptr)
+        throw_input_error("steering-line phase", "no neighbouring phase", "a phase before or after it");
+    const int nx = m.nx();
+    const auto n = seg.time.size();
+    std::vector<Eigen::MatrixXd> phi;
+    for (int j = 0; j < nx; ++j)
+        phi.push_back(integrated_costates(m, seg, line, Eigen::VectorXd::Unit(nx, j), true));
+    const auto nc = static_cast<Eigen::Index>(line.components.size());
+    const Eigen::Index rows = n * nc + (before != nullptr ? nx : 0) + (after != nullptr ? nx : 0);
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, nx + 1);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(rows);
+    Eigen::Index r = 0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+        Eigen::VectorXd on_line(nc);
+        for (Eigen::Index c = 0; c < nc; ++c) on_line(c) = line.value(c) + (seg.time(k) - line.t_ref) * line.slope(c);
+        const double size = on_line.norm();
+        for (Eigen::Index c = 0; c < nc; ++c, ++r) {
+            for (int j = 0; j < nx; ++j) a(r, j) = phi[static_cast<std::size_t>(j)](k, line.components[static_cast<std::size_t>(c)]) / size;
+            a(r, nx) = -on_line(c) / size;
+        }
+    }
+    const auto knot = [&](const Eigen::VectorXd& target, Eigen::Index k) {
+        const double size = target.norm() / line_fit_knot_weight;
+        for (int i = 0; i < nx; ++i, ++r) {
+            for (int j = 0; j < nx; ++j) a(r, j) = phi[static_cast<std::size_t>(j)](k, i) / size;
+            b(r) = target(i) / size;
+        }
+    };
+    if (before != nullptr) knot(before->costates.row(before->costates.rows() - 1).transpose(), 0);
+    if (after != nullptr) knot(after->costates.row(0).transpose(), n - 1);
+    const Eigen::VectorXd z = a.colPivHouseholderQr().solve(b);
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, nx);
+    for (int j = 0; j < nx; ++j) out += z(j) * phi[static_cast<std::size_t>(j)];
+    return out;
 }
 
 /// Periodic controls of one phase on one branch: each node's control moved by whole
@@ -745,6 +1060,7 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
     app->Options()->SetNumericValue("tol", settings.tolerance);
     app->Options()->SetNumericValue("constr_viol_tol", settings.constraint_tolerance);
     app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
+    if (settings.mu_init > 0.0) app->Options()->SetNumericValue("mu_init", settings.mu_init);
     // NOTE: IPOPT's default bound_relax_factor (1e-8) stays: an active inequality
     // (the minimum-beta cycler's stay >= 0) may end 1e-8 TU on the wrong side, far
     // inside the cases' event tolerance (1e-6); with 0 the stay problem's path
@@ -771,7 +1087,38 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
     const auto& x = nlp->x();
     const int phases = static_cast<int>(problem.phases.size());
     const auto sp = evaluate_solution(*nlp);
-    const auto closure = close_costates(closure_of(*nlp, sp, phases, nx, nu));
+    auto closure_sys = closure_of(*nlp, sp, phases, nx, nu);
+    // A steering-line phase between two others carries the costate from one to the other.
+    for (int p = 1; p + 1 < phases; ++p) {
+        const auto& spec = problem.phases[static_cast<std::size_t>(p)];
+        if (!spec.steering) continue;
+        const auto& l = nlp->layout(p);
+        ps_phase_result seg;
+        seg.time = lgl_times(l.n, x[static_cast<std::size_t>(nlp->t0i(p))], x[static_cast<std::size_t>(nlp->tfi(p))]);
+        seg.states.resize(l.n, nx);
+        for (int k = 0; k < l.n; ++k)
+            for (int j = 0; j < nx; ++j) seg.states(k, j) = x[static_cast<std::size_t>(nlp->xi(p, k, j))];
+        steering_line line = *spec.steering;
+        nlp->line_at(p, x.data(), line.value, line.slope);
+        closure_link link;
+        link.from = p - 1;
+        link.through = p;
+        link.to = p + 1;
+        link.transitions.assign(static_cast<std::size_t>(l.n), Eigen::MatrixXd(nx, nx));
+        for (int j = 0; j < nx; ++j) {
+            const Eigen::MatrixXd column = integrated_costates(*m, seg, line, Eigen::VectorXd::Unit(nx, j), true);
+            for (int k = 0; k < l.n; ++k) link.transitions[static_cast<std::size_t>(k)].col(j) = column.row(k).transpose();
+        }
+        link.t0_variable = static_cast<int>(nlp->t0i(p));
+        link.tf_variable = static_cast<int>(nlp->tfi(p));
+        Eigen::MatrixXd a(nx, nx), b(nx, nu);
+        link.f_first.resize(nx);
+        link.f_last.resize(nx);
+        nlp->node_jacobian(p, 0, x.data(), link.f_first, a, b);
+        nlp->node_jacobian(p, l.n - 1, x.data(), link.f_last, a, b);
+        closure_sys.links.push_back(std::move(link));
+    }
+    const auto closure = close_costates(closure_sys);
     out.closure_residual_multipliers = closure.raw_closure_residual;
     out.closure_residual = settings.costates == costate_estimate::closure ? closure.closure_residual
                                                                           : closure.raw_closure_residual;
@@ -795,6 +1142,7 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
         r.raw_costates = closure.raw_costates[static_cast<std::size_t>(p)];
         r.costates = settings.costates == costate_estimate::closure ? closure.costates[static_cast<std::size_t>(p)]
                                                                     : r.raw_costates;
+        if (l.line_offset >= 0) nlp->line_at(p, x.data(), r.line_value, r.line_slope);
         r.hamiltonian.resize(l.n);
         const Eigen::MatrixXd u_model = model_controls(r.controls, *m, settings.periodic_controls);
         for (int k = 0; k < l.n; ++k) {
@@ -805,6 +1153,28 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
                                               {ls.data(), static_cast<std::size_t>(nx)}, f_run);
         }
         out.phases.push_back(std::move(r));
+    }
+    // Steering-line phases: their costates fitted to the line and to the neighbours'
+    // (line_costates), which the closure carried through them (closure_link).
+    for (int p = 0; p < phases; ++p) {
+        const auto& spec = problem.phases[static_cast<std::size_t>(p)];
+        if (!spec.steering) continue;
+        auto& r = out.phases[static_cast<std::size_t>(p)];
+        steering_line line = *spec.steering;
+        line.value = r.line_value;
+        line.slope = r.line_slope;
+        const ps_phase_result* before = p > 0 ? &out.phases[static_cast<std::size_t>(p - 1)] : nullptr;
+        const ps_phase_result* after = p + 1 < phases ? &out.phases[static_cast<std::size_t>(p + 1)] : nullptr;
+        r.costates = line_costates(*m, r, line, before, after);
+        r.raw_costates = r.costates;
+        const Eigen::MatrixXd u_model = model_controls(r.controls, *m, settings.periodic_controls);
+        for (Eigen::Index k = 0; k < r.time.size(); ++k) {
+            const Eigen::VectorXd xs = r.states.row(k).transpose(), us = u_model.row(k).transpose(),
+                                  ls = r.costates.row(k).transpose();
+            r.hamiltonian(k) = m->hamiltonian({xs.data(), static_cast<std::size_t>(nx)},
+                                              {us.data(), static_cast<std::size_t>(nu)},
+                                              {ls.data(), static_cast<std::size_t>(nx)}, f_run);
+        }
     }
     if (out.branch_overshoot > fixed_branch_margin) {
         out.converged = false;
@@ -832,6 +1202,13 @@ solution to_solution(const ps_problem& problem, const ps_settings& settings, con
     sol.producer = producer_text(settings, result.status, nodes,
                                  std::any_of(problem.phases.begin(), problem.phases.end(),
                                              [](const ps_phase& ph) { return ph.fixed_branch; }));
+    std::vector<std::size_t> lines;
+    for (std::size_t p = 0; p < problem.phases.size(); ++p)
+        if (problem.phases[p].steering) lines.push_back(p);
+    if (!lines.empty())
+        sol.producer += fmt::format("; phase {} on the steering law of a costate line the NLP decides (dynamics collocated "
+                                    "at its first N - 1 nodes, costates carried through it by the costate equation and "
+                                    "fitted to the line)", fmt::join(lines, ", "));
     sol.parameters = problem.parameters;
     const auto m = make_model(problem.model, problem.parameters);
     for (std::size_t p = 0; p < result.phases.size(); ++p) {

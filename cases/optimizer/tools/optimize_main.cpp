@@ -73,6 +73,8 @@ int main(int argc, char** argv)
     double bracket_factor = 0.0;
     double bracket_min_width = opt::fixed_mesh_settings{}.bracket_min_width;
     bool wrap_knots = false;
+    double primer_factor = 0.0;
+    int primer_nodes = opt::fixed_mesh_settings{}.primer_bracket_nodes;
     std::vector<double> beta_range;
     opt::node_refinement refinement;
     refinement.tolerance = 0.0;
@@ -113,9 +115,17 @@ int main(int argc, char** argv)
         ->needs("--switch-knots");
     app.add_option("--bracket-min-width", bracket_min_width,
                    "With --bracket-factor: bracket only the switches whose turn is wider than this fraction of "
-                   "their phase (default 1e-3)")
-        ->check(CLI::PositiveNumber)
-        ->needs("--bracket-factor");
+                   "their phase; with --primer-brackets, only the narrower ones (default 1e-3)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--primer-brackets", primer_factor,
+                   "With --switch-knots and --refine-nodes: after the refinement, replace each switch knot at a turn "
+                   "narrower than --bracket-min-width (default 1e-3) of its phase by a segment over t* -+ F tau whose "
+                   "controls follow the steering law of a costate line decided by the NLP (default 0: none)")
+        ->check(CLI::Range(0.0, 1000.0))
+        ->needs("--switch-knots");
+    app.add_option("--primer-bracket-nodes", primer_nodes, "With --primer-brackets: LGL nodes of each bracket")
+        ->check(CLI::Range(3, 400))
+        ->needs("--primer-brackets");
     app.add_option("--refine-nodes", refinement.tolerance,
                    "p refinement: give the segments whose Legendre tail exceeds this more nodes and solve again")
         ->check(CLI::PositiveNumber);
@@ -153,6 +163,10 @@ int main(int argc, char** argv)
     app.add_flag("--derivative-test", settings.derivative_test,
                  "Run IPOPT's derivative checker at the starting point (use with --print-level 4)");
     app.add_option("--print-level", settings.print_level, "IPOPT print_level")->check(CLI::Range(0, 12));
+    app.callback([&] {
+        if (app.count("--bracket-min-width") > 0 && app.count("--bracket-factor") == 0 && app.count("--primer-brackets") == 0)
+            throw CLI::RequiresError("--bracket-min-width", "--bracket-factor or --primer-brackets");
+    });
     if (const auto stop = ocpaudit::parse_command_line(app, argc, argv)) return *stop;
     settings.newton_hessian = !lbfgs;
     settings.costates = costates == "closure" ? opt::costate_estimate::closure : opt::costate_estimate::multipliers;
@@ -164,6 +178,8 @@ int main(int argc, char** argv)
         fm.bracket_factor = bracket_factor;
         fm.bracket_min_width = bracket_min_width;
         fm.wrap_knots = wrap_knots;
+        fm.primer_bracket_factor = primer_factor;
+        fm.primer_bracket_nodes = primer_nodes;
         fm.refinement = refinement;
         if (!(refinement.tolerance > 0.0)) fm.refinement.max_passes = 0; // no --refine-nodes: no refinement
         return fm;
@@ -205,6 +221,14 @@ int main(int argc, char** argv)
                            m.bracket_pass->status, m.bracket_pass->iterations, m.bracket_pass->seconds,
                            m.bracket_pass->objective,
                            m.bracket_pass->status == "Solve_Succeeded" ? "" : " (not kept)");
+            for (const auto& b : m.primer_brackets)
+                fmt::print("  primer bracket on phase {} knot {:.7f} TU: [{:.7f}, {:.7f}] TU; line from the knot's costates "
+                           "passes zero at {:.7f} TU within {:.3e} (tau {:.3e} TU), on the solution at {:.7f} TU within "
+                           "{:.3e} (tau {:.3e} TU)\n",
+                           b.phase, b.knot, b.from, b.to, b.guess_center, b.guess_miss, b.guess_tau, b.center, b.miss, b.tau);
+            if (m.primer_pass)
+                fmt::print("  primer brackets: {} after {} iterations, objective {:.10f}{}\n", m.primer_pass->status,
+                           m.primer_pass->iterations, m.primer_pass->objective, m.primer_pass->kept ? "" : " (not kept)");
             for (std::size_t p = 0; p < m.switches.size(); ++p)
                 for (const auto& sw : m.switches[p])
                     fmt::print("  phase {} switch at t = {:.7f} TU (turn width {:.3e} TU)\n", p, sw.time, sw.width);

@@ -29,11 +29,33 @@ namespace ocpaudit::optimizer {
 
 struct closure_phase {
     int nodes = 0;
-    int defect_row = 0;               ///< first NLP row of the phase's defects (row j N + k)
+    int defect_row = 0;               ///< first NLP row of the phase's defects (row j M + k)
+    /// M: the nodes with defect rows, the first M of the N (0: all). A node without one
+    /// has no multiplier (its raw costate is 0).
+    int collocated = 0;
     double duration = 0.0;            ///< tf - t0
     Eigen::VectorXd weights;          ///< LGL weights
     Eigen::MatrixXd differentiation;  ///< LGL D
     Eigen::MatrixXd dfdx_first, dfdx_last; ///< nx x nx at the two end nodes
+};
+
+/// A phase `through` left out of the closure (a steering-line phase, pseudospectral.cpp)
+/// between phases `from` and `to`: the costate equation carries lambda through it,
+/// lambda(through, node k) = transitions[k] lambda(from, last node). Its costates are
+/// not unknowns: where they enter the KKT rows kept (those of its t0 and tf, which
+/// carry the Hamiltonian's scale from phase to phase), they are that product; and
+/// lambda(to, first node) = transitions.back() lambda(from, last node) is a closure row
+/// per component (weighted by from's last LGL weight, like its closure rows).
+/// NOTE: the KKT rows of `through`'s t0 and tf are kept with their costate terms
+/// replaced by -H and +H at its first and last node (H = lambda . f, the carried lambda):
+/// the LGL sum -(1/2) sum_k w_k lambda_k . f_k they stand for needs all N defects, and
+/// `through` collocates N - 1 (on the flyby's middle fiftieth the substituted sum left
+/// the Hamiltonian 1.7e-4 off its neighbours').
+struct closure_link {
+    int from = 0, through = 0, to = 0;
+    std::vector<Eigen::MatrixXd> transitions;  ///< per node of `through`, nx x nx
+    int t0_variable = -1, tf_variable = -1;    ///< `through`'s t0 and tf among the NLP variables
+    Eigen::VectorXd f_first, f_last;           ///< f at `through`'s first and last node
 };
 
 struct closure_system {
@@ -44,6 +66,7 @@ struct closure_system {
     std::vector<closure_phase> phases;
     std::vector<int> event_rows;           ///< NLP rows that are not defects
     Eigen::VectorXd multipliers;           ///< m, IPOPT's (Lagrangian objective + nu^T g)
+    std::vector<closure_link> links;
 };
 
 struct closure_result {

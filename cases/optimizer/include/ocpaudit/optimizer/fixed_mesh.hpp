@@ -63,6 +63,15 @@ struct fixed_mesh_settings {
     /// time derivative inside a segment, an error of ~J delta^2 / 2 = 5e-7 in the
     /// acceleration over delta, 3e-10 in the velocity: far below the solve's tolerance.
     double wrap_move_tolerance = 1e-4;
+    /// With switch_knots, > 0: after the refinement, each switch knot at a turn narrower
+    /// than bracket_min_width of its phase (a near-jump at a primer null) is replaced by
+    /// a segment over t_c -+ primer_bracket_factor tau (t_c and tau of the costates'
+    /// primer line at the knot) of primer_bracket_nodes nodes whose controls follow the
+    /// steering law of a costate line (ps_phase::steering), solved once; kept on
+    /// Solve_Succeeded with an objective no worse than before by more than 1e-7 of it.
+    /// 0 (the default): none.
+    double primer_bracket_factor = 0.0;
+    int primer_bracket_nodes = 16;
     /// p refinement after the mesh solve; max_passes = 0 for none. With switch_knots,
     /// each refinement that grows a segment is followed by the knot moves above at the
     /// refined node counts (each kept only on Solve_Succeeded) and refined again, at
@@ -79,6 +88,17 @@ struct knot_move {
     int iterations = 0;
     double objective = 0.0;
     bool kept = false;
+};
+
+/// A primer bracket (fixed_mesh_settings::primer_bracket_factor): the knot it replaced,
+/// and the primer line's closest approach to zero (time, distance |lambda|min and turn
+/// width tau = |lambda|min / |lambda'|) from the costates at the knot and on the solution.
+struct primer_bracket {
+    std::size_t phase = 0;        ///< of the problem before meshing
+    double knot = 0.0;            ///< TU
+    double from = 0.0, to = 0.0;  ///< the bracket segment, TU
+    double guess_center = 0.0, guess_miss = 0.0, guess_tau = 0.0;
+    double center = 0.0, miss = 0.0, tau = 0.0; ///< the solution's line (0 when not solved)
 };
 
 struct fixed_mesh_solution {
@@ -100,6 +120,10 @@ struct fixed_mesh_solution {
     /// The bracketed solve, when there was one (no nodes, no tail); it is the result
     /// when its status is Solve_Succeeded.
     std::optional<node_refinement_pass> bracket_pass;
+    /// With primer_bracket_factor: the brackets and their solve (kept when its status is
+    /// Solve_Succeeded and its objective within the guard).
+    std::vector<primer_bracket> primer_brackets;
+    std::optional<knot_move> primer_pass;
 };
 
 /// Solves @p problem on a fixed mesh (see the file comment); settings.nodes is the

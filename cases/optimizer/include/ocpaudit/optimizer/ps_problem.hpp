@@ -15,6 +15,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,33 @@ private:
     int m_phases, m_nx;
 };
 
+/// A segment whose controls are not free: at every node they are the model's steering
+/// law of a costate line, u_k = u*(x_k, lambda(t_k)) (model::optimal_control), with
+/// lambda = costate off `components` and value + (t - t_ref) slope on them; value and
+/// slope are NLP variables, but the coefficients `held`. The transcription collocates
+/// such a segment at its first N - 1 nodes and integrates its costates (pseudospectral.cpp).
+/// NOTE: why. Where the primer passes within d of zero the steering law turns the
+/// sail through edge-on in ~d / |p'| (the cycler's outbound switch: ~1e-4 TU); free
+/// controls there have almost no authority over the cost (a Hessian ~|p|), so IPOPT's
+/// steps in them are huge and the turn is not determined (measured: brackets with free
+/// controls left the optimum, 0.200 - 0.203 VU). On a line the turn is a function of a
+/// few numbers the NLP decides. The line is exact to first order in t - t_ref: near a
+/// null p' = -(dH/dx) projected is nearly constant, and the primer's curvature (~0.1
+/// on the cycler) moves the law by ~p'' h^2 / (2 |p|) ~ 1e-3 rad at a bracket's ends
+/// h = 5e-3 TU away.
+/// The gauge: u* does not change when lambda is scaled by c > 0 (it minimises
+/// lambda . f; the running cost does not depend on u), so at least one nonzero
+/// coefficient must be held. The primer brackets hold both slopes (fixed_mesh.cpp).
+struct steering_line {
+    std::vector<int> components;   ///< costate components on the line (the sail: lambda_u, lambda_v)
+    Eigen::VectorXd costate;       ///< nx: the costate the law sees off `components`
+    double t_ref = 0.0;
+    Eigen::VectorXd value, slope;  ///< over components: the guess (and the held coefficients always)
+    /// The coefficients held at their guess: value(i) for i < n, else slope(i - n); at
+    /// least one nonzero (the gauge) and one free.
+    std::vector<int> held;
+};
+
 struct ps_phase {
     std::string name;
     int nodes = 0;                    ///< 0: ps_settings::nodes
@@ -70,6 +98,8 @@ struct ps_phase {
     /// bounded cone angle's edge-on traps (at beta = 0.300176 a segment far from any
     /// crossing ended with a node on the bound, 2.2e-3 TU worse).
     bool fixed_branch = false;
+    /// Controls on the steering law of a costate line instead of free (see steering_line).
+    std::optional<steering_line> steering;
 };
 
 struct ps_parameter {

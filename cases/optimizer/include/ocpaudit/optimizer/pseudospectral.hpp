@@ -38,6 +38,8 @@ struct ps_settings {
     /// IPOPT `constr_viol_tol` (absolute constraint violation, canonical units).
     double constraint_tolerance = 1e-12;
     int max_iterations = 3000;
+    /// IPOPT `mu_init` when > 0 (IPOPT's default, 0.1, otherwise).
+    double mu_init = 0.0;
     /// true: the exact-Jacobian Newton Hessian (see pseudospectral.cpp);
     /// false: IPOPT's limited-memory quasi-Newton Hessian.
     bool newton_hessian = true;
@@ -83,6 +85,9 @@ struct ps_phase_result {
     Eigen::MatrixXd costates;        ///< N x nx, by the settings' costate_estimate
     Eigen::MatrixXd raw_costates;    ///< N x nx, lambda_k = -nu_k / w_k
     Eigen::VectorXd hamiltonian;     ///< F + lambda . f at the nodes, with `costates`
+    /// A steering-line phase (ps_phase::steering): the line's value at t_ref and its
+    /// slope at the solution, over its components (empty otherwise).
+    Eigen::VectorXd line_value, line_slope;
 };
 
 struct ps_result {
