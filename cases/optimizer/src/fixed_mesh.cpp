@@ -476,7 +476,8 @@ void add_primer_brackets(const model& m, const ps_problem& problem, const ps_set
             const Eigen::VectorXd t = lgl_times(mesh.primer_bracket_nodes, kb[s - 1], kb[s]);
             auto seg = interpolate_phase(left, t);
             const auto from_right = interpolate_phase(right, t);
-            double reference = left.controls(left.controls.rows() - 1, 0);
+            // Periodic controls on the branch nearest the node before (the left segment's last first).
+            Eigen::VectorXd reference = left.controls.row(left.controls.rows() - 1).transpose();
             for (Eigen::Index n = 0; n < t.size(); ++n) {
                 if (t(n) > knot) seg.states.row(n) = from_right.states.row(n);
                 Eigen::VectorXd lambda = line.costate;
@@ -488,9 +489,9 @@ void add_primer_brackets(const model& m, const ps_problem& problem, const ps_set
                                   {lambda.data(), static_cast<std::size_t>(lambda.size())}, u);
                 for (int c = 0; c < m.nu(); ++c) {
                     const auto ci = static_cast<std::size_t>(c);
-                    seg.controls(n, c) = settings.periodic_controls ? nearest_branch(u[ci], c == 0 ? reference : seg.controls(n, c), lo[ci], hi[ci]) : u[ci];
+                    seg.controls(n, c) = settings.periodic_controls ? nearest_branch(u[ci], reference(c), lo[ci], hi[ci]) : u[ci];
                 }
-                reference = seg.controls(n, 0);
+                reference = seg.controls.row(n).transpose();
             }
             warm.phases.push_back(std::move(seg));
         }

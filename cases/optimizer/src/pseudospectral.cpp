@@ -178,6 +178,18 @@ public:
     {
         return std::find(line.held.begin(), line.held.end(), i) != line.held.end();
     }
+    /// Calls @p f(p, c, k, nv) for every steering row: phase p, control c, node k, with nv
+    /// the number of variables the row's u* depends on (steering_index).
+    template <class F>
+    void for_each_steering_row(F f) const
+    {
+        for (int p = 0; p < m_phases; ++p) {
+            if (m_layout[p].steering_row < 0) continue;
+            const int nv = m_nx + line_variables(p) + 2;
+            for (int c = 0; c < m_nu; ++c)
+                for (int k = 0; k < m_layout[p].n; ++k) f(p, c, k, nv);
+        }
+    }
     /// The steering row of control c at node k of steering-line phase p.
     [[nodiscard]] Index steering_row(int p, int c, int k) const
     {
@@ -391,13 +403,9 @@ public:
         }
         const auto e = events_ad(x);
         for (std::size_t i = 0; i < e.size(); ++i) g[m_event_row + static_cast<Index>(i)] = e[i].value();
-        for (int p = 0; p < m_phases; ++p) {
-            const auto& l = m_layout[p];
-            if (l.steering_row < 0) continue;
-            for (int c = 0; c < m_nu; ++c)
-                for (int k = 0; k < l.n; ++k)
-                    g[steering_row(p, c, k)] = steering_residual(c, x[ui(p, k, c)], steering_law(p, k, c, x, nullptr));
-        }
+        for_each_steering_row([&](int p, int c, int k, int /*nv*/) {
+            g[steering_row(p, c, k)] = steering_residual(c, x[ui(p, k, c)], steering_law(p, k, c, x, nullptr));
+        });
         return true;
     }
 
@@ -444,18 +452,11 @@ public:
                 put(m_event_row + r, m_z_index[static_cast<std::size_t>(i)], v);
             }
         Eigen::VectorXd grad;
-        for (int p = 0; p < m_phases; ++p) {
-            const auto& l = m_layout[p];
-            if (l.steering_row < 0) continue;
-            const int nv = m_nx + line_variables(p) + 2;
-            for (int c = 0; c < m_nu; ++c)
-                for (int k = 0; k < l.n; ++k) {
-                    const Index row = steering_row(p, c, k);
-                    if (!structure) steering_law(p, k, c, x, &grad);
-                    put(row, ui(p, k, c), 1.0);
-                    for (int i = 0; i < nv; ++i) put(row, steering_index(p, k, i), structure ? 0.0 : -grad(i));
-                }
-        }
+        for_each_steering_row([&](int p, int c, int k, int nv) {
+            if (!structure) steering_law(p, k, c, x, &grad);
+            put(steering_row(p, c, k), ui(p, k, c), 1.0);
+            for (int i = 0; i < nv; ++i) put(steering_row(p, c, k), steering_index(p, k, i), structure ? 0.0 : -grad(i));
+        });
         return true;
     }
 
@@ -501,25 +502,19 @@ public:
             }
         }
         // Steering rows: -mu u*_c(x_k, lambda(t_k)), differences of its exact gradient.
-        for (int p = 0; p < m_phases; ++p) {
-            const auto& l = m_layout[p];
-            if (l.steering_row < 0) continue;
-            const int nv = m_nx + line_variables(p) + 2;
-            for (int c = 0; c < m_nu; ++c)
-                for (int k = 0; k < l.n; ++k) {
-                    const double mu = lambda[steering_row(p, c, k)];
-                    if (mu == 0.0) continue;
-                    const auto index = [&](int i) { return steering_index(p, k, i); };
-                    const auto gradient = [&](const std::vector<double>& at) {
-                        Eigen::VectorXd g;
-                        steering_law(p, k, c, at.data(), &g);
-                        return g;
-                    };
-                    const Eigen::MatrixXd hs = differenced_hessian(xs, nv, index, gradient);
-                    for (int i = 0; i < nv; ++i)
-                        for (int j = 0; j <= i; ++j) add(index(i), index(j), -mu * hs(i, j));
-                }
-        }
+        for_each_steering_row([&](int p, int c, int k, int nv) {
+            const double mu = lambda[steering_row(p, c, k)];
+            if (mu == 0.0) return;
+            const auto index = [&](int i) { return steering_index(p, k, i); };
+            const auto gradient = [&](const std::vector<double>& at) {
+                Eigen::VectorXd g;
+                steering_law(p, k, c, at.data(), &g);
+                return g;
+            };
+            const Eigen::MatrixXd hs = differenced_hessian(xs, nv, index, gradient);
+            for (int i = 0; i < nv; ++i)
+                for (int j = 0; j < i + 1; ++j) add(index(i), index(j), -mu * hs(i, j));
+        });
         // Objective and events: differences of their AutoDiff gradients in z.
         const auto boundary_gradient = [&](const std::vector<double>& at) {
             Eigen::VectorXd g = Eigen::VectorXd::Zero(m_nz);
@@ -665,13 +660,10 @@ private:
         for (Index i = 0; i < m_nz; ++i)
             for (Index c = 0; c <= i; ++c)
                 entries.emplace_back(m_z_index[static_cast<std::size_t>(i)], m_z_index[static_cast<std::size_t>(c)]);
-        for (int p = 0; p < m_phases; ++p) {
-            if (m_layout[p].steering_row < 0) continue;
-            const int nv = m_nx + line_variables(p) + 2;
-            for (int k = 0; k < m_layout[p].n; ++k)
-                for (int i = 0; i < nv; ++i)
-                    for (int c = 0; c <= i; ++c) entries.emplace_back(steering_index(p, k, i), steering_index(p, k, c));
-        }
+        for_each_steering_row([&](int p, int /*c*/, int k, int nv) {
+            for (int i = 0; i < nv; ++i)
+                for (int j = 0; j <= i; ++j) entries.emplace_back(steering_index(p, k, i), steering_index(p, k, j));
+        });
         for (auto [r, c] : entries) {
             if (r < c) std::swap(r, c);
             if (m_hessian_index.emplace(std::make_pair(r, c), static_cast<Index>(m_hessian_entries.size())).second)
