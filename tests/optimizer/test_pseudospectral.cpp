@@ -22,7 +22,11 @@
 //   radial primer; a primer lambda_u = a (t - t*) crossing zero puts the least
 //   authority (and the steering law's fastest turn) at t*, with zero width; a primer
 //   passing the origin at distance d gives a turn of width ~0.77 d / a; a bracket at
-//   t* -+ 4 tau around the rendezvous swing reaches the indirect tf to 1e-7.
+//   t* -+ 4 tau around the rendezvous swing reaches the indirect tf to 1e-7;
+// - steering-line segments: the flyby's middle fiftieth on a costate line lands within
+//   1e-7 TU of the free-control optimum with its neighbours' costates and Hamiltonian;
+//   a primer bracket on the rendezvous's swing (no primer null) is solved and, longer
+//   than the knot alone, not kept.
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/lgl.hpp"
@@ -707,4 +711,36 @@ TEST(pseudospectral, a_steering_line_segment_lands_next_to_the_free_control_opti
     // (1.3e-2 rad measured over [0.45, 0.55], h = 0.14 TU).
     EXPECT_LT(worst_h, 1e-6);
     EXPECT_LT(worst_angle, 1e-3);
+}
+
+// The primer-bracket stage on the rendezvous's switch knot (admitted with a
+// bracket_min_width of a whole phase): the bracket replaces the knot around the line's
+// closest approach, is solved, and the objective guard decides. The swing there is not
+// a primer null (tau = 0.068 TU), so a line over t_c -+ 4 tau is a poor model and the
+// bracketed time is longer than the knot alone: not kept, the result is the knot's.
+TEST(switch_knots, a_primer_bracket_on_a_swing_that_is_no_null_is_solved_and_not_kept)
+{
+    auto [s, mesh] = rendezvous_on_a_switch_knot();
+    mesh.refinement.max_passes = 0;
+    const auto plain = opt::solve_on_fixed_mesh(opt::earth_mars_rendezvous(), s, mesh);
+    ASSERT_TRUE(plain.result.converged);
+    mesh.primer_bracket_factor = 4.0;
+    mesh.bracket_min_width = 1.0;
+    const auto m = opt::solve_on_fixed_mesh(opt::earth_mars_rendezvous(), s, mesh);
+    ASSERT_TRUE(m.primer_pass.has_value());
+    ASSERT_EQ(m.primer_brackets.size(), 1u);
+    const auto& b = m.primer_brackets[0];
+    std::printf("[primer bracket] [%.7f, %.7f] TU around the knot %.7f; guess null at %.7f within %.3e (tau %.3e); "
+                "%s after %d iterations, %.10f TU against %.10f\n",
+                b.from, b.to, b.knot, b.guess_center, b.guess_miss, b.guess_tau, m.primer_pass->status.c_str(),
+                m.primer_pass->iterations, m.primer_pass->objective, plain.result.objective);
+    EXPECT_LT(b.from, b.knot);
+    EXPECT_GT(b.to, b.knot);
+    EXPECT_NEAR(b.to - b.from, 2.0 * 4.0 * b.guess_tau, 1e-12) << "t_c -+ 4 tau (no neighbour closer)";
+    EXPECT_GT(b.guess_tau, 1e-3 * 7.0) << "a swing, not a null";
+    ASSERT_TRUE(m.primer_pass->status == "Solve_Succeeded" || !m.primer_pass->kept);
+    EXPECT_GT(m.primer_pass->objective, plain.result.objective) << "a line is a poor model of this swing";
+    EXPECT_FALSE(m.primer_pass->kept);
+    ASSERT_EQ(m.result.phases.size(), 2u) << "the knot's mesh stands";
+    EXPECT_EQ(m.result.objective, plain.result.objective);
 }
