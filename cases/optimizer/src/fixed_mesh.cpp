@@ -480,10 +480,7 @@ void add_primer_brackets(const model& m, const ps_problem& problem, const ps_set
             Eigen::VectorXd reference = left.controls.row(left.controls.rows() - 1).transpose();
             for (Eigen::Index n = 0; n < t.size(); ++n) {
                 if (t(n) > knot) seg.states.row(n) = from_right.states.row(n);
-                Eigen::VectorXd lambda = line.costate;
-                for (std::size_t c = 0; c < line.components.size(); ++c)
-                    lambda(line.components[c]) = line.value(static_cast<Eigen::Index>(c)) +
-                                                 (t(n) - line.t_ref) * line.slope(static_cast<Eigen::Index>(c));
+                const Eigen::VectorXd lambda = line.costate_at(t(n));
                 const Eigen::VectorXd x = seg.states.row(n).transpose();
                 m.optimal_control({x.data(), static_cast<std::size_t>(x.size())},
                                   {lambda.data(), static_cast<std::size_t>(lambda.size())}, u);

@@ -782,8 +782,9 @@ closure_system closure_of(ps_nlp& nlp, const solution_point& sp, int phases, int
     // NOTE: only equality and active inequality events carry a multiplier; an
     // inactive one has mu = 0 (complementarity) and is left out, or its column
     // could absorb any KKT row it enters (a duration bound would absorb d/dtf).
-    // A steering-line phase is left out (see ps_nlp): the KKT rows of its variables and
-    // its steering rows; its costates are integrated after the closure.
+    // A steering-line phase is left out (see ps_nlp): the KKT rows of its states and
+    // controls and of its line, and its steering rows; its neighbours are linked through
+    // it (closure_link) and its own costates fitted after the closure (line_costates).
     for (int p = 0; p < phases; ++p) {
         const auto& l = nlp.layout(p);
         if (l.line_offset < 0) continue;
@@ -801,16 +802,16 @@ closure_system closure_of(ps_nlp& nlp, const solution_point& sp, int phases, int
     return sys;
 }
 
-/// The costates of steering-line phase @p seg (states at its nodes, controls on
-/// @p line's law) by the costate equation lambda' = -dH/dx integrated from @p start,
-/// the costate at its first node (@p forward) or at its last: classical Runge-Kutta,
-/// costate_substeps steps per node interval, the states Lagrange-interpolated through
-/// the nodes and the control the law of the line at each time.
-Eigen::MatrixXd integrated_costates(const model& m, const ps_phase_result& seg, const steering_line& line,
-                                    const Eigen::VectorXd& start, bool forward)
+/// The transition matrices of the costate equation lambda' = -dH/dx through
+/// steering-line phase @p seg (states at its nodes, controls on @p line's law), one per
+/// node: lambda(t_k) = T_k lambda(t_0) (the equation is linear in lambda). Classical
+/// Runge-Kutta on the nx unit vectors, costate_substeps steps per node interval, the
+/// states Lagrange-interpolated through the nodes and the control the law of the line
+/// at each time.
+std::vector<Eigen::MatrixXd> costate_transitions(const model& m, const ps_phase_result& seg, const steering_line& line)
 {
-    // NOTE: 400 steps per node interval: the turn (tau ~1e-4 TU on the cycler) spans a
-    // few of the 16 intervals of its bracket, so a step is < 1e-6 TU; RK4's error then
+    // NOTE: 400 steps per node interval: the cycler's turn (tau ~1e-4 TU) spans a few
+    // node intervals of its bracket, so a step is < 1e-6 TU; RK4's error then
     // ~(h / tau)^4 ~ 1e-10 relative, far below the costates' own accuracy.
     constexpr int costate_substeps = 400;
     const int nx = m.nx(), nu = m.nu();
@@ -819,31 +820,28 @@ Eigen::MatrixXd integrated_costates(const model& m, const ps_phase_result& seg, 
         dl(x.size());
     const auto rate = [&](double t, const Eigen::VectorXd& l) {
         states.evaluate(t, x);
-        std::vector<double> on_line(line.costate.data(), line.costate.data() + nx);
-        for (std::size_t c = 0; c < line.components.size(); ++c)
-            on_line[static_cast<std::size_t>(line.components[c])] =
-                line.value(static_cast<Eigen::Index>(c)) + (t - line.t_ref) * line.slope(static_cast<Eigen::Index>(c));
-        m.optimal_control(x, on_line, u);
+        const Eigen::VectorXd on_line = line.costate_at(t);
+        m.optimal_control(x, {on_line.data(), static_cast<std::size_t>(nx)}, u);
         for (int j = 0; j < nx; ++j) lam[static_cast<std::size_t>(j)] = l(j);
         m.costate_dynamics(x, u, lam, dl);
         return Eigen::Map<const Eigen::VectorXd>(dl.data(), nx).eval();
     };
     const auto n = seg.time.size();
-    Eigen::MatrixXd out(n, nx);
-    Eigen::VectorXd l = start;
-    for (Eigen::Index i = 0; i < n; ++i) {
-        const Eigen::Index k = forward ? i : n - 1 - i;
-        if (i > 0) {
-            const Eigen::Index from = forward ? k - 1 : k + 1;
-            const double h = (seg.time(k) - seg.time(from)) / costate_substeps;
-            double t = seg.time(from);
-            for (int s = 0; s < costate_substeps; ++s, t += h) {
-                const Eigen::VectorXd k1 = rate(t, l), k2 = rate(t + 0.5 * h, l + 0.5 * h * k1),
-                                      k3 = rate(t + 0.5 * h, l + 0.5 * h * k2), k4 = rate(t + h, l + h * k3);
-                l += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(n), Eigen::MatrixXd(nx, nx));
+    for (int j = 0; j < nx; ++j) {
+        Eigen::VectorXd l = Eigen::VectorXd::Unit(nx, j);
+        for (Eigen::Index k = 0; k < n; ++k) {
+            if (k > 0) {
+                const double h = (seg.time(k) - seg.time(k - 1)) / costate_substeps;
+                double t = seg.time(k - 1);
+                for (int s = 0; s < costate_substeps; ++s, t += h) {
+                    const Eigen::VectorXd k1 = rate(t, l), k2 = rate(t + 0.5 * h, l + 0.5 * h * k1),
+                                          k3 = rate(t + 0.5 * h, l + 0.5 * h * k2), k4 = rate(t + h, l + h * k3);
+                    l += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+                }
             }
+            out[static_cast<std::size_t>(k)].col(j) = l;
         }
-        out.row(k) = l.transpose();
     }
     return out;
 }
@@ -858,7 +856,7 @@ Eigen::MatrixXd integrated_costates(const model& m, const ps_phase_result& seg, 
 constexpr double line_fit_knot_weight = 100.0;
 
 /// The costates of steering-line phase @p seg: the solution of the costate equation
-/// through it (integrated_costates, linear in its first costate lambda_0) that agrees
+/// through it (@p transitions, costate_transitions: linear in its first costate lambda_0) that agrees
 /// best, in least squares, with the NLP's line on the line's components (up to the
 /// line's scale c > 0, its gauge) and with the neighbouring phases' costates at the two
 /// knots. Unknowns lambda_0 and c; rows: at each node and line component, the angle-like
@@ -867,16 +865,15 @@ constexpr double line_fit_knot_weight = 100.0;
 /// NOTE: why not the neighbours' costates carried alone: the law's angle moves by
 /// delta p / |p|min at the turn's core, so 1e-6 in the primer is degrees there.
 /// @throws input_error for a phase without neighbours.
-Eigen::MatrixXd line_costates(const model& m, const ps_phase_result& seg, const steering_line& line,
-                              const ps_phase_result* before, const ps_phase_result* after)
+Eigen::MatrixXd line_costates(const ps_phase_result& seg, const steering_line& line,
+                              const std::vector<Eigen::MatrixXd>& transitions, const ps_phase_result* before,
+                              const ps_phase_result* after)
 {
     if (before == nullptr && after == nullptr)
         throw_input_error("steering-line phase", "no neighbouring phase", "a phase before or after it");
-    const int nx = m.nx();
+    const auto nx = static_cast<int>(line.costate.size());
     const auto n = seg.time.size();
-    std::vector<Eigen::MatrixXd> phi;
-    for (int j = 0; j < nx; ++j)
-        phi.push_back(integrated_costates(m, seg, line, Eigen::VectorXd::Unit(nx, j), true));
+    const auto phi = [&](int j, Eigen::Index k, Eigen::Index i) { return transitions[static_cast<std::size_t>(k)](i, j); };
     const auto nc = static_cast<Eigen::Index>(line.components.size());
     const Eigen::Index rows = n * nc + (before != nullptr ? nx : 0) + (after != nullptr ? nx : 0);
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, nx + 1);
@@ -887,22 +884,22 @@ Eigen::MatrixXd line_costates(const model& m, const ps_phase_result& seg, const 
         for (Eigen::Index c = 0; c < nc; ++c) on_line(c) = line.value(c) + (seg.time(k) - line.t_ref) * line.slope(c);
         const double size = on_line.norm();
         for (Eigen::Index c = 0; c < nc; ++c, ++r) {
-            for (int j = 0; j < nx; ++j) a(r, j) = phi[static_cast<std::size_t>(j)](k, line.components[static_cast<std::size_t>(c)]) / size;
+            for (int j = 0; j < nx; ++j) a(r, j) = phi(j, k, line.components[static_cast<std::size_t>(c)]) / size;
             a(r, nx) = -on_line(c) / size;
         }
     }
     const auto knot = [&](const Eigen::VectorXd& target, Eigen::Index k) {
         const double size = target.norm() / line_fit_knot_weight;
         for (int i = 0; i < nx; ++i, ++r) {
-            for (int j = 0; j < nx; ++j) a(r, j) = phi[static_cast<std::size_t>(j)](k, i) / size;
+            for (int j = 0; j < nx; ++j) a(r, j) = phi(j, k, i) / size;
             b(r) = target(i) / size;
         }
     };
     if (before != nullptr) knot(before->costates.row(before->costates.rows() - 1).transpose(), 0);
     if (after != nullptr) knot(after->costates.row(0).transpose(), n - 1);
     const Eigen::VectorXd z = a.colPivHouseholderQr().solve(b);
-    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, nx);
-    for (int j = 0; j < nx; ++j) out += z(j) * phi[static_cast<std::size_t>(j)];
+    Eigen::MatrixXd out(n, nx);
+    for (Eigen::Index k = 0; k < n; ++k) out.row(k) = (transitions[static_cast<std::size_t>(k)] * z.head(nx)).transpose();
     return out;
 }
 
@@ -933,6 +930,21 @@ Eigen::MatrixXd model_controls(const Eigen::MatrixXd& u, const model& m, bool pe
         for (Eigen::Index k = 0; k < u.rows(); ++k)
             out(k, c) = wrap_control(u(k, c), lo[static_cast<std::size_t>(c)], hi[static_cast<std::size_t>(c)]);
     return out;
+}
+
+/// H = F + lambda . f at the nodes of @p r (its states, controls as the model takes them
+/// and costates).
+Eigen::VectorXd node_hamiltonians(const model& m, const ps_phase_result& r, bool periodic, double running)
+{
+    const auto nx = static_cast<std::size_t>(r.states.cols()), nu = static_cast<std::size_t>(r.controls.cols());
+    const Eigen::MatrixXd u_model = model_controls(r.controls, m, periodic);
+    Eigen::VectorXd h(r.time.size());
+    for (Eigen::Index k = 0; k < r.time.size(); ++k) {
+        const Eigen::VectorXd xs = r.states.row(k).transpose(), us = u_model.row(k).transpose(),
+                              ls = r.costates.row(k).transpose();
+        h(k) = m.hamiltonian({xs.data(), nx}, {us.data(), nu}, {ls.data(), nx}, running);
+    }
+    return h;
 }
 
 // NOTE: the periodic extension is valid and C^1 when f and df/du agree at the two
@@ -1080,8 +1092,11 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
     const int phases = static_cast<int>(problem.phases.size());
     const auto sp = evaluate_solution(*nlp);
     auto closure_sys = closure_of(*nlp, sp, phases, nx, nu);
-    // A steering-line phase between two others carries the costate from one to the other.
-    for (int p = 1; p + 1 < phases; ++p) {
+    // A steering-line phase: its line at the solution and the costate equation's transition
+    // matrices through it; between two phases it carries the costate from one to the other.
+    std::vector<steering_line> lines(static_cast<std::size_t>(phases));
+    std::vector<std::vector<Eigen::MatrixXd>> transitions(static_cast<std::size_t>(phases));
+    for (int p = 0; p < phases; ++p) {
         const auto& spec = problem.phases[static_cast<std::size_t>(p)];
         if (!spec.steering) continue;
         const auto& l = nlp->layout(p);
@@ -1090,17 +1105,17 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
         seg.states.resize(l.n, nx);
         for (int k = 0; k < l.n; ++k)
             for (int j = 0; j < nx; ++j) seg.states(k, j) = x[static_cast<std::size_t>(nlp->xi(p, k, j))];
-        steering_line line = *spec.steering;
+        auto& line = lines[static_cast<std::size_t>(p)];
+        line = *spec.steering;
         nlp->line_at(p, x.data(), line.value, line.slope);
+        auto& through = transitions[static_cast<std::size_t>(p)];
+        through = costate_transitions(*m, seg, line);
+        if (p == 0 || p + 1 == phases) continue;
         closure_link link;
         link.from = p - 1;
         link.through = p;
         link.to = p + 1;
-        link.transitions.assign(static_cast<std::size_t>(l.n), Eigen::MatrixXd(nx, nx));
-        for (int j = 0; j < nx; ++j) {
-            const Eigen::MatrixXd column = integrated_costates(*m, seg, line, Eigen::VectorXd::Unit(nx, j), true);
-            for (int k = 0; k < l.n; ++k) link.transitions[static_cast<std::size_t>(k)].col(j) = column.row(k).transpose();
-        }
+        link.transitions = through;
         link.t0_variable = static_cast<int>(nlp->t0i(p));
         link.tf_variable = static_cast<int>(nlp->tfi(p));
         Eigen::MatrixXd a(nx, nx), b(nx, nu);
@@ -1135,38 +1150,21 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
         r.costates = settings.costates == costate_estimate::closure ? closure.costates[static_cast<std::size_t>(p)]
                                                                     : r.raw_costates;
         if (l.line_offset >= 0) nlp->line_at(p, x.data(), r.line_value, r.line_slope);
-        r.hamiltonian.resize(l.n);
-        const Eigen::MatrixXd u_model = model_controls(r.controls, *m, settings.periodic_controls);
-        for (int k = 0; k < l.n; ++k) {
-            const Eigen::VectorXd xs = r.states.row(k).transpose(), us = u_model.row(k).transpose(),
-                                  ls = r.costates.row(k).transpose();
-            r.hamiltonian(k) = m->hamiltonian({xs.data(), static_cast<std::size_t>(nx)},
-                                              {us.data(), static_cast<std::size_t>(nu)},
-                                              {ls.data(), static_cast<std::size_t>(nx)}, f_run);
-        }
+        if (!problem.phases[static_cast<std::size_t>(p)].steering)
+            r.hamiltonian = node_hamiltonians(*m, r, settings.periodic_controls, f_run);
         out.phases.push_back(std::move(r));
     }
     // Steering-line phases: their costates fitted to the line and to the neighbours'
     // (line_costates), which the closure carried through them (closure_link).
     for (int p = 0; p < phases; ++p) {
-        const auto& spec = problem.phases[static_cast<std::size_t>(p)];
-        if (!spec.steering) continue;
+        if (!problem.phases[static_cast<std::size_t>(p)].steering) continue;
         auto& r = out.phases[static_cast<std::size_t>(p)];
-        steering_line line = *spec.steering;
-        line.value = r.line_value;
-        line.slope = r.line_slope;
         const ps_phase_result* before = p > 0 ? &out.phases[static_cast<std::size_t>(p - 1)] : nullptr;
         const ps_phase_result* after = p + 1 < phases ? &out.phases[static_cast<std::size_t>(p + 1)] : nullptr;
-        r.costates = line_costates(*m, r, line, before, after);
+        r.costates = line_costates(r, lines[static_cast<std::size_t>(p)], transitions[static_cast<std::size_t>(p)],
+                                   before, after);
         r.raw_costates = r.costates;
-        const Eigen::MatrixXd u_model = model_controls(r.controls, *m, settings.periodic_controls);
-        for (Eigen::Index k = 0; k < r.time.size(); ++k) {
-            const Eigen::VectorXd xs = r.states.row(k).transpose(), us = u_model.row(k).transpose(),
-                                  ls = r.costates.row(k).transpose();
-            r.hamiltonian(k) = m->hamiltonian({xs.data(), static_cast<std::size_t>(nx)},
-                                              {us.data(), static_cast<std::size_t>(nu)},
-                                              {ls.data(), static_cast<std::size_t>(nx)}, f_run);
-        }
+        r.hamiltonian = node_hamiltonians(*m, r, settings.periodic_controls, f_run);
     }
     if (out.branch_overshoot > fixed_branch_margin) {
         out.converged = false;

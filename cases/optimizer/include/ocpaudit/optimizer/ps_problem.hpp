@@ -73,6 +73,15 @@ struct steering_line {
     /// The coefficients held at their guess: value(i) for i < n, else slope(i - n); at
     /// least one nonzero (the gauge) and one free.
     std::vector<int> held;
+
+    /// The costate the law sees at time @p t: `costate` with the line on `components`.
+    [[nodiscard]] Eigen::VectorXd costate_at(double t) const
+    {
+        Eigen::VectorXd lambda = costate;
+        for (std::size_t c = 0; c < components.size(); ++c)
+            lambda(components[c]) = value(static_cast<Eigen::Index>(c)) + (t - t_ref) * slope(static_cast<Eigen::Index>(c));
+        return lambda;
+    }
 };
 
 struct ps_phase {
