@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <cmath>
+#include <algorithm>
 #include <limits>
 
 namespace ocpaudit {
@@ -42,6 +43,28 @@ check_result event_result(const event_constraint& c, double value, double tolera
     return r;
 }
 
+/// Per constraint, |d value / d x_f|_1 over the components of @p final_state (the
+/// propagated final state): central differences of step 2^-20 of each component's
+/// binade (exact for a linear expression of a component whose neighbours at that
+/// step are representable, as x -+ h within one binade are).
+std::vector<double> final_state_gradient_norms(const event_program& program, const solution& sol,
+                                               const Eigen::VectorXd& final_state)
+{
+    std::vector<double> norms(program.constraints().size(), 0.0);
+    Eigen::VectorXd x = final_state;
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+        const double xi = final_state(i);
+        const double h = std::ldexp(1.0, std::ilogb(std::max(std::abs(xi), 1.0)) - propagated_gradient_step_bits);
+        x(i) = xi + h;
+        const auto plus = program.evaluate(program.variables().bind(sol, x));
+        x(i) = xi - h;
+        const auto minus = program.evaluate(program.variables().bind(sol, x));
+        x(i) = xi;
+        for (std::size_t c = 0; c < norms.size(); ++c) norms[c] += std::abs((plus[c] - minus[c]) / (2.0 * h));
+    }
+    return norms;
+}
+
 } // namespace
 
 std::vector<check_result> check_event_constraints(const case_definition& c, const solution& sol,
@@ -57,12 +80,26 @@ std::vector<check_result> check_event_constraints(const case_definition& c, cons
         if (constraints[i].on != event_target::propagated)
             out.push_back(event_result(constraints[i], on_nodes[i], c.event_tolerance, false, sol));
 
-    std::vector<double> on_propagated;
-    if (propagated_final_state) on_propagated = c.program->evaluate(vars.bind(sol, propagated_final_state));
+    std::vector<double> on_propagated, gradients;
+    if (propagated_final_state) {
+        on_propagated = c.program->evaluate(vars.bind(sol, propagated_final_state));
+        gradients = final_state_gradient_norms(*c.program, sol, *propagated_final_state);
+    }
     for (std::size_t i = 0; i < constraints.size(); ++i) {
         if (constraints[i].on == event_target::solution) continue;
         if (propagated_final_state) {
-            out.push_back(event_result(constraints[i], on_propagated[i], c.propagated_event_tolerance, true, sol));
+            const double g = gradients[i];
+            const bool mapped = std::isfinite(g);
+            auto r = event_result(constraints[i], on_propagated[i],
+                                  mapped ? c.propagated_event_tolerance * g : c.propagated_event_tolerance, true, sol);
+            r.detail += mapped ? fmt::format("; threshold = propagated tolerance {:.3g} (per state component) x "
+                                             "|d {} / d x_f|_1 = {:.6g} (to first order, a final state within the "
+                                             "tolerance of the propagated one meets the bounds)",
+                                             c.propagated_event_tolerance, constraints[i].name, g)
+                               : fmt::format("; its derivative in the final state is not finite here, so the threshold "
+                                             "is the propagated tolerance {:.3g} unmapped",
+                                             c.propagated_event_tolerance);
+            out.push_back(std::move(r));
         } else {
             check_result r;
             r.name = fmt::format("event:{}:propagated", constraints[i].name);

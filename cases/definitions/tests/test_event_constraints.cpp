@@ -139,6 +139,52 @@ TEST(check_event_constraints, propagated_uses_its_own_tolerance)
     EXPECT_EQ(out[0].status, check_status::fail);
 }
 
+TEST(check_event_constraints, propagated_tolerance_is_carried_through_the_expression_gradient)
+{
+    // The propagated tolerance (0.125) is per state component; an expression's threshold is
+    // it times |d expression / d x_f|_1. 16 r_f: 16 x 0.125 = 2, exact (the step is a power of
+    // two within the binade); u_f + 2 v_f: 3 x 0.125; t_f (a node value) does not move with
+    // the propagated state: threshold 0.
+    const auto c = hand_case(constraint("scaled", "16 * r_f", "24", "24", "propagated") + "," +
+                             constraint("mixed", "u_f + 2 * v_f", "1.4375", "1.4375", "propagated") + "," +
+                             constraint("time", "t_f", "2.5", "2.5", "propagated"));
+    const auto sol = three_node_solution();
+    const auto edge = check_event_constraints(c, sol, Eigen::Vector4d(1.625, 2.0, -0.0625, 0.75));
+    EXPECT_EQ(find(edge, "event:scaled:propagated").value, 2.0);
+    EXPECT_EQ(find(edge, "event:scaled:propagated").threshold, 2.0);
+    EXPECT_EQ(find(edge, "event:scaled:propagated").status, check_status::pass);
+    EXPECT_EQ(find(edge, "event:mixed:propagated").threshold, 0.375);
+    EXPECT_EQ(find(edge, "event:time:propagated").threshold, 0.0);
+    EXPECT_EQ(find(edge, "event:time:propagated").status, check_status::pass);
+    const auto over = check_event_constraints(c, sol, Eigen::Vector4d(std::nextafter(1.625, 2.0), 2.0, -0.0625, 0.75));
+    EXPECT_EQ(find(over, "event:scaled:propagated").status, check_status::fail);
+    // 0.375 in u_f + 2 v_f is one component's worth in each (0.125 + 2 x 0.125): on the edge.
+    const auto both = check_event_constraints(c, sol, Eigen::Vector4d(1.5, 2.0, 0.0625, 0.875));
+    EXPECT_EQ(find(both, "event:mixed:propagated").value, 0.375);
+    EXPECT_EQ(find(both, "event:mixed:propagated").status, check_status::pass);
+}
+
+TEST(check_event_constraints, a_nonlinear_expression_gets_its_local_gradient)
+{
+    // r_f^2 at r_f = 2: gradient 4 (central differences exact for a quadratic up to rounding);
+    // 1 / r_f at 2: 1/4, so the expression tightens the threshold below the tolerance.
+    const auto c = hand_case(constraint("square", "r_f^2", "0", "4", "propagated") + "," +
+                             constraint("inverse", "1 / r_f", "0.5", "1", "propagated"));
+    const auto results = check_event_constraints(c, three_node_solution(), Eigen::Vector4d(2.0, 2.0, -0.0625, 0.75));
+    EXPECT_NEAR(find(results, "event:square:propagated").threshold, 0.5, 1e-12);
+    EXPECT_NEAR(find(results, "event:inverse:propagated").threshold, 0.125 / 4.0, 1e-12);
+}
+
+TEST(check_event_constraints, a_gradient_that_is_not_finite_leaves_the_tolerance_unmapped)
+{
+    // sqrt(r_f - 1.5) at r_f = 1.5: the lower difference is NaN.
+    const auto c = hand_case(constraint("root", "sqrt(r_f - 1.5)", "0", "1", "propagated"));
+    const auto results = check_event_constraints(c, three_node_solution(), Eigen::Vector4d(1.5, 2.0, -0.0625, 0.75));
+    EXPECT_EQ(find(results, "event:root:propagated").threshold, 0.125);
+    EXPECT_EQ(find(results, "event:root:propagated").status, check_status::pass);
+    EXPECT_NE(find(results, "event:root:propagated").detail.find("unmapped"), std::string::npos);
+}
+
 TEST(check_event_constraints, targets_select_the_checks)
 {
     const auto c = hand_case(constraint("s", "r_f", "1.5", "1.5", "solution") + "," +
