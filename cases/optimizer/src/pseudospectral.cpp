@@ -9,6 +9,8 @@
 #include "ocpaudit/propagator/interpolant.hpp"
 
 #include <Eigen/QR>
+#include <boost/numeric/odeint/integrate/integrate_n_steps.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 #include <IpIpoptApplication.hpp>
 #include <IpIpoptData.hpp>
 #include <IpTNLP.hpp>
@@ -805,9 +807,9 @@ closure_system closure_of(ps_nlp& nlp, const solution_point& sp, int phases, int
 /// The transition matrices of the costate equation lambda' = -dH/dx through
 /// steering-line phase @p seg (states at its nodes, controls on @p line's law), one per
 /// node: lambda(t_k) = T_k lambda(t_0) (the equation is linear in lambda). Classical
-/// Runge-Kutta on the nx unit vectors, costate_substeps steps per node interval, the
-/// states Lagrange-interpolated through the nodes and the control the law of the line
-/// at each time.
+/// Runge-Kutta (Boost.Odeint's runge_kutta4) on the nx unit vectors, costate_substeps
+/// steps per node interval, the states Lagrange-interpolated through the nodes and the
+/// control the law of the line at each time.
 std::vector<Eigen::MatrixXd> costate_transitions(const model& m, const ps_phase_result& seg, const steering_line& line)
 {
     // NOTE: 400 steps per node interval: the cycler's turn (tau ~1e-4 TU) spans a few
@@ -816,31 +818,25 @@ std::vector<Eigen::MatrixXd> costate_transitions(const model& m, const ps_phase_
     constexpr int costate_substeps = 400;
     const int nx = m.nx(), nu = m.nu();
     const barycentric_lagrange states(seg.time, seg.states);
-    std::vector<double> x(static_cast<std::size_t>(nx)), u(static_cast<std::size_t>(nu)), lam(x.size()),
-        dl(x.size());
-    const auto rate = [&](double t, const Eigen::VectorXd& l) {
+    std::vector<double> x(static_cast<std::size_t>(nx)), u(static_cast<std::size_t>(nu));
+    const auto rate = [&](const std::vector<double>& l, std::vector<double>& dl, double t) {
         states.evaluate(t, x);
         const Eigen::VectorXd on_line = line.costate_at(t);
         m.optimal_control(x, {on_line.data(), static_cast<std::size_t>(nx)}, u);
-        for (int j = 0; j < nx; ++j) lam[static_cast<std::size_t>(j)] = l(j);
-        m.costate_dynamics(x, u, lam, dl);
-        return Eigen::Map<const Eigen::VectorXd>(dl.data(), nx).eval();
+        m.costate_dynamics(x, u, l, dl);
     };
+    boost::numeric::odeint::runge_kutta4<std::vector<double>> stepper;
     const auto n = seg.time.size();
     std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(n), Eigen::MatrixXd(nx, nx));
     for (int j = 0; j < nx; ++j) {
-        Eigen::VectorXd l = Eigen::VectorXd::Unit(nx, j);
+        std::vector<double> l(static_cast<std::size_t>(nx), 0.0);
+        l[static_cast<std::size_t>(j)] = 1.0;
         for (Eigen::Index k = 0; k < n; ++k) {
             if (k > 0) {
                 const double h = (seg.time(k) - seg.time(k - 1)) / costate_substeps;
-                double t = seg.time(k - 1);
-                for (int s = 0; s < costate_substeps; ++s, t += h) {
-                    const Eigen::VectorXd k1 = rate(t, l), k2 = rate(t + 0.5 * h, l + 0.5 * h * k1),
-                                          k3 = rate(t + 0.5 * h, l + 0.5 * h * k2), k4 = rate(t + h, l + h * k3);
-                    l += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-                }
+                boost::numeric::odeint::integrate_n_steps(stepper, rate, l, seg.time(k - 1), h, costate_substeps);
             }
-            out[static_cast<std::size_t>(k)].col(j) = l;
+            out[static_cast<std::size_t>(k)].col(j) = Eigen::Map<const Eigen::VectorXd>(l.data(), nx);
         }
     }
     return out;
