@@ -49,6 +49,18 @@ bool event_variables::add_phase_endpoints(const std::vector<std::string>& state_
     return all;
 }
 
+bool event_variables::add_leg_endpoints(const std::vector<std::string>& state_names, const std::string& leg)
+{
+    bool all = true;
+    for (const auto end : {endpoint::initial, endpoint::final}) {
+        const auto tail = fmt::format("{}_{}", suffix(end), leg);
+        for (std::size_t j = 0; j < state_names.size(); ++j)
+            all = add(state_names[j] + tail, state_source{end, static_cast<int>(j), std::nullopt, leg}) && all;
+        all = add("t" + tail, time_source{end, std::nullopt, leg}) && all;
+    }
+    return all;
+}
+
 bool event_variables::add(const std::string& name, event_variable_source source)
 {
     if (contains(name)) return false;
@@ -74,6 +86,19 @@ std::vector<double> event_variables::bind(const solution& sol,
 {
     if (sol.phases.empty()) throw_input_error(sol.source + ": /phases", "no phase", "at least one phase");
     const auto last = sol.phases.size() - 1;
+    // The phase a leg's end is read from: its first phase for the initial end, its last
+    // for the final one; std::nullopt when no phase is named after it.
+    const auto leg_phase = [&](endpoint end, const std::string& leg) -> std::optional<int> {
+        std::optional<int> found;
+        for (std::size_t k = 0; k < sol.phases.size(); ++k) {
+            const auto& name = sol.phases[k].name;
+            if (name != leg && !(name.size() > leg.size() && name.compare(0, leg.size(), leg) == 0 && name[leg.size()] == '.'))
+                continue;
+            found = static_cast<int>(k);
+            if (end == endpoint::initial) break;
+        }
+        return found;
+    };
     const auto index_of = [&](endpoint end, const std::optional<int>& p) -> std::size_t {
         if (p) return static_cast<std::size_t>(*p);
         return end == endpoint::initial ? 0 : last;
@@ -90,7 +115,12 @@ std::vector<double> event_variables::bind(const solution& sol,
     for (const auto& var : m_variables) {
         values.push_back(std::visit(
             overloaded{
-                [&](const state_source& s) {
+                [&](const state_source& source) {
+                    auto s = source;
+                    if (s.leg) {
+                        s.phase = leg_phase(s.end, *s.leg);
+                        if (!s.phase) return nan;
+                    }
                     if (s.phase && static_cast<std::size_t>(*s.phase) > last) return nan;
                     if (s.end == endpoint::final && propagated_final && !s.phase) {
                         if (s.component >= propagated_final->size())
@@ -109,7 +139,12 @@ std::vector<double> event_variables::bind(const solution& sol,
                     return s.end == endpoint::initial ? ph.states(0, s.component)
                                                       : ph.states(ph.states.rows() - 1, s.component);
                 },
-                [&](const time_source& s) {
+                [&](const time_source& source) {
+                    auto s = source;
+                    if (s.leg) {
+                        s.phase = leg_phase(s.end, *s.leg);
+                        if (!s.phase) return nan;
+                    }
                     if (s.phase && static_cast<std::size_t>(*s.phase) > last) return nan;
                     const auto& ph = phase_of(s.end, s.phase);
                     return s.end == endpoint::initial ? ph.t0() : ph.tf();

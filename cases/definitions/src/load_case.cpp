@@ -252,7 +252,7 @@ case_definition parse_case(std::string_view text, const std::string& source, con
     }
     rd.object(doc, "");
     rd.keys(doc, "", {"name", "description", "model", "cost", "events", "solutions"},
-            {"bodies", "constants", "thresholds", "phases", "mission"});
+            {"bodies", "constants", "thresholds", "phases", "legs", "mission"});
 
     case_definition c;
     c.source = source;
@@ -287,6 +287,18 @@ case_definition parse_case(std::string_view text, const std::string& source, con
     // NOTE: the per-phase names are defined before the parameters, constants and
     // bodies, so a constant cannot shadow one (define() refuses a taken name).
     vars.add_phase_endpoints(state_names, c.phases.value_or(1));
+    if (doc.contains("legs")) {
+        const auto& legs = rd.array(doc["legs"], "/legs");
+        for (std::size_t i = 0; i < legs.size(); ++i) {
+            const auto pointer = fmt::format("/legs/{}", i);
+            const auto leg = rd.identifier(legs[i], pointer);
+            if (!vars.add_leg_endpoints(state_names, leg))
+                rd.fail(pointer, fmt::format("leg '{}', whose end names (e.g. '{}_f_{}') are already variables", leg,
+                                             state_names.front(), leg),
+                        "a leg name that is not a phase index (p<k>) or another leg");
+            c.legs.push_back(leg);
+        }
+    }
     const auto define = [&](const std::string& name, double value, const std::string& pointer) {
         if (!vars.add(name, fixed_source{value}))
             rd.fail(pointer, fmt::format("the name '{}', already a variable", name),

@@ -119,6 +119,77 @@ TEST(multi_phase_variables, a_missing_phase_is_inconclusive_and_fails_case_param
     EXPECT_EQ(check_case(c, three_phase_solution(), std::nullopt)[0].status, check_status::pass);
 }
 
+/// three_phase_solution with phase names: "out.0", "out.1" (one leg in two segments),
+/// then "outbound" (not of leg "out": the prefix needs the dot).
+solution named_phase_solution()
+{
+    auto sol = three_phase_solution();
+    sol.phases[0].name = "out.0";
+    sol.phases[1].name = "out.1";
+    sol.phases[2].name = "outbound";
+    return sol;
+}
+
+TEST(leg_variables, a_leg_is_its_named_phases_whatever_the_mesh)
+{
+    const auto c = hand_case(constraint("a", "r_0_out") + "," + constraint("b", "v_f_out") + "," +
+                                 constraint("c", "t_f_out") + "," + constraint("d", "t_0_outbound") + "," +
+                                 constraint("e", "theta_f_outbound"),
+                             R"( "legs": ["out", "outbound"],)");
+    EXPECT_EQ(c.legs, (std::vector<std::string>{"out", "outbound"}));
+    const auto values = c.program->evaluate(c.program->variables().bind(named_phase_solution()));
+    EXPECT_EQ(values[0], 0.0) << "r_0_out: phase 0's first node";
+    EXPECT_EQ(values[1], 1.5 + 0.375) << "v_f_out: phase 1's last node";
+    EXPECT_EQ(values[2], 1.5) << "t_f_out: phase 1's end";
+    EXPECT_EQ(values[3], 2.0) << "t_0_outbound: phase 2's start";
+    EXPECT_EQ(values[4], 2.5 + 0.125) << "theta_f_outbound";
+    // One unsegmented phase named after the leg serves as well.
+    auto one = named_phase_solution();
+    one.phases.resize(1);
+    one.phases[0].name = "out";
+    EXPECT_EQ(c.program->evaluate(c.program->variables().bind(one))[1], 0.5 + 0.375);
+}
+
+TEST(leg_variables, leg_values_never_read_the_propagated_state)
+{
+    const auto c = hand_case(constraint("a", "r_f_outbound") + "," + constraint("b", "r_f"), R"( "legs": ["outbound"],)");
+    const Eigen::VectorXd propagated = Eigen::Vector4d(9.0, 9.0, 9.0, 9.0);
+    const auto values = c.program->evaluate(c.program->variables().bind(named_phase_solution(), propagated));
+    EXPECT_EQ(values[0], 2.5) << "r_f_outbound: the node";
+    EXPECT_EQ(values[1], 9.0);
+}
+
+TEST(leg_variables, a_leg_no_phase_is_named_after_is_inconclusive)
+{
+    // Unnamed phases (the name is optional in the format), or another leg's names.
+    const auto c = hand_case(constraint("a", "r_f_back - 1"), R"( "legs": ["back"],)");
+    for (const auto& sol : {three_phase_solution(), named_phase_solution()}) {
+        const auto results = check_event_constraints(c, sol, std::nullopt);
+        EXPECT_EQ(results[0].name, "event:a");
+        EXPECT_EQ(results[0].status, check_status::inconclusive);
+    }
+}
+
+TEST(leg_variables, malformed_legs_are_refused_with_the_pointer)
+{
+    const std::vector<std::pair<std::string, std::string>> bad{
+        {R"("legs": "out",)", "/legs"},
+        {R"("legs": ["out", "out"],)", "/legs/1"},
+        {R"("legs": ["2nd"],)", "/legs/0"},
+        {R"("legs": ["p0"],)", "/legs/0"},
+        {R"("legs": [3],)", "/legs/0"},
+    };
+    for (const auto& [extra, pointer] : bad) {
+        try {
+            (void)hand_case(constraint("a", "r_f"), extra);
+            ADD_FAILURE() << "accepted " << extra;
+        } catch (const input_error& e) {
+            EXPECT_NE(std::string(e.what()).find("hand.json: " + pointer + ":"), std::string::npos)
+                << extra << " -> " << e.what();
+        }
+    }
+}
+
 TEST(multi_phase_variables, mean_motions_of_the_bodies)
 {
     // n = sqrt(mu / a^3) with mu = 1: Earth (a = 1) 1 rad/TU, Mars (a = 1.5) 1.5^-1.5.

@@ -53,6 +53,10 @@ struct case_definition {
     /// fails on a solution with another count. std::nullopt: not declared, and
     /// only the phase-0 variables (_p0) are defined.
     std::optional<int> phases;
+    /// The legs the case names (/legs): each defines <state>_0_<leg>, <state>_f_<leg>,
+    /// t_0_<leg>, t_f_<leg>, read from the phases whose `@name` is the leg or begins
+    /// with it and a dot (event_variables).
+    std::vector<std::string> legs;
     std::map<std::string, double> constants;
     /// The mission checks' settings: default_mission_settings() with every
     /// /bodies entry added (a, and mu_km3_s2 / radius_km where given, else the

@@ -7,7 +7,8 @@
 /// Names: <state>_0 and <state>_f (r_0, theta_f, ...), t_0, t_f: the first
 /// node of the first phase and the last node of the last phase; per phase k,
 /// <state>_0_p<k>, <state>_f_p<k>, t_0_p<k>, t_f_p<k> (add_phase_endpoints);
-/// the model parameters (beta, mu), the case's constants, a_<body>, n_<body>
+/// per leg L, <state>_0_L, <state>_f_L, t_0_L, t_f_L (add_leg_endpoints); the
+/// model parameters (beta, mu), the case's constants, a_<body>, n_<body>
 /// and pi. Expressions, the compiled program and the checks only see names and
 /// slot indices.
 
@@ -25,17 +26,23 @@ namespace ocpaudit {
 enum class endpoint { initial, final };
 
 /// A state component at the first node of the first phase or the last node of
-/// the last phase, or, with @c phase, the first or last node of that phase.
+/// the last phase, or, with @c phase, the first or last node of that phase, or,
+/// with @c leg, the first node of the leg's first phase or the last of its last.
+/// NOTE: a leg is the phases named after it: `@name` equal to it or beginning
+/// with it and a dot (a producer's segments of one leg, "earth_to_mars.0",
+/// "earth_to_mars.1"), so a case refers to a leg's ends whatever the mesh.
 struct state_source {
     endpoint end = endpoint::initial;
     int component = 0;
     std::optional<int> phase; ///< std::nullopt: the whole solution's first / last node
+    std::optional<std::string> leg;
 };
 
 /// The time of that node.
 struct time_source {
     endpoint end = endpoint::initial;
     std::optional<int> phase;
+    std::optional<std::string> leg;
 };
 
 /// A value fixed by the case (a constant, a parameter, a body radius).
@@ -60,6 +67,10 @@ public:
     /// @return false when one of the names was already defined (that one is not added).
     bool add_phase_endpoints(const std::vector<std::string>& state_names, int phases);
 
+    /// Adds <state>_0_<leg>, <state>_f_<leg>, t_0_<leg>, t_f_<leg> for @p leg.
+    /// @return false when one of the names was already defined (that one is not added).
+    bool add_leg_endpoints(const std::vector<std::string>& state_names, const std::string& leg);
+
     /// @return false (and adds nothing) when @p name is already defined.
     bool add(const std::string& name, event_variable_source source);
     [[nodiscard]] bool contains(const std::string& name) const;
@@ -72,7 +83,8 @@ public:
     /// sources of the whole solution read it instead of the last node (final
     /// times stay the node's; per-phase sources always read the nodes).
     /// NOTE: a per-phase source of a phase the solution does not have is NaN, so
-    /// its constraint is inconclusive and case_parameters names the phase count.
+    /// its constraint is inconclusive and case_parameters names the phase count;
+    /// so is a leg source when no phase is named after the leg.
     /// @throws input_error when @p sol has no phase, an empty phase, or fewer state
     ///         columns than a source needs (naming sol.source and the dataset).
     [[nodiscard]] std::vector<double> bind(const solution& sol,
