@@ -57,18 +57,19 @@ check_result check_second_order(const solution& sol, const model& m, double thre
             const auto li = l.of(*ph.costates, i, nx);
             std::array<double, 16> uk{};
             std::copy(ui.begin(), ui.end(), uk.begin());
-            // The smallest eigenvalue of d2H/du2 at uk (and its largest entry).
-            const auto smallest_at = [&](std::span<const double> at) {
+            // The smallest eigenvalue of d2H/du2 at uk; at the node's own control also its
+            // largest entry, the scale (the neighbouring evaluations only judge, never scale).
+            const auto smallest_at = [&](std::span<const double> at, bool scale) {
                 m.hamiltonian_hessian_u(xi, at, li, hess);
                 const Eigen::Map<const Eigen::MatrixXd> h(hess.data(), nu, nu);
-                largest = std::max(largest, h.cwiseAbs().maxCoeff());
+                if (scale) largest = std::max(largest, h.cwiseAbs().maxCoeff());
                 return nu == 1 ? h(0, 0) : Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(h).eigenvalues()(0);
             };
-            double best = smallest_at(ui);
+            double best = smallest_at(ui, true);
             for (int k = 0; k < nu; ++k)
                 for (const double step : {-control_accuracy, control_accuracy}) {
                     uk[static_cast<std::size_t>(k)] = ui[k] + step;
-                    best = std::max(best, smallest_at(std::span<const double>(uk.data(), ui.size())));
+                    best = std::max(best, smallest_at(std::span<const double>(uk.data(), ui.size()), false));
                     uk[static_cast<std::size_t>(k)] = ui[k];
                 }
             worst.take(best, static_cast<int>(p), static_cast<int>(i));

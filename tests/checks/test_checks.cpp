@@ -163,6 +163,37 @@ TEST(second_order, a_control_next_to_a_degenerate_minimum_passes_and_a_maximum_f
     EXPECT_NE(at_max.where.find("node 7"), std::string::npos) << at_max.where;
 }
 
+// The scale of second_order is max |d2H/du2| at the nodes' own controls; the evaluations at
+// u -+ 1e-3 rad only judge. One node at alpha = 0.3, near the maximum of H of its primer
+// (0.5, -1e-4), which is at alpha = 0: the value is the best of the three evaluations
+// over the node's own |d2H/du2|, exactly.
+TEST(second_order, the_scale_is_taken_at_the_nodes_own_controls)
+{
+    sun_line_node n;
+    auto& ph = n.sol.phases[0];
+    const int i = sun_line_node::node;
+    phase one;
+    one.time = ph.time.segment(i, 1);
+    one.states = ph.states.middleRows(i, 1);
+    one.controls = Eigen::MatrixXd::Constant(1, 1, 0.3);
+    one.costates = Eigen::MatrixXd(ph.costates->middleRows(i, 1));
+    n.sol.phases = {one};
+    n.sol.knots.clear();
+    std::vector<double> lambda(4), hess(1);
+    for (int j = 0; j < 4; ++j) lambda[static_cast<std::size_t>(j)] = (*one.costates)(0, j);
+    const auto d2 = [&](double alpha) {
+        std::vector<double> u{alpha};
+        n.m->hamiltonian_hessian_u(n.x, u, lambda, hess);
+        return hess[0];
+    };
+    const double own = d2(0.3), best = std::max({own, d2(0.3 - 1e-3), d2(0.3 + 1e-3)});
+    ASSERT_LT(best, 0.0);
+    ASSERT_GT(std::max(std::abs(d2(0.3 - 1e-3)), std::abs(d2(0.3 + 1e-3))), std::abs(own)) << "a neighbour's |d2H/du2| is larger: the test discriminates";
+    const auto r = check_second_order(n.sol, *n.m, default_audit_settings().thresholds.second_order);
+    EXPECT_EQ(r.status, check_status::fail);
+    EXPECT_DOUBLE_EQ(r.value, best / std::abs(own));
+}
+
 // NOTE: the sail's cone angle spans one period: edge-on at -pi/2 and +pi/2 is one sail.
 // With the primer (0.5, -1e-4) the law is alpha* = pi/2 - 1.33e-4; a file control of
 // -pi/2 + 1e-4 is 2.33e-4 rad (0.0134 deg) from it on the circle, not pi - 2.33e-4.
