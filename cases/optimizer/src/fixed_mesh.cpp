@@ -49,6 +49,17 @@ constexpr double wrap_min_authority = 1e-3;
 // another local optimum); 1e-7 is about their geometric mean (18x and 28x from each).
 constexpr double wrap_objective_tolerance = 1e-7;
 
+/// Whether re-solve @p next on a refined mesh may replace @p current: it ended in
+/// Solve_Succeeded and its objective is no worse by more than wrap_objective_tolerance
+/// of |current's|. A knot that refines the mesh (a wrap knot, a primer bracket) must
+/// not move the optimum by more than the discretisation error; worse by more, the
+/// re-solve fell into another local optimum.
+bool adoptable(const ps_result& next, const ps_result& current)
+{
+    const bool worse = next.objective - current.objective > wrap_objective_tolerance * std::abs(current.objective);
+    return next.status == "Solve_Succeeded" && !worse;
+}
+
 // IPOPT mu_init for the primer-bracket solve (see its use).
 constexpr double primer_bracket_mu_init = 1e-9;
 
@@ -83,14 +94,6 @@ std::vector<ps_phase_result> phase_segments(const ps_result& r, const std::vecto
 std::pair<double, double> span_of(const std::vector<ps_phase_result>& segs)
 {
     return {segs.front().time(0), segs.back().time(segs.back().time.size() - 1)};
-}
-
-/// The fractions of [t0, tf] at which @p knots lie.
-std::vector<double> fractions_of(const std::vector<double>& knots, double t0, double tf)
-{
-    std::vector<double> f;
-    for (const double t : knots) f.push_back((t - t0) / (tf - t0));
-    return f;
 }
 
 /// States and controls (by interpolate_phase) and, when the segments have them,
@@ -500,8 +503,7 @@ void add_primer_brackets(const model& m, const ps_problem& problem, const ps_set
     auto bracket_settings = settings;
     bracket_settings.mu_init = primer_bracket_mu_init;
     auto next = solve_pseudospectral(problem_b, bracket_settings, &warm);
-    const bool worse = next.objective - state.result.objective > wrap_objective_tolerance * std::abs(state.result.objective);
-    out.primer_pass = knot_move{0.0, next.status, next.iterations, next.objective, next.status == "Solve_Succeeded" && !worse};
+    out.primer_pass = knot_move{0.0, next.status, next.iterations, next.objective, adoptable(next, state.result)};
     std::size_t b = 0;
     for (std::size_t n = 0; n < origin.size() && next.converged; ++n) {
         if (origin[n] >= 0) continue;
@@ -647,12 +649,8 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         mark_fixed_branches(problem_moved, moved_knots, moved);
         const auto warm_moved = remesh(first, out.fractions, moved_knots, settings.nodes);
         auto next = solve_pseudospectral(problem_moved, settings, &warm_moved);
-        // A wrap knot refines the mesh where the dynamics are only C^1: it must not move
-        // the optimum by more than the discretisation error, so a re-solve worse by more
-        // than wrap_objective_tolerance fell into another local optimum.
-        const bool worse = next.objective - first.objective > wrap_objective_tolerance * std::abs(first.objective);
-        out.wrap_moves.push_back({largest, next.status, next.iterations, next.objective,
-                                  next.status == "Solve_Succeeded" && !worse});
+        // A wrap knot refines the mesh where the dynamics are only C^1 (adoptable).
+        out.wrap_moves.push_back({largest, next.status, next.iterations, next.objective, adoptable(next, first)});
         if (!out.wrap_moves.back().kept) break;
         wraps = std::move(moved);
         out.wraps = wraps;

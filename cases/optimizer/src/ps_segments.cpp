@@ -198,15 +198,20 @@ ps_result split_result(const ps_result& coarse, const std::vector<std::vector<do
     return out;
 }
 
+std::vector<double> fractions_of(const std::vector<double>& knots, double t0, double tf)
+{
+    std::vector<double> f;
+    for (const double t : knots) f.push_back((t - t0) / (tf - t0));
+    return f;
+}
+
 std::vector<std::vector<double>> knot_fractions(const ps_result& coarse, const std::vector<std::vector<double>>& knots)
 {
     require_one_list_per_phase("knots", "phase", knots, coarse.phases.size());
     std::vector<std::vector<double>> fractions;
     for (std::size_t p = 0; p < knots.size(); ++p) {
         const auto& ph = coarse.phases[p];
-        const double t0 = ph.time(0), tf = ph.time(ph.time.size() - 1);
-        auto& f = fractions.emplace_back();
-        for (const double t : knots[p]) f.push_back((t - t0) / (tf - t0));
+        fractions.push_back(fractions_of(knots[p], ph.time(0), ph.time(ph.time.size() - 1)));
     }
     return fractions;
 }

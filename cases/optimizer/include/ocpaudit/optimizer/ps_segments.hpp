@@ -47,6 +47,9 @@ namespace ocpaudit::optimizer {
 [[nodiscard]] ps_result split_result(const ps_result& coarse, const std::vector<std::vector<double>>& knots,
                                      int nodes);
 
+/// The fractions of [t0, tf] at which @p knots (times) lie.
+[[nodiscard]] std::vector<double> fractions_of(const std::vector<double>& knots, double t0, double tf);
+
 /// The fractions of each phase's duration at which @p knots (times, per phase of
 /// @p coarse, as split_result takes them) lie: a fixed mesh for meshed().
 [[nodiscard]] std::vector<std::vector<double>> knot_fractions(const ps_result& coarse,
