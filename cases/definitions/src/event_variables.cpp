@@ -99,6 +99,11 @@ std::vector<double> event_variables::bind(const solution& sol,
         }
         return found;
     };
+    // A leg source with its phase resolved (none when no phase is named after the leg).
+    const auto on_phase = [&](auto source) {
+        if (source.leg) source.phase = leg_phase(source.end, *source.leg);
+        return source;
+    };
     const auto index_of = [&](endpoint end, const std::optional<int>& p) -> std::size_t {
         if (p) return static_cast<std::size_t>(*p);
         return end == endpoint::initial ? 0 : last;
@@ -116,11 +121,8 @@ std::vector<double> event_variables::bind(const solution& sol,
         values.push_back(std::visit(
             overloaded{
                 [&](const state_source& source) {
-                    auto s = source;
-                    if (s.leg) {
-                        s.phase = leg_phase(s.end, *s.leg);
-                        if (!s.phase) return nan;
-                    }
+                    const auto s = on_phase(source);
+                    if (s.leg && !s.phase) return nan;
                     if (s.phase && static_cast<std::size_t>(*s.phase) > last) return nan;
                     if (s.end == endpoint::final && propagated_final && !s.phase) {
                         if (s.component >= propagated_final->size())
@@ -140,11 +142,8 @@ std::vector<double> event_variables::bind(const solution& sol,
                                                       : ph.states(ph.states.rows() - 1, s.component);
                 },
                 [&](const time_source& source) {
-                    auto s = source;
-                    if (s.leg) {
-                        s.phase = leg_phase(s.end, *s.leg);
-                        if (!s.phase) return nan;
-                    }
+                    const auto s = on_phase(source);
+                    if (s.leg && !s.phase) return nan;
                     if (s.phase && static_cast<std::size_t>(*s.phase) > last) return nan;
                     const auto& ph = phase_of(s.end, s.phase);
                     return s.end == endpoint::initial ? ph.t0() : ph.tf();
