@@ -119,6 +119,20 @@ TEST(multi_phase_variables, a_missing_phase_is_inconclusive_and_fails_case_param
     EXPECT_EQ(check_case(c, three_phase_solution(), std::nullopt)[0].status, check_status::pass);
 }
 
+/// Each (extra, pointer): hand_case with @c extra spliced in is refused, naming the pointer.
+void expect_refused_at(const std::vector<std::pair<std::string, std::string>>& bad)
+{
+    for (const auto& [extra, pointer] : bad) {
+        try {
+            (void)hand_case(constraint("a", "r_f"), extra);
+            ADD_FAILURE() << "accepted " << extra;
+        } catch (const input_error& e) {
+            EXPECT_NE(std::string(e.what()).find("hand.json: " + pointer + ":"), std::string::npos)
+                << extra << " -> " << e.what();
+        }
+    }
+}
+
 /// three_phase_solution with phase names: "out.0", "out.1" (one leg in two segments),
 /// then "outbound" (not of leg "out": the prefix needs the dot).
 solution named_phase_solution()
@@ -179,15 +193,7 @@ TEST(leg_variables, malformed_legs_are_refused_with_the_pointer)
         {R"("legs": ["p0"],)", "/legs/0"},
         {R"("legs": [3],)", "/legs/0"},
     };
-    for (const auto& [extra, pointer] : bad) {
-        try {
-            (void)hand_case(constraint("a", "r_f"), extra);
-            ADD_FAILURE() << "accepted " << extra;
-        } catch (const input_error& e) {
-            EXPECT_NE(std::string(e.what()).find("hand.json: " + pointer + ":"), std::string::npos)
-                << extra << " -> " << e.what();
-        }
-    }
+    expect_refused_at(bad);
 }
 
 TEST(multi_phase_variables, mean_motions_of_the_bodies)
@@ -266,15 +272,7 @@ TEST(mission_section, malformed_sections_are_refused_with_the_pointer)
         {R"("phases": 0,)", "/phases"},
         {R"("phases": 1.5,)", "/phases"},
     };
-    for (const auto& [extra, pointer] : bad) {
-        try {
-            (void)hand_case(constraint("a", "r_f"), extra);
-            ADD_FAILURE() << "accepted " << extra;
-        } catch (const input_error& e) {
-            EXPECT_NE(std::string(e.what()).find("hand.json: " + pointer + ":"), std::string::npos)
-                << extra << " -> " << e.what();
-        }
-    }
+    expect_refused_at(bad);
 }
 
 } // namespace
