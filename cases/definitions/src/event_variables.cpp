@@ -28,8 +28,8 @@ event_variables event_variables::endpoints(const std::vector<std::string>& state
     event_variables vars;
     for (const auto end : {endpoint::initial, endpoint::final}) {
         for (std::size_t j = 0; j < state_names.size(); ++j)
-            vars.add(state_names[j] + suffix(end), state_source{end, static_cast<int>(j), std::nullopt});
-        vars.add(std::string("t") + suffix(end), time_source{end, std::nullopt});
+            vars.add(state_names[j] + suffix(end), state_source{end, static_cast<int>(j), std::nullopt, std::nullopt});
+        vars.add(std::string("t") + suffix(end), time_source{end, std::nullopt, std::nullopt});
     }
     vars.add("pi", fixed_source{units::pi});
     return vars;
@@ -42,8 +42,8 @@ bool event_variables::add_phase_endpoints(const std::vector<std::string>& state_
         for (const auto end : {endpoint::initial, endpoint::final}) {
             const auto tail = fmt::format("{}_p{}", suffix(end), k);
             for (std::size_t j = 0; j < state_names.size(); ++j)
-                all = add(state_names[j] + tail, state_source{end, static_cast<int>(j), k}) && all;
-            all = add("t" + tail, time_source{end, k}) && all;
+                all = add(state_names[j] + tail, state_source{end, static_cast<int>(j), k, std::nullopt}) && all;
+            all = add("t" + tail, time_source{end, k, std::nullopt}) && all;
         }
     }
     return all;
