@@ -36,6 +36,13 @@ closure_result close_costates(const closure_system& sys)
     }
     const int n_mu = static_cast<int>(sys.event_rows.size());
     const int n_unknown = n_lambda + n_mu;
+    // The unknown of lambda(phase p, node k, component j), and of a link's `from` last node.
+    const auto unknown = [&](int p, int j, int k) {
+        return lambda_offset[static_cast<std::size_t>(p)] + j * sys.phases[static_cast<std::size_t>(p)].nodes + k;
+    };
+    const auto from_last = [&](const closure_link& link, int j) {
+        return unknown(link.from, j, sys.phases[static_cast<std::size_t>(link.from)].nodes - 1);
+    };
 
     // Column of every NLP row among the unknowns, with its factor: a defect row
     // (phase p, state j, node k) carries nu = -w_k lambda(k, j); an event row mu.
@@ -82,27 +89,22 @@ closure_result close_costates(const closure_system& sys)
             if (const auto* link = carried[static_cast<std::size_t>(col)]) {
                 if (it.row() == link->t0_variable || it.row() == link->tf_variable) continue; // see closure_link
                 // lambda(through, k, j) = sum_i T_k(j, i) lambda(from, last, i)
-                const auto& from = sys.phases[static_cast<std::size_t>(link->from)];
                 const int local = col - lambda_offset[static_cast<std::size_t>(link->through)];
                 const int n_through = sys.phases[static_cast<std::size_t>(link->through)].nodes;
                 const int j = local / n_through, k = local % n_through;
-                for (int i = 0; i < nx; ++i)
-                    a(r, lambda_offset[static_cast<std::size_t>(link->from)] + i * from.nodes + from.nodes - 1) +=
-                        v * link->transitions[static_cast<std::size_t>(k)](j, i);
+                for (int i = 0; i < nx; ++i) a(r, from_last(*link, i)) += v * link->transitions[static_cast<std::size_t>(k)](j, i);
                 continue;
             }
             a(r, col) += v;
         }
     for (Eigen::Index i = 0; i < n_kkt; ++i) b(i) = -sys.objective_gradient(free_rows[static_cast<std::size_t>(i)]);
     for (const auto& link : sys.links) {
-        const auto& from = sys.phases[static_cast<std::size_t>(link.from)];
         const Eigen::RowVectorXd h_first = -link.f_first.transpose(),
                                  h_last = link.f_last.transpose() * link.transitions.back();
         for (const auto& [v, h] : {std::pair{link.t0_variable, h_first}, std::pair{link.tf_variable, h_last}}) {
             const Eigen::Index r = v < 0 ? -1 : row_of[static_cast<std::size_t>(v)];
             if (r < 0) continue;
-            for (int i = 0; i < nx; ++i)
-                a(r, lambda_offset[static_cast<std::size_t>(link.from)] + i * from.nodes + from.nodes - 1) += h(i);
+            for (int i = 0; i < nx; ++i) a(r, from_last(link, i)) += h(i);
         }
     }
 
@@ -125,14 +127,11 @@ closure_result close_costates(const closure_system& sys)
 
     for (const auto& link : sys.links) {
         const auto& from = sys.phases[static_cast<std::size_t>(link.from)];
-        const auto& to = sys.phases[static_cast<std::size_t>(link.to)];
         const double w = from.weights(from.nodes - 1);
         for (int i = 0; i < nx; ++i, ++r) {
             closure_weight(r - n_kkt) = w;
-            a(r, lambda_offset[static_cast<std::size_t>(link.to)] + i * to.nodes) += w;
-            for (int j = 0; j < nx; ++j)
-                a(r, lambda_offset[static_cast<std::size_t>(link.from)] + j * from.nodes + from.nodes - 1) -=
-                    w * link.transitions.back()(i, j);
+            a(r, unknown(link.to, i, 0)) += w;
+            for (int j = 0; j < nx; ++j) a(r, from_last(link, j)) -= w * link.transitions.back()(i, j);
         }
     }
     Eigen::VectorXd raw = Eigen::VectorXd::Zero(n_unknown); // 0 where a node has no multiplier
@@ -143,13 +142,12 @@ closure_result close_costates(const closure_system& sys)
     // A carried phase's costates from its link (its own unknowns are in no row).
     Eigen::VectorXd closed_all = closed;
     for (const auto& link : sys.links) {
-        const auto& from = sys.phases[static_cast<std::size_t>(link.from)];
         const int n_through = sys.phases[static_cast<std::size_t>(link.through)].nodes;
         Eigen::VectorXd start(nx);
-        for (int i = 0; i < nx; ++i) start(i) = closed(lambda_offset[static_cast<std::size_t>(link.from)] + i * from.nodes + from.nodes - 1);
+        for (int i = 0; i < nx; ++i) start(i) = closed(from_last(link, i));
         for (int k = 0; k < n_through; ++k) {
             const Eigen::VectorXd l = link.transitions[static_cast<std::size_t>(k)] * start;
-            for (int j = 0; j < nx; ++j) closed_all(lambda_offset[static_cast<std::size_t>(link.through)] + j * n_through + k) = l(j);
+            for (int j = 0; j < nx; ++j) closed_all(unknown(link.through, j, k)) = l(j);
         }
     }
     closure_result out;

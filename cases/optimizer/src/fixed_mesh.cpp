@@ -297,8 +297,7 @@ bool settle_switches(const model& m, const ps_problem& problem, const ps_setting
         for (std::size_t p = 0; p < switches.size(); ++p) {
             const auto segs = phase_segments(state.result, state.fractions, p);
             const auto [t0, tf] = span_of(segs);
-            auto& k = moved_knots.emplace_back();
-            for (const double f : state.fractions[p]) k.push_back(t0 + f * (tf - t0));
+            auto& k = moved_knots.emplace_back(times_of(state.fractions[p], t0, tf));
             for (auto& sw : moved_switches[p]) {
                 const auto to = least_authority(m, segs, sw.time, switch_search_half_width * (tf - t0));
                 const auto nearest = std::min_element(k.begin(), k.end(), [&](double a, double b) {
@@ -399,8 +398,7 @@ void add_primer_brackets(const model& m, const ps_problem& problem, const ps_set
     for (std::size_t p = 0; p < state.fractions.size(); ++p) {
         const auto segs = phase_segments(state.result, state.fractions, p);
         const auto [t0, tf] = span_of(segs);
-        std::vector<double> k;
-        for (const double f : state.fractions[p]) k.push_back(t0 + f * (tf - t0));
+        const auto k = times_of(state.fractions[p], t0, tf);
         std::vector<int> bracket_of(k.size(), -1);
         for (const auto& sw : p < switches.size() ? switches[p] : std::vector<switch_point>{}) {
             if (!(sw.width < mesh.bracket_min_width * (tf - t0)) || k.empty()) continue;
@@ -606,7 +604,7 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
     std::vector<std::vector<double>> wraps(switches.size()), settled(switches.size());
     for (std::size_t p = 0; p < settled.size(); ++p) {
         const auto [t0, tf] = span_of(phase_segments(first, out.fractions, p));
-        for (const double f : out.fractions[p]) settled[p].push_back(t0 + f * (tf - t0));
+        settled[p] = times_of(out.fractions[p], t0, tf);
     }
     bool wrapped = mesh.wrap_knots && first.converged;
     for (int pass = 0; wrapped && pass <= mesh.switch_passes; ++pass) {

@@ -205,6 +205,13 @@ std::vector<double> fractions_of(const std::vector<double>& knots, double t0, do
     return f;
 }
 
+std::vector<double> times_of(const std::vector<double>& fractions, double t0, double tf)
+{
+    std::vector<double> t;
+    for (const double f : fractions) t.push_back(t0 + f * (tf - t0));
+    return t;
+}
+
 std::vector<std::vector<double>> knot_fractions(const ps_result& coarse, const std::vector<std::vector<double>>& knots)
 {
     require_one_list_per_phase("knots", "phase", knots, coarse.phases.size());

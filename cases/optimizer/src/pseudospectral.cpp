@@ -876,8 +876,9 @@ Eigen::MatrixXd line_costates(const ps_phase_result& seg, const steering_line& l
     Eigen::VectorXd b = Eigen::VectorXd::Zero(rows);
     Eigen::Index r = 0;
     for (Eigen::Index k = 0; k < n; ++k) {
+        const Eigen::VectorXd lambda = line.costate_at(seg.time(k));
         Eigen::VectorXd on_line(nc);
-        for (Eigen::Index c = 0; c < nc; ++c) on_line(c) = line.value(c) + (seg.time(k) - line.t_ref) * line.slope(c);
+        for (Eigen::Index c = 0; c < nc; ++c) on_line(c) = lambda(line.components[static_cast<std::size_t>(c)]);
         const double size = on_line.norm();
         for (Eigen::Index c = 0; c < nc; ++c, ++r) {
             for (int j = 0; j < nx; ++j) a(r, j) = phi(j, k, line.components[static_cast<std::size_t>(c)]) / size;
@@ -926,6 +927,22 @@ Eigen::MatrixXd model_controls(const Eigen::MatrixXd& u, const model& m, bool pe
         for (Eigen::Index k = 0; k < u.rows(); ++k)
             out(k, c) = wrap_control(u(k, c), lo[static_cast<std::size_t>(c)], hi[static_cast<std::size_t>(c)]);
     return out;
+}
+
+/// Phase @p p of the NLP's solution @p x: its LGL times, states and controls (as the NLP
+/// holds them).
+ps_phase_result phase_at_solution(const ps_nlp& nlp, const std::vector<double>& x, int p, int nx, int nu)
+{
+    const int n = nlp.layout(p).n;
+    ps_phase_result r;
+    r.time = lgl_times(n, x[static_cast<std::size_t>(nlp.t0i(p))], x[static_cast<std::size_t>(nlp.tfi(p))]);
+    r.states.resize(n, nx);
+    r.controls.resize(n, nu);
+    for (int k = 0; k < n; ++k) {
+        for (int j = 0; j < nx; ++j) r.states(k, j) = x[static_cast<std::size_t>(nlp.xi(p, k, j))];
+        for (int c = 0; c < nu; ++c) r.controls(k, c) = x[static_cast<std::size_t>(nlp.ui(p, k, c))];
+    }
+    return r;
 }
 
 /// H = F + lambda . f at the nodes of @p r (its states, controls as the model takes them
@@ -1096,11 +1113,7 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
         const auto& spec = problem.phases[static_cast<std::size_t>(p)];
         if (!spec.steering) continue;
         const auto& l = nlp->layout(p);
-        ps_phase_result seg;
-        seg.time = lgl_times(l.n, x[static_cast<std::size_t>(nlp->t0i(p))], x[static_cast<std::size_t>(nlp->tfi(p))]);
-        seg.states.resize(l.n, nx);
-        for (int k = 0; k < l.n; ++k)
-            for (int j = 0; j < nx; ++j) seg.states(k, j) = x[static_cast<std::size_t>(nlp->xi(p, k, j))];
+        const auto seg = phase_at_solution(*nlp, x, p, nx, nu);
         auto& line = lines[static_cast<std::size_t>(p)];
         line = *spec.steering;
         nlp->line_at(p, x.data(), line.value, line.slope);
@@ -1128,15 +1141,7 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
     const double f_run = running_cost(problem.cost);
     for (int p = 0; p < phases; ++p) {
         const auto& l = nlp->layout(p);
-        ps_phase_result r;
-        const double t0 = x[static_cast<std::size_t>(nlp->t0i(p))], tf = x[static_cast<std::size_t>(nlp->tfi(p))];
-        r.time = lgl_times(l.n, t0, tf);
-        r.states.resize(l.n, nx);
-        r.controls.resize(l.n, nu);
-        for (int k = 0; k < l.n; ++k) {
-            for (int j = 0; j < nx; ++j) r.states(k, j) = x[static_cast<std::size_t>(nlp->xi(p, k, j))];
-            for (int c = 0; c < nu; ++c) r.controls(k, c) = x[static_cast<std::size_t>(nlp->ui(p, k, c))];
-        }
+        auto r = phase_at_solution(*nlp, x, p, nx, nu);
         // (A fixed-branch phase is on one branch already, within its bounds.)
         if (settings.periodic_controls && !problem.phases[static_cast<std::size_t>(p)].fixed_branch)
             one_branch(r.controls, *m);
@@ -1145,9 +1150,12 @@ ps_result solve_pseudospectral(const ps_problem& problem, const ps_settings& set
         r.raw_costates = closure.raw_costates[static_cast<std::size_t>(p)];
         r.costates = settings.costates == costate_estimate::closure ? closure.costates[static_cast<std::size_t>(p)]
                                                                     : r.raw_costates;
-        if (l.line_offset >= 0) nlp->line_at(p, x.data(), r.line_value, r.line_slope);
-        if (!problem.phases[static_cast<std::size_t>(p)].steering)
+        if (problem.phases[static_cast<std::size_t>(p)].steering) {
+            r.line_value = lines[static_cast<std::size_t>(p)].value;
+            r.line_slope = lines[static_cast<std::size_t>(p)].slope;
+        } else {
             r.hamiltonian = node_hamiltonians(*m, r, settings.periodic_controls, f_run);
+        }
         out.phases.push_back(std::move(r));
     }
     // Steering-line phases: their costates fitted to the line and to the neighbours'

@@ -50,6 +50,9 @@ namespace ocpaudit::optimizer {
 /// The fractions of [t0, tf] at which @p knots (times) lie.
 [[nodiscard]] std::vector<double> fractions_of(const std::vector<double>& knots, double t0, double tf);
 
+/// The times in [t0, tf] at @p fractions of it (fractions_of's inverse).
+[[nodiscard]] std::vector<double> times_of(const std::vector<double>& fractions, double t0, double tf);
+
 /// The fractions of each phase's duration at which @p knots (times, per phase of
 /// @p coarse, as split_result takes them) lie: a fixed mesh for meshed().
 [[nodiscard]] std::vector<std::vector<double>> knot_fractions(const ps_result& coarse,
