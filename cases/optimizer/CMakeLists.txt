@@ -34,7 +34,10 @@ if(OCPAUDIT_BUILD_TESTS)
                         "synodic-cycler --bracket-min-width 1e-5 --output u.h5"
                         "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --bracket-factor 4 --bracket-min-width 0 --output u.h5"
                         "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --primer-bracket-nodes 20 --output u.h5"
-                        "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --primer-brackets 8 --primer-bracket-nodes 2 --output u.h5")
+                        "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --primer-brackets 8 --primer-bracket-nodes 2 --output u.h5"
+                        "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --periodic-controls --wrap-knots --wrap-after-refinement --output u.h5"
+                        "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --periodic-controls --refine-nodes 1e-4 --wrap-piece-nodes 20 --output u.h5"
+                        "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --periodic-controls --refine-nodes 1e-4 --wrap-knots --wrap-after-refinement --wrap-piece-nodes 2 --output u.h5")
     string(MAKE_C_IDENTIFIER "${args}" id)
     add_test(NAME optimizer.usage_exits_2.${id}
       COMMAND sh -c "\"$0\" ${args} >/dev/null 2>&1; test $? -eq 2" $<TARGET_FILE:ocpaudit_optimize>)

@@ -358,6 +358,37 @@ TEST(pseudospectral, a_fixed_branch_phase_stays_on_its_warm_starts_branch)
     EXPECT_NE(opt::to_solution(problem, s, fixed).producer.find("one branch"), std::string::npos);
 }
 
+// NOTE: held end controls (ps_phase::hold_first_control, hold_last_control) are
+// fixed NLP variables at the bound of the phase's branch nearest the warm start's: the
+// solution must sit on it exactly, the rest of the phase on its branch, and holding can
+// only cost (an added constraint; to the solver's tolerance, 1e-9 TU). Holding needs a
+// fixed branch and is refused without one.
+TEST(pseudospectral, held_end_controls_sit_on_their_branchs_nearest_bound)
+{
+    opt::ps_settings s;
+    s.nodes = 16;
+    s.periodic_controls = true;
+    auto problem = opt::earth_mars_flyby();
+    const auto periodic = opt::solve_pseudospectral(problem, s);
+    ASSERT_EQ(periodic.status, "Solve_Succeeded");
+    const auto& u0 = periodic.phases[0].controls;
+    const double lo = -0.5 * M_PI;
+    const double bottom = lo + std::floor((u0(8, 0) - lo) / M_PI) * M_PI; // the middle node's branch
+    const auto nearest = [&](double u) { return std::abs(u - bottom) <= std::abs(u - bottom - M_PI) ? bottom : bottom + M_PI; };
+    problem.phases[0].hold_first_control = true;
+    problem.phases[0].hold_last_control = true;
+    EXPECT_THROW((void)opt::solve_pseudospectral(problem, s, &periodic), ocpaudit::input_error) << "no fixed branch";
+    problem.phases[0].fixed_branch = true;
+    const auto held = opt::solve_pseudospectral(problem, s, &periodic);
+    ASSERT_TRUE(held.converged) << held.status;
+    const auto& u = held.phases[0].controls;
+    EXPECT_EQ(u(0, 0), nearest(u0(0, 0)));
+    EXPECT_EQ(u(15, 0), nearest(u0(15, 0)));
+    EXPECT_GE(u.minCoeff(), bottom - opt::fixed_branch_margin);
+    EXPECT_LE(u.maxCoeff(), bottom + M_PI + opt::fixed_branch_margin);
+    EXPECT_GE(held.objective, periodic.objective - 1e-9);
+}
+
 namespace {
 
 /// The sail with its cone angle bounded to [-1, 1] rad: not one period.

@@ -159,6 +159,14 @@ ps_result remesh(const ps_result& old, const std::vector<std::vector<double>>& o
     return remesh(old, old_fractions, knots, std::vector<int>(segments, nodes));
 }
 
+/// A segment's branch marks carried to the segment that replaces it on a new mesh.
+void carry_branch(const ps_phase& from, ps_phase& to)
+{
+    to.fixed_branch = from.fixed_branch;
+    to.hold_first_control = from.hold_first_control;
+    to.hold_last_control = from.hold_last_control;
+}
+
 /// Marks the segments of @p meshed_problem (meshed() on @p knots per phase) that
 /// begin or end at one of @p wraps (the same phase's wrap knots) as on a fixed branch.
 void mark_fixed_branches(ps_problem& meshed_problem, const std::vector<std::vector<double>>& knots,
@@ -170,7 +178,9 @@ void mark_fixed_branches(ps_problem& meshed_problem, const std::vector<std::vect
         for (std::size_t k = 0; k < knots[p].size(); ++k)
             if (is_wrap(knots[p][k])) {
                 meshed_problem.phases[first + k].fixed_branch = true;
+                meshed_problem.phases[first + k].hold_last_control = true;
                 meshed_problem.phases[first + k + 1].fixed_branch = true;
+                meshed_problem.phases[first + k + 1].hold_first_control = true;
             }
         first += knots[p].size() + 1;
     }
@@ -314,7 +324,7 @@ bool settle_switches(const model& m, const ps_problem& problem, const ps_setting
         auto problem_moved = meshed(problem, fractions);
         for (std::size_t i = 0; i < problem_moved.phases.size(); ++i) {
             problem_moved.phases[i].nodes = state.problem.phases[i].nodes;
-            problem_moved.phases[i].fixed_branch = state.problem.phases[i].fixed_branch;
+            carry_branch(state.problem.phases[i], problem_moved.phases[i]);
         }
         const auto warm_moved = moved_warm_start(state.result, moved_knots);
         auto next = solve_pseudospectral(problem_moved, settings, &warm_moved);
@@ -461,7 +471,7 @@ void add_primer_brackets(const model& m, const ps_problem& problem, const ps_set
             if (o >= 0) {
                 const auto& old = state.result.phases[static_cast<std::size_t>(o)];
                 spec.nodes = state.problem.phases[static_cast<std::size_t>(o)].nodes;
-                spec.fixed_branch = state.problem.phases[static_cast<std::size_t>(o)].fixed_branch;
+                carry_branch(state.problem.phases[static_cast<std::size_t>(o)], spec);
                 const double a = s == 0 ? old.time(0) : kb[s - 1];
                 const double b = s == kb.size() ? old.time(old.time.size() - 1) : kb[s];
                 warm.phases.push_back(interpolate_phase(old, lgl_times(static_cast<int>(old.time.size()), a, b)));
@@ -513,6 +523,128 @@ void add_primer_brackets(const model& m, const ps_problem& problem, const ps_set
         ++b;
     }
     if (out.primer_pass->kept) state = {std::move(problem_b), std::move(next), std::move(fractions_b)};
+}
+
+/// The index, in @p segs (consecutive), of the segment whose span holds @p t.
+std::size_t segment_holding(const std::vector<ps_phase_result>& segs, double t)
+{
+    std::size_t j = 0;
+    while (j + 1 < segs.size() && t > segs[j].time(segs[j].time.size() - 1)) ++j;
+    return j;
+}
+
+/// The wrap knots of fixed_mesh_settings::wrap_after_refinement on @p state (refined,
+/// its primer brackets solved): a knot at each wrap crossing of the last solution's
+/// costates that lies in a segment of free controls, the segment split there into two
+/// pieces on fixed branches whose end controls at the knot are held at edge-on
+/// (ps_phase::hold_first_control), the longer piece keeping the segment's nodes and the
+/// shorter getting wrap_piece_nodes; then moved to each new solution's crossing as the
+/// early wrap knots are. @p state becomes each re-solve that is adoptable.
+void add_late_wrap_knots(const model& m, const ps_problem& problem, const ps_settings& settings,
+                         const fixed_mesh_settings& mesh, mesh_state& state, fixed_mesh_solution& out)
+{
+    const auto base_problem = state.problem;
+    const auto base_fractions = state.fractions;
+    const auto base_result = state.result;
+    std::vector<std::vector<double>> wraps(base_fractions.size());
+    bool any = false;
+    std::size_t first = 0;
+    for (std::size_t p = 0; p < base_fractions.size(); ++p) {
+        const auto segs = phase_segments(base_result, base_fractions, p);
+        const auto [t0, tf] = span_of(segs);
+        const double margin = wrap_merge_fraction * (tf - t0);
+        const auto crossings = wrap_crossings(m, segs, t0 + margin, tf - margin);
+        const auto authority = authority_fractions(m, segs, crossings);
+        std::vector<bool> split(segs.size(), false);
+        for (std::size_t i = 0; i < crossings.size(); ++i) {
+            const auto s = segment_holding(segs, crossings[i]);
+            const auto& spec = base_problem.phases[first + s];
+            // NOTE: one knot per segment, none in a steering-line segment (its law passes
+            // edge-on by itself) or next to a knot already on a branch.
+            if (authority[i] < wrap_min_authority || spec.steering || spec.fixed_branch || split[s]) continue;
+            split[s] = true;
+            wraps[p].push_back(crossings[i]);
+            any = true;
+        }
+        first += segs.size();
+    }
+    if (!any) return;
+    double move = 1.0; // the largest move to the re-solve's knots (1: the first)
+    for (int pass = 0; pass <= mesh.switch_passes; ++pass) {
+        std::vector<std::vector<double>> knots, fractions;
+        std::vector<int> nodes;
+        std::vector<ps_phase> specs;
+        first = 0;
+        for (std::size_t p = 0; p < base_fractions.size(); ++p) {
+            const auto base_segs = phase_segments(base_result, base_fractions, p);
+            const auto [t0, tf] = span_of(base_segs);
+            auto k = merged_knots(times_of(base_fractions[p], t0, tf), wraps[p], t0, tf);
+            if (!k) return; // a crossing moved within wrap_merge_fraction of another knot
+            std::vector<double> edges{t0};
+            edges.insert(edges.end(), k->begin(), k->end());
+            edges.push_back(tf);
+            const auto is_wrap = [&](double t) { return std::find(wraps[p].begin(), wraps[p].end(), t) != wraps[p].end(); };
+            for (std::size_t s = 0; s + 1 < edges.size(); ++s) {
+                const double a = edges[s], b = edges[s + 1];
+                const auto bs = segment_holding(base_segs, 0.5 * (a + b));
+                auto spec = base_problem.phases[first + bs];
+                const auto& seg = base_segs[bs];
+                const double length = seg.time(seg.time.size() - 1) - seg.time(0);
+                if (is_wrap(a) || is_wrap(b)) {
+                    spec.fixed_branch = true;
+                    spec.hold_first_control = is_wrap(a);
+                    spec.hold_last_control = is_wrap(b);
+                    if (2.0 * (b - a) < length) spec.nodes = mesh.wrap_piece_nodes;
+                }
+                if (spec.steering) {
+                    // The line as last solved (its held slopes unchanged).
+                    const auto cs = phase_segments(state.result, state.fractions, p);
+                    const auto& solved = cs[segment_holding(cs, 0.5 * (a + b))];
+                    if (solved.line_value.size() == spec.steering->value.size()) spec.steering->value = solved.line_value;
+                }
+                nodes.push_back(spec.nodes > 0 ? spec.nodes : settings.nodes);
+                specs.push_back(std::move(spec));
+            }
+            fractions.push_back(fractions_of(*k, t0, tf));
+            knots.push_back(std::move(*k));
+            first += base_segs.size();
+        }
+        auto problem_w = meshed(problem, fractions);
+        for (std::size_t i = 0; i < specs.size(); ++i) {
+            auto& to = problem_w.phases[i];
+            to.nodes = specs[i].nodes;
+            carry_branch(specs[i], to);
+            to.steering = specs[i].steering;
+        }
+        const auto warm = remesh(state.result, state.fractions, knots, nodes);
+        // NOTE: from the barrier of the primer brackets, for the same reason: measured on
+        // the cycler, with IPOPT's default mu_init the first step was 4.1 long and the
+        // solve left the optimum (0.137 VU after 40 iterations).
+        auto wrap_settings = settings;
+        wrap_settings.mu_init = primer_bracket_mu_init;
+        auto next = solve_pseudospectral(problem_w, wrap_settings, &warm);
+        out.wrap_moves.push_back({move, next.status, next.iterations, next.objective, adoptable(next, state.result)});
+        if (!out.wrap_moves.back().kept) return;
+        state = {std::move(problem_w), std::move(next), std::move(fractions)};
+        out.wraps = wraps;
+        // The crossings of the new solution, nearest each knot.
+        move = 0.0;
+        for (std::size_t p = 0; p < wraps.size(); ++p) {
+            const auto segs = phase_segments(state.result, state.fractions, p);
+            const auto [t0, tf] = span_of(segs);
+            for (double& w : wraps[p]) {
+                const double hw = switch_search_half_width * (tf - t0);
+                const auto found = wrap_crossings(m, segs, std::max(t0, w - hw), std::min(tf, w + hw));
+                if (found.empty()) continue;
+                const double to = *std::min_element(found.begin(), found.end(), [&](double x, double y) {
+                    return std::abs(x - w) < std::abs(y - w);
+                });
+                move = std::max(move, std::abs(to - w) / (tf - t0));
+                w = to;
+            }
+        }
+        if (move <= mesh.wrap_move_tolerance) return;
+    }
 }
 
 } // namespace
@@ -606,7 +738,7 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
         const auto [t0, tf] = span_of(phase_segments(first, out.fractions, p));
         settled[p] = times_of(out.fractions[p], t0, tf);
     }
-    bool wrapped = mesh.wrap_knots && first.converged;
+    bool wrapped = mesh.wrap_knots && !mesh.wrap_after_refinement && first.converged;
     for (int pass = 0; wrapped && pass <= mesh.switch_passes; ++pass) {
         std::vector<std::vector<double>> moved_knots, fractions;
         auto moved = wraps;
@@ -688,6 +820,8 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
     }
     if (primer && state.result.converged)
         add_primer_brackets(*m, problem, settings, mesh, switches, state, out);
+    if (mesh.wrap_knots && mesh.wrap_after_refinement && state.result.converged)
+        add_late_wrap_knots(*m, problem, settings, mesh, state, out);
     out.result = std::move(state.result);
     out.problem = std::move(state.problem);
     out.fractions = std::move(state.fractions);

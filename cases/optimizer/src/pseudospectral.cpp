@@ -127,6 +127,27 @@ public:
                 shift.push_back(u - wrap_control(u, m_lo[i], m_hi[i]));
             }
         }
+        for (std::size_t p = 0; p < problem.phases.size(); ++p) {
+            const auto& spec = problem.phases[p];
+            auto& held = m_held.emplace_back();
+            if (!spec.hold_first_control && !spec.hold_last_control) continue;
+            if (m_shift[p].empty())
+                throw_input_error(fmt::format("phase '{}' with held end controls", spec.name), "no fixed branch",
+                                  "a fixed branch (the held controls sit on its bounds)");
+            const auto& ph = warm->phases[p];
+            const auto hold = [&](Eigen::Index row, int k) {
+                for (int c = 0; c < m_nu; ++c) {
+                    const auto i = static_cast<std::size_t>(c);
+                    const double lo = m_lo[i] + m_shift[p][i], hi = m_hi[i] + m_shift[p][i];
+                    const double u = ph.controls(row, c);
+                    held.push_back({k, c, std::abs(u - lo) <= std::abs(u - hi) ? lo : hi});
+                }
+            };
+            const auto last = ph.controls.rows() - 1;
+            const int n = spec.nodes > 0 ? spec.nodes : settings.nodes;
+            if (spec.hold_first_control) hold(0, 0);
+            if (spec.hold_last_control) hold(last, n - 1);
+        }
         Index offset = 0, row = 0;
         for (const auto& spec : problem.phases) {
             phase_layout l;
@@ -312,6 +333,8 @@ public:
                     x_u[ui(p, k, c)] = m_hi[i] + shift;
                 }
             }
+            for (const auto& h : m_held[static_cast<std::size_t>(p)])
+                x_l[ui(p, h.node, h.control)] = x_u[ui(p, h.node, h.control)] = h.value;
             const auto& spec = m_problem.phases[static_cast<std::size_t>(p)];
             x_l[t0i(p)] = spec.t0_lower;
             x_u[t0i(p)] = spec.t0_upper;
@@ -347,6 +370,7 @@ public:
             const auto& l = m_layout[p];
             if (m_warm != nullptr) {
                 warm_phase(p, x);
+                for (const auto& h : m_held[static_cast<std::size_t>(p)]) x[ui(p, h.node, h.control)] = h.value;
                 continue;
             }
             for (int k = 0; k < l.n; ++k) {
@@ -695,6 +719,12 @@ private:
     /// Per phase: on a fixed branch, per control the whole periods taken off the NLP's
     /// controls before the model sees them; empty: wrapped per node (or bounded).
     std::vector<std::vector<double>> m_shift;
+    /// Per phase: the controls held on a bound (ps_phase::hold_first_control, hold_last_control).
+    struct held_control {
+        int node = 0, control = 0;
+        double value = 0.0;
+    };
+    std::vector<std::vector<held_control>> m_held;
     std::vector<double> m_lo, m_hi; ///< the model's control bounds
     std::vector<phase_layout> m_layout;
     Index m_param_offset = 0, m_variables = 0, m_event_row = 0, m_events = 0, m_constraints = 0, m_nz = 0;
@@ -1199,6 +1229,12 @@ solution to_solution(const ps_problem& problem, const ps_settings& settings, con
     std::vector<std::size_t> lines;
     for (std::size_t p = 0; p < problem.phases.size(); ++p)
         if (problem.phases[p].steering) lines.push_back(p);
+    std::vector<std::size_t> held;
+    for (std::size_t p = 0; p < problem.phases.size(); ++p)
+        if (problem.phases[p].hold_first_control || problem.phases[p].hold_last_control) held.push_back(p);
+    if (!held.empty())
+        sol.producer += fmt::format("; phase {}: the controls at a wrap knot held on their branch's bound (edge-on)",
+                                    fmt::join(held, ", "));
     if (!lines.empty())
         sol.producer += fmt::format("; phase {} on the steering law of a costate line the NLP decides (dynamics collocated "
                                     "at its first N - 1 nodes, costates carried through it by the costate equation and "

@@ -72,7 +72,8 @@ int main(int argc, char** argv)
     double beta = 0.0;
     double bracket_factor = 0.0;
     double bracket_min_width = opt::fixed_mesh_settings{}.bracket_min_width;
-    bool wrap_knots = false;
+    bool wrap_knots = false, wrap_after_refinement = false;
+    int wrap_piece_nodes = opt::fixed_mesh_settings{}.wrap_piece_nodes;
     double primer_factor = 0.0;
     int primer_nodes = opt::fixed_mesh_settings{}.primer_bracket_nodes;
     std::vector<double> beta_range;
@@ -154,6 +155,16 @@ int main(int argc, char** argv)
                  "new solution's crossing")
         ->needs("--switch-knots")
         ->needs("--periodic-controls");
+    app.add_flag("--wrap-after-refinement", wrap_after_refinement,
+                 "With --wrap-knots and --refine-nodes: the wrap knots after the refinement and the primer brackets, "
+                 "each splitting its segment into two pieces on fixed branches whose controls at the knot are held "
+                 "edge-on")
+        ->needs("--wrap-knots")
+        ->needs("--refine-nodes");
+    app.add_option("--wrap-piece-nodes", wrap_piece_nodes,
+                   "With --wrap-after-refinement: LGL nodes of the shorter piece of a split segment")
+        ->check(CLI::Range(3, 400))
+        ->needs("--wrap-after-refinement");
     app.add_flag("--limited-memory", lbfgs, "IPOPT's limited-memory Hessian instead of the Newton Hessian");
     app.add_option("--lbfgs-history", settings.lbfgs_history, "IPOPT limited_memory_max_history")
         ->check(CLI::Range(1, 1000));
@@ -178,6 +189,8 @@ int main(int argc, char** argv)
         fm.bracket_factor = bracket_factor;
         fm.bracket_min_width = bracket_min_width;
         fm.wrap_knots = wrap_knots;
+        fm.wrap_after_refinement = wrap_after_refinement;
+        fm.wrap_piece_nodes = wrap_piece_nodes;
         fm.primer_bracket_factor = primer_factor;
         fm.primer_bracket_nodes = primer_nodes;
         fm.refinement = refinement;

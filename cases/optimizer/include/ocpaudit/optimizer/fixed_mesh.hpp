@@ -63,6 +63,13 @@ struct fixed_mesh_settings {
     /// time derivative inside a segment, an error of ~J delta^2 / 2 = 5e-7 in the
     /// acceleration over delta, 3e-10 in the velocity: far below the solve's tolerance.
     double wrap_move_tolerance = 1e-4;
+    /// With wrap_knots and a refinement: the wrap knots placed after the refinement and
+    /// the primer brackets instead of before, each splitting the segment of free
+    /// controls that holds it into two pieces on fixed branches with their end
+    /// controls at the knot held at edge-on (ps_phase::hold_first_control); the longer
+    /// piece keeps the segment's nodes, the shorter gets wrap_piece_nodes.
+    bool wrap_after_refinement = false;
+    int wrap_piece_nodes = 20;
     /// With switch_knots, > 0: after the refinement, each switch knot at a turn narrower
     /// than bracket_min_width of its phase (a near-jump at a primer null) is replaced by
     /// a segment over t_c -+ primer_bracket_factor tau (t_c and tau of the costates'

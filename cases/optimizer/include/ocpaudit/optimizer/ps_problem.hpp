@@ -107,6 +107,15 @@ struct ps_phase {
     /// bounded cone angle's edge-on traps (at beta = 0.300176 a segment far from any
     /// crossing ended with a node on the bound, 2.2e-3 TU worse).
     bool fixed_branch = false;
+    /// On a fixed branch: the first (last) node's controls held, as fixed NLP variables,
+    /// at the bound of their branch nearest the warm start's, i.e. at the wrap crossing
+    /// the segment begins (ends) at. NOTE: why. At a crossing the sail is edge-on,
+    /// where df/dalpha = 0: a node on its branch's bound there is a weakly active bound
+    /// (zero multiplier, no strict complementarity), on which the interior point method
+    /// converges slowly or not at all (measured on the cycler, below). Held, the bound
+    /// leaves the NLP and the node's stationarity row leaves the closure, as for any
+    /// control on a bound; at edge-on that row is 0 = 0 for every costate anyway.
+    bool hold_first_control = false, hold_last_control = false;
     /// Controls on the steering law of a costate line instead of free (see steering_line).
     std::optional<steering_line> steering;
 };
