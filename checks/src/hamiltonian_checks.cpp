@@ -2,9 +2,12 @@
 #include "ocpaudit/checks/checks.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace ocpaudit {
@@ -46,6 +49,7 @@ check_result check_hamiltonian_spread(const solution& sol, const model& m, doubl
     const double F = running_cost(sol.cost);
     extreme worst(true);
     std::string where;
+    std::vector<std::pair<double, std::size_t>> over; // (spread, phase) over the threshold
     for (std::size_t p = 0; p < sol.phases.size(); ++p) {
         const auto& ph = sol.phases[p];
         const Eigen::VectorXd h = node_hamiltonians(ph, m, F);
@@ -53,8 +57,19 @@ check_result check_hamiltonian_spread(const solution& sol, const model& m, doubl
         const double spread = (h.maxCoeff(&hi) - h.minCoeff(&lo)) / scale_of(h, F);
         if (worst.take(spread, static_cast<int>(p), static_cast<int>(hi)))
             where = fmt::format("phase {}, max H {:.6g} at node {}, min H {:.6g} at node {}", p, h(hi), hi, h(lo), lo);
+        if (judge_at_most(spread, threshold) == check_status::fail) over.emplace_back(spread, p);
     }
-    return {name, judge_at_most(worst.value, threshold), worst.value, threshold, scale_unit, where, ""};
+    // NOTE: the value is the worst phase's; with several phases, the detail names every
+    // phase over the threshold (worst first), so that one phase's failure cannot hide
+    // another's (seen on a reference cycler: 4.3e-6 on one phase hid 1.8e-6 on another).
+    std::string detail;
+    if (sol.phases.size() > 1 && !over.empty()) {
+        std::stable_sort(over.begin(), over.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        std::vector<std::string> items;
+        for (const auto& [spread, p] : over) items.push_back(fmt::format("{} ({:.3e})", p, spread));
+        detail = fmt::format("phases over the threshold, worst first: {}", fmt::join(items, ", "));
+    }
+    return {name, judge_at_most(worst.value, threshold), worst.value, threshold, scale_unit, where, detail};
 }
 
 check_result check_hamiltonian_zero(const solution& sol, const model& m, double threshold,

@@ -119,6 +119,29 @@ TEST(corrupted, flipped_costates_fail_hamiltonian_and_second_order)
     EXPECT_EQ(find(r, "hamiltonian_spread").status, check_status::pass) << "H is still constant (= 2)";
 }
 
+// NOTE: the check's value is the worst phase's; with two phases corrupted (5 and 2
+// deg at a control node: H off its constant there), the detail must name both, the
+// worse first, and not the clean third phase.
+TEST(corrupted, every_phase_over_the_spread_threshold_is_named)
+{
+    solution sol = flyby_extremal(16);
+    sol.phases.push_back(sol.phases[0]);
+    sol.phases.push_back(sol.phases[0]);
+    sol.phases[2].controls(4, 0) += 5.0 * units::pi / 180.0;
+    sol.phases[0].controls(6, 0) += 2.0 * units::pi / 180.0;
+    const auto m = make_model(sol.model, sol.parameters);
+    const auto c = check_hamiltonian_spread(sol, *m, 1e-6);
+    EXPECT_EQ(c.status, check_status::fail);
+    EXPECT_NE(c.where.find("phase 2"), std::string::npos) << c.where;
+    const auto two = c.detail.find("2 ("), zero = c.detail.find("0 (");
+    ASSERT_NE(two, std::string::npos) << c.detail;
+    ASSERT_NE(zero, std::string::npos) << c.detail;
+    EXPECT_LT(two, zero) << "worst first: " << c.detail;
+    EXPECT_EQ(c.detail.find("1 ("), std::string::npos) << "phase 1 is clean: " << c.detail;
+    sol.phases.resize(1);
+    EXPECT_EQ(check_hamiltonian_spread(sol, *m, 1e-6).detail, "") << "one phase: the value and where say it all";
+}
+
 namespace {
 /// flyby_extremal(16) with node 7's primer set almost at the Sun line,
 /// (lambda_u, lambda_v) = (0.5, -1e-4), and that node's state and costate.

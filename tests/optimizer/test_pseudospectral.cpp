@@ -335,24 +335,40 @@ TEST(pseudospectral, periodic_cone_angle_leaves_the_edge_on_bound_of_the_16_node
 // solver's tolerance: 1e-9 TU). (A start with half its nodes a period off is no test:
 // those nodes start on the branch's bound, physically elsewhere, and the solve ends on
 // another extremal, 5.44 TU.)
+namespace {
+
+/// The 16-node flyby solved with periodic controls, and the lower bound of the branch
+/// that holds its middle node's control (a fixed branch's, ps_nlp).
+struct periodic_flyby {
+    opt::ps_settings s;
+    opt::ps_problem problem = opt::earth_mars_flyby();
+    opt::ps_result periodic;
+    double bottom = 0.0;
+    periodic_flyby()
+    {
+        s.nodes = 16;
+        s.periodic_controls = true;
+        periodic = opt::solve_pseudospectral(problem, s);
+        const double lo = -0.5 * M_PI;
+        bottom = lo + std::floor((periodic.phases[0].controls(8, 0) - lo) / M_PI) * M_PI;
+    }
+};
+
+} // namespace
+
 TEST(pseudospectral, a_fixed_branch_phase_stays_on_its_warm_starts_branch)
 {
-    opt::ps_settings s;
-    s.nodes = 16;
-    s.periodic_controls = true;
-    auto problem = opt::earth_mars_flyby();
-    const auto periodic = opt::solve_pseudospectral(problem, s);
+    periodic_flyby f;
+    auto& [s, problem, periodic, branch_bottom] = f;
     ASSERT_EQ(periodic.status, "Solve_Succeeded");
     auto shifted = periodic;
-    const double lo = -0.5 * M_PI;
-    const double branch = std::floor((periodic.phases[0].controls(8, 0) - lo) / M_PI); // the middle node's
     shifted.phases[0].controls.array() += M_PI;
     problem.phases[0].fixed_branch = true;
     const auto fixed = opt::solve_pseudospectral(problem, s, &shifted);
     ASSERT_EQ(fixed.status, "Solve_Succeeded");
     EXPECT_NEAR(fixed.objective, periodic.objective, 1e-9);
     EXPECT_LE(fixed.branch_overshoot, opt::fixed_branch_margin);
-    const double bottom = lo + (branch + 1.0) * M_PI;
+    const double bottom = branch_bottom + M_PI;
     EXPECT_GE(fixed.phases[0].controls.minCoeff(), bottom - 1e-7) << "on the shifted branch's bounds";
     EXPECT_LE(fixed.phases[0].controls.maxCoeff(), bottom + M_PI + 1e-7);
     EXPECT_NE(opt::to_solution(problem, s, fixed).producer.find("one branch"), std::string::npos);
@@ -365,15 +381,10 @@ TEST(pseudospectral, a_fixed_branch_phase_stays_on_its_warm_starts_branch)
 // fixed branch and is refused without one.
 TEST(pseudospectral, held_end_controls_sit_on_their_branchs_nearest_bound)
 {
-    opt::ps_settings s;
-    s.nodes = 16;
-    s.periodic_controls = true;
-    auto problem = opt::earth_mars_flyby();
-    const auto periodic = opt::solve_pseudospectral(problem, s);
+    periodic_flyby f;
+    auto& [s, problem, periodic, bottom] = f;
     ASSERT_EQ(periodic.status, "Solve_Succeeded");
     const auto& u0 = periodic.phases[0].controls;
-    const double lo = -0.5 * M_PI;
-    const double bottom = lo + std::floor((u0(8, 0) - lo) / M_PI) * M_PI; // the middle node's branch
     const auto nearest = [&](double u) { return std::abs(u - bottom) <= std::abs(u - bottom - M_PI) ? bottom : bottom + M_PI; };
     problem.phases[0].hold_first_control = true;
     problem.phases[0].hold_last_control = true;
