@@ -178,9 +178,7 @@ void mark_fixed_branches(ps_problem& meshed_problem, const std::vector<std::vect
         for (std::size_t k = 0; k < knots[p].size(); ++k)
             if (is_wrap(knots[p][k])) {
                 meshed_problem.phases[first + k].fixed_branch = true;
-                meshed_problem.phases[first + k].hold_last_control = true;
                 meshed_problem.phases[first + k + 1].fixed_branch = true;
-                meshed_problem.phases[first + k + 1].hold_first_control = true;
             }
         first += knots[p].size() + 1;
     }
