@@ -251,6 +251,36 @@ TEST(pseudospectral, node_refinement_resolves_every_segment_of_the_rendezvous_me
         << "a one-phase solution for the four-segment problem";
 }
 
+// NOTE: the guard on re-solves of a refined mesh (wrap knots, primer brackets):
+// Solve_Succeeded and no worse than the current objective by more than
+// wrap_objective_tolerance of it. The two measured cases it was set between: the same
+// optimum, 5.4e-9 of the total time lower (kept), and another local optimum, 2.8e-6
+// higher (not kept); and a better point at IPOPT's acceptable level is not kept either.
+TEST(fixed_mesh, a_re_solve_is_adopted_only_when_it_succeeds_no_worse_than_the_guard)
+{
+    opt::ps_result current, next;
+    current.status = next.status = "Solve_Succeeded";
+    current.objective = 13.4119569223;
+    const double tol = opt::wrap_objective_tolerance * current.objective;
+    next.objective = 13.4119568498; // -5.4e-9 of it
+    EXPECT_TRUE(opt::adoptable(next, current));
+    next.objective = current.objective + 2.8e-6 * current.objective;
+    EXPECT_FALSE(opt::adoptable(next, current)) << "another local optimum";
+    next.objective = current.objective + 0.5 * tol;
+    EXPECT_TRUE(opt::adoptable(next, current)) << "within the discretisation error";
+    next.objective = current.objective + 2.0 * tol;
+    EXPECT_FALSE(opt::adoptable(next, current));
+    next.objective = current.objective - 1e-3;
+    next.status = "Solved_To_Acceptable_Level";
+    EXPECT_FALSE(opt::adoptable(next, current)) << "only Solve_Succeeded";
+    current.objective = -current.objective; // the guard is relative to |objective|
+    next.status = "Solve_Succeeded";
+    next.objective = current.objective + 0.5 * tol;
+    EXPECT_TRUE(opt::adoptable(next, current));
+    next.objective = current.objective + 2.0 * tol;
+    EXPECT_FALSE(opt::adoptable(next, current));
+}
+
 TEST(pseudospectral, meshed_rejects_fractions_outside_the_phase_or_unordered)
 {
     const auto base = opt::earth_mars_flyby();

@@ -41,25 +41,6 @@ constexpr double wrap_merge_fraction = 1e-4;
 // 4.7e-2.
 constexpr double wrap_min_authority = 1e-3;
 
-// NOTE: a wrap re-solve whose objective is worse than the solution it would replace
-// by more than this fraction of |objective| is not kept (see its use). Measured on the
-// double rendezvous with a free stay (20 nodes, brackets): at beta = 0.300124975861 the
-// wrap knots took the total time from 13.4119569223 to 13.4119568498 TU (-5.4e-9 of it,
-// the same optimum), at 0.300124977110 from 13.4119569109 to 13.4119945649 TU (+2.8e-6,
-// another local optimum); 1e-7 is about their geometric mean (18x and 28x from each).
-constexpr double wrap_objective_tolerance = 1e-7;
-
-/// Whether re-solve @p next on a refined mesh may replace @p current: it ended in
-/// Solve_Succeeded and its objective is no worse by more than wrap_objective_tolerance
-/// of |current's|. A knot that refines the mesh (a wrap knot, a primer bracket) must
-/// not move the optimum by more than the discretisation error; worse by more, the
-/// re-solve fell into another local optimum.
-bool adoptable(const ps_result& next, const ps_result& current)
-{
-    const bool worse = next.objective - current.objective > wrap_objective_tolerance * std::abs(current.objective);
-    return next.status == "Solve_Succeeded" && !worse;
-}
-
 // IPOPT mu_init for the primer-bracket solve (see its use).
 constexpr double primer_bracket_mu_init = 1e-9;
 
@@ -646,6 +627,12 @@ void add_late_wrap_knots(const model& m, const ps_problem& problem, const ps_set
 }
 
 } // namespace
+
+bool adoptable(const ps_result& next, const ps_result& current)
+{
+    const bool worse = next.objective - current.objective > wrap_objective_tolerance * std::abs(current.objective);
+    return next.status == "Solve_Succeeded" && !worse;
+}
 
 fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_settings& settings,
                                         const fixed_mesh_settings& mesh, const ps_result* coarse_warm)

@@ -133,6 +133,21 @@ struct fixed_mesh_solution {
     std::optional<knot_move> primer_pass;
 };
 
+// NOTE: a wrap re-solve whose objective is worse than the solution it would replace
+// by more than this fraction of |objective| is not kept (see its use). Measured on the
+// double rendezvous with a free stay (20 nodes, brackets): at beta = 0.300124975861 the
+// wrap knots took the total time from 13.4119569223 to 13.4119568498 TU (-5.4e-9 of it,
+// the same optimum), at 0.300124977110 from 13.4119569109 to 13.4119945649 TU (+2.8e-6,
+// another local optimum); 1e-7 is about their geometric mean (18x and 28x from each).
+inline constexpr double wrap_objective_tolerance = 1e-7;
+
+/// Whether re-solve @p next on a refined mesh may replace @p current: it ended in
+/// Solve_Succeeded and its objective is no worse by more than wrap_objective_tolerance
+/// of |current's|. A knot that refines the mesh (a wrap knot, a primer bracket) must
+/// not move the optimum by more than the discretisation error; worse by more, the
+/// re-solve fell into another local optimum.
+[[nodiscard]] bool adoptable(const ps_result& next, const ps_result& current);
+
 /// Solves @p problem on a fixed mesh (see the file comment); settings.nodes is the
 /// first node count per segment. @p coarse_warm, when given, starts the coarse
 /// solve. A failed solve is a result (result.converged = false), never thrown.
