@@ -77,6 +77,14 @@ std::pair<double, double> span_of(const std::vector<ps_phase_result>& segs)
     return {segs.front().time(0), segs.back().time(segs.back().time.size() - 1)};
 }
 
+/// The index, in @p segs (consecutive), of the segment whose span holds @p t.
+std::size_t segment_holding(const std::vector<ps_phase_result>& segs, double t)
+{
+    std::size_t j = 0;
+    while (j + 1 < segs.size() && t > segs[j].time(segs[j].time.size() - 1)) ++j;
+    return j;
+}
+
 /// States and controls (by interpolate_phase) and, when the segments have them,
 /// costates (barycentric Lagrange of states and costates) of consecutive segments
 /// @p segs at @p times, each time interpolated in the segment that holds it.
@@ -99,8 +107,7 @@ ps_phase_result sample_segments(const std::vector<ps_phase_result>& segs, const 
         for (const auto& seg : segs) with_costates.push_back(states_and_costates(seg));
     }
     for (Eigen::Index k = 0; k < times.size(); ++k) {
-        std::size_t j = 0;
-        while (j + 1 < segs.size() && times(k) > segs[j].time(segs[j].time.size() - 1)) ++j;
+        const std::size_t j = segment_holding(segs, times(k));
         const Eigen::VectorXd at = Eigen::VectorXd::Constant(1, times(k));
         const auto v = interpolate_phase(segs[j], at);
         out.states.row(k) = v.states.row(0);
@@ -138,6 +145,36 @@ ps_result remesh(const ps_result& old, const std::vector<std::vector<double>>& o
     std::size_t segments = 0;
     for (const auto& k : knots) segments += k.size() + 1;
     return remesh(old, old_fractions, knots, std::vector<int>(segments, nodes));
+}
+
+/// The wrap crossings of @p segs (consecutive, spanning [t0, tf]) more than
+/// wrap_merge_fraction of the span inside it, where the control's authority is at
+/// least wrap_min_authority of the phase's largest: where wrap knots go.
+std::vector<double> wrap_knot_crossings(const model& m, const std::vector<ps_phase_result>& segs, double t0, double tf)
+{
+    const double margin = wrap_merge_fraction * (tf - t0);
+    const auto crossings = wrap_crossings(m, segs, t0 + margin, tf - margin);
+    const auto authority = authority_fractions(m, segs, crossings);
+    std::vector<double> out;
+    for (std::size_t i = 0; i < crossings.size(); ++i)
+        if (authority[i] >= wrap_min_authority) out.push_back(crossings[i]);
+    return out;
+}
+
+/// Moves wrap knot @p w to the wrap crossing of @p segs (spanning [t0, tf]) nearest it
+/// within switch_search_half_width of the span; returns the move as a fraction of the
+/// span (0 when there is none, and @p w stays).
+double move_to_crossing(const model& m, const std::vector<ps_phase_result>& segs, double t0, double tf, double& w)
+{
+    const double hw = switch_search_half_width * (tf - t0);
+    const auto found = wrap_crossings(m, segs, std::max(t0, w - hw), std::min(tf, w + hw));
+    if (found.empty()) return 0.0;
+    const double to = *std::min_element(found.begin(), found.end(), [&](double a, double b) {
+        return std::abs(a - w) < std::abs(b - w);
+    });
+    const double move = std::abs(to - w) / (tf - t0);
+    w = to;
+    return move;
 }
 
 /// A segment's branch marks carried to the segment that replaces it on a new mesh.
@@ -504,14 +541,6 @@ void add_primer_brackets(const model& m, const ps_problem& problem, const ps_set
     if (out.primer_pass->kept) state = {std::move(problem_b), std::move(next), std::move(fractions_b)};
 }
 
-/// The index, in @p segs (consecutive), of the segment whose span holds @p t.
-std::size_t segment_holding(const std::vector<ps_phase_result>& segs, double t)
-{
-    std::size_t j = 0;
-    while (j + 1 < segs.size() && t > segs[j].time(segs[j].time.size() - 1)) ++j;
-    return j;
-}
-
 /// The wrap knots of fixed_mesh_settings::wrap_after_refinement on @p state (refined,
 /// its primer brackets solved): a knot at each wrap crossing of the last solution's
 /// costates that lies in a segment of free controls, the segment split there into two
@@ -531,18 +560,15 @@ void add_late_wrap_knots(const model& m, const ps_problem& problem, const ps_set
     for (std::size_t p = 0; p < base_fractions.size(); ++p) {
         const auto segs = phase_segments(base_result, base_fractions, p);
         const auto [t0, tf] = span_of(segs);
-        const double margin = wrap_merge_fraction * (tf - t0);
-        const auto crossings = wrap_crossings(m, segs, t0 + margin, tf - margin);
-        const auto authority = authority_fractions(m, segs, crossings);
         std::vector<bool> split(segs.size(), false);
-        for (std::size_t i = 0; i < crossings.size(); ++i) {
-            const auto s = segment_holding(segs, crossings[i]);
+        for (const double c : wrap_knot_crossings(m, segs, t0, tf)) {
+            const auto s = segment_holding(segs, c);
             const auto& spec = base_problem.phases[first + s];
             // NOTE: one knot per segment, none in a steering-line segment (its law passes
             // edge-on by itself) or next to a knot already on a branch.
-            if (authority[i] < wrap_min_authority || spec.steering || spec.fixed_branch || split[s]) continue;
+            if (spec.steering || spec.fixed_branch || split[s]) continue;
             split[s] = true;
-            wraps[p].push_back(crossings[i]);
+            wraps[p].push_back(c);
             any = true;
         }
         first += segs.size();
@@ -563,6 +589,7 @@ void add_late_wrap_knots(const model& m, const ps_problem& problem, const ps_set
             edges.insert(edges.end(), k->begin(), k->end());
             edges.push_back(tf);
             const auto is_wrap = [&](double t) { return std::find(wraps[p].begin(), wraps[p].end(), t) != wraps[p].end(); };
+            const auto last_segs = phase_segments(state.result, state.fractions, p);
             for (std::size_t s = 0; s + 1 < edges.size(); ++s) {
                 const double a = edges[s], b = edges[s + 1];
                 const auto bs = segment_holding(base_segs, 0.5 * (a + b));
@@ -577,8 +604,7 @@ void add_late_wrap_knots(const model& m, const ps_problem& problem, const ps_set
                 }
                 if (spec.steering) {
                     // The line as last solved (its held slopes unchanged).
-                    const auto cs = phase_segments(state.result, state.fractions, p);
-                    const auto& solved = cs[segment_holding(cs, 0.5 * (a + b))];
+                    const auto& solved = last_segs[segment_holding(last_segs, 0.5 * (a + b))];
                     if (solved.line_value.size() == spec.steering->value.size()) spec.steering->value = solved.line_value;
                 }
                 nodes.push_back(spec.nodes > 0 ? spec.nodes : settings.nodes);
@@ -611,16 +637,7 @@ void add_late_wrap_knots(const model& m, const ps_problem& problem, const ps_set
         for (std::size_t p = 0; p < wraps.size(); ++p) {
             const auto segs = phase_segments(state.result, state.fractions, p);
             const auto [t0, tf] = span_of(segs);
-            for (double& w : wraps[p]) {
-                const double hw = switch_search_half_width * (tf - t0);
-                const auto found = wrap_crossings(m, segs, std::max(t0, w - hw), std::min(tf, w + hw));
-                if (found.empty()) continue;
-                const double to = *std::min_element(found.begin(), found.end(), [&](double x, double y) {
-                    return std::abs(x - w) < std::abs(y - w);
-                });
-                move = std::max(move, std::abs(to - w) / (tf - t0));
-                w = to;
-            }
+            for (double& w : wraps[p]) move = std::max(move, move_to_crossing(m, segs, t0, tf, w));
         }
         if (move <= mesh.wrap_move_tolerance) return;
     }
@@ -732,25 +749,11 @@ fixed_mesh_solution solve_on_fixed_mesh(const ps_problem& problem, const ps_sett
             const auto segs = phase_segments(first, out.fractions, p);
             const auto [t0, tf] = span_of(segs);
             if (pass == 0) {
-                const double margin = wrap_merge_fraction * (tf - t0);
-                const auto crossings = wrap_crossings(*m, segs, t0 + margin, tf - margin);
-                const auto authority = authority_fractions(*m, segs, crossings);
-                moved[p].clear();
-                for (std::size_t i = 0; i < crossings.size(); ++i)
-                    if (authority[i] >= wrap_min_authority) moved[p].push_back(crossings[i]);
+                moved[p] = wrap_knot_crossings(*m, segs, t0, tf);
                 if (!moved[p].empty()) largest = 1.0;
             }
-            for (std::size_t i = 0; pass > 0 && i < moved[p].size(); ++i) {
-                double& w = moved[p][i];
-                const double hw = switch_search_half_width * (tf - t0);
-                const auto found = wrap_crossings(*m, segs, std::max(t0, w - hw), std::min(tf, w + hw));
-                if (found.empty()) continue;
-                const double to = *std::min_element(found.begin(), found.end(), [&](double a, double b) {
-                    return std::abs(a - w) < std::abs(b - w);
-                });
-                largest = std::max(largest, std::abs(to - w) / (tf - t0));
-                w = to;
-            }
+            for (std::size_t i = 0; pass > 0 && i < moved[p].size(); ++i)
+                largest = std::max(largest, move_to_crossing(*m, segs, t0, tf, moved[p][i]));
             auto k = merged_knots(settled[p], moved[p], t0, tf);
             if (!k) {
                 wrapped = false; // two knots within wrap_merge_fraction: no further mesh

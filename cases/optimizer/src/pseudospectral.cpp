@@ -1226,12 +1226,11 @@ solution to_solution(const ps_problem& problem, const ps_settings& settings, con
     sol.producer = producer_text(settings, result.status, nodes,
                                  std::any_of(problem.phases.begin(), problem.phases.end(),
                                              [](const ps_phase& ph) { return ph.fixed_branch; }));
-    std::vector<std::size_t> lines;
-    for (std::size_t p = 0; p < problem.phases.size(); ++p)
+    std::vector<std::size_t> lines, held;
+    for (std::size_t p = 0; p < problem.phases.size(); ++p) {
         if (problem.phases[p].steering) lines.push_back(p);
-    std::vector<std::size_t> held;
-    for (std::size_t p = 0; p < problem.phases.size(); ++p)
         if (problem.phases[p].hold_first_control || problem.phases[p].hold_last_control) held.push_back(p);
+    }
     if (!held.empty())
         sol.producer += fmt::format("; phase {}: the controls at a wrap knot held on their branch's bound (edge-on)",
                                     fmt::join(held, ", "));
