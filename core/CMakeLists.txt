@@ -1,4 +1,5 @@
 add_library(ocpaudit_core
+  src/body.cpp
   src/solution.cpp
   src/input_error.cpp
   src/lgl.cpp
