@@ -1,6 +1,7 @@
 add_library(ocpaudit_core
   src/body.cpp
   src/solution.cpp
+  src/validate_solution.cpp
   src/input_error.cpp
   src/lgl.cpp
   src/model_registry.cpp

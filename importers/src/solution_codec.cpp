@@ -23,7 +23,7 @@ json encode_doubles(const double* data, Eigen::Index count)
 
 json encode_vector(const Eigen::VectorXd& v)
 {
-    return encode_doubles(v.data(), v.size());
+    return {{"size", v.size()}, {"data", encode_doubles(v.data(), v.size())}};
 }
 
 json encode_matrix(const Eigen::MatrixXd& m)
@@ -61,19 +61,22 @@ const json::binary_t& checked_doubles(const json& j, Eigen::Index count)
     return raw;
 }
 
-Eigen::VectorXd decode_vector(const json& j, Eigen::Index n)
+// NOTE: the sizes are only bounded, never compared with each other: the
+// reader sends raw data, and a states matrix whose rows differ from the
+// times is the file's defect, which validate_solution reports in the parent.
+Eigen::VectorXd decode_vector(const json& j, long limit)
 {
-    const auto& raw = checked_doubles(j, n);
+    const auto n = checked_count(j, "size", limit);
+    const auto& raw = checked_doubles(j.at("data"), n);
     Eigen::VectorXd v(n);
     if (n != 0) std::memcpy(v.data(), raw.data(), raw.size());
     return v;
 }
 
-Eigen::MatrixXd decode_matrix(const json& j, Eigen::Index rows, const read_limits& limits)
+Eigen::MatrixXd decode_matrix(const json& j, const read_limits& limits)
 {
     const auto r = checked_count(j, "rows", limits.max_nodes);
     const auto c = checked_count(j, "cols", limits.max_components);
-    if (r != rows) malformed(fmt::format("a matrix has {} rows, expected {}", r, rows));
     const auto& raw = checked_doubles(j.at("data"), r * c);
     Eigen::MatrixXd m(r, c);
     if (m.size() != 0) std::memcpy(m.data(), raw.data(), raw.size());
@@ -87,6 +90,18 @@ std::optional<T> decode_optional(const json& j, F decode)
     return decode(j);
 }
 
+json encode_names(const std::optional<std::vector<std::string>>& names)
+{
+    return names ? json(*names) : json(nullptr);
+}
+
+std::optional<std::vector<std::string>> decode_names(const json& j)
+{
+    if (j.is_null()) return std::nullopt;
+    if (!j.is_array()) malformed("component names are not a list");
+    return j.get<std::vector<std::string>>();
+}
+
 } // namespace
 
 std::string encode_solution(const solution& sol)
@@ -94,19 +109,21 @@ std::string encode_solution(const solution& sol)
     json phases = json::array();
     for (const auto& p : sol.phases) {
         phases.push_back({{"name", p.name},
-                          {"nodes", p.time.size()},
                           {"time", encode_vector(p.time)},
                           {"states", encode_matrix(p.states)},
                           {"controls", encode_matrix(p.controls)},
                           {"costates", encode_optional(p.costates, encode_matrix)},
                           {"hamiltonian", encode_optional(p.hamiltonian, encode_vector)},
-                          {"control_multipliers", encode_optional(p.control_multipliers, encode_matrix)}});
+                          {"control_multipliers", encode_optional(p.control_multipliers, encode_matrix)},
+                          {"state_names", encode_names(p.names.states)},
+                          {"control_names", encode_names(p.names.controls)},
+                          {"costate_names", encode_names(p.names.costates)},
+                          {"control_multiplier_names", encode_names(p.names.control_multipliers)}});
     }
     json knots = json::array();
     for (const auto& k : sol.knots) {
         knots.push_back({{"kind", to_string(k.kind)},
                          {"body", k.body},
-                         {"delta_v_size", k.delta_v ? k.delta_v->size() : 0},
                          {"delta_v", encode_optional(k.delta_v, encode_vector)}});
     }
     const json j{{"source", sol.source},   {"format_version", sol.format_version},
@@ -132,35 +149,37 @@ solution decode_solution(const std::string& data, const read_limits& limits)
         sol.parameters = j.at("parameters").get<std::map<std::string, double>>();
 
         const auto& phases = j.at("phases");
-        if (!phases.is_array() || phases.empty() || phases.size() > static_cast<std::size_t>(limits.max_phases))
-            malformed("the phase list is empty, not a list or longer than the limit");
+        if (!phases.is_array() || phases.size() > static_cast<std::size_t>(limits.max_phases))
+            malformed("the phase list is not a list or longer than the limit");
         for (const auto& jp : phases) {
             phase p;
             p.name = jp.at("name").get<std::string>();
-            const auto n = checked_count(jp, "nodes", limits.max_nodes);
-            p.time = decode_vector(jp.at("time"), n);
-            p.states = decode_matrix(jp.at("states"), n, limits);
-            p.controls = decode_matrix(jp.at("controls"), n, limits);
-            const auto matrix = [&](const json& m) { return decode_matrix(m, n, limits); };
-            const auto vector = [&](const json& v) { return decode_vector(v, n); };
+            const auto matrix = [&](const json& m) { return decode_matrix(m, limits); };
+            const auto vector = [&](const json& v) { return decode_vector(v, limits.max_nodes); };
+            p.time = vector(jp.at("time"));
+            p.states = matrix(jp.at("states"));
+            p.controls = matrix(jp.at("controls"));
             p.costates = decode_optional<Eigen::MatrixXd>(jp.at("costates"), matrix);
             p.hamiltonian = decode_optional<Eigen::VectorXd>(jp.at("hamiltonian"), vector);
             p.control_multipliers = decode_optional<Eigen::MatrixXd>(jp.at("control_multipliers"), matrix);
+            p.names.states = decode_names(jp.at("state_names"));
+            p.names.controls = decode_names(jp.at("control_names"));
+            p.names.costates = decode_names(jp.at("costate_names"));
+            p.names.control_multipliers = decode_names(jp.at("control_multiplier_names"));
             sol.phases.push_back(std::move(p));
         }
 
         const auto& knots = j.at("knots");
-        if (!knots.is_array() || knots.size() != sol.phases.size() - 1)
-            malformed("the knot count is not the phase count minus one");
+        if (!knots.is_array() || knots.size() > static_cast<std::size_t>(limits.max_phases))
+            malformed("the knot list is not a list or longer than the limit");
         for (const auto& jk : knots) {
             knot k;
             const auto kind = knot_kind_from_string(jk.at("kind").get<std::string>());
             if (!kind) malformed("unknown knot kind");
             k.kind = *kind;
             k.body = jk.at("body").get<std::string>();
-            const auto size = checked_count(jk, "delta_v_size", limits.max_components);
-            k.delta_v = decode_optional<Eigen::VectorXd>(jk.at("delta_v"),
-                                                         [&](const json& v) { return decode_vector(v, size); });
+            k.delta_v = decode_optional<Eigen::VectorXd>(
+                jk.at("delta_v"), [&](const json& v) { return decode_vector(v, limits.max_components); });
             sol.knots.push_back(std::move(k));
         }
         return sol;

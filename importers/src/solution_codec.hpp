@@ -14,7 +14,9 @@ namespace ocpaudit::detail {
 [[nodiscard]] std::string encode_solution(const solution& sol);
 
 /// Rebuilds a solution, trusting nothing: every count and size is checked
-/// against @p limits and against the others before anything is allocated.
+/// against @p limits, and each byte string against its declared size, before
+/// anything is allocated. The result is raw, as the reader sent it: sizes are
+/// not compared with one another (validate_solution does that, in the parent).
 /// @throws std::invalid_argument saying what is wrong with @p bytes.
 [[nodiscard]] solution decode_solution(const std::string& bytes, const read_limits& limits);
 

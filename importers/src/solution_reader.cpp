@@ -5,7 +5,7 @@
 #include "solution_codec.hpp"
 
 #include "ocpaudit/core/input_error.hpp"
-#include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/core/validate_solution.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -29,7 +29,6 @@ namespace {
 
 using detail::hdf5_handle;
 
-constexpr int supported_format_version = 1;
 constexpr const char* format_tag = "ocpaudit-solution";
 
 // NOTE: bounds for metadata that read_limits does not cover. A real file has
@@ -43,18 +42,18 @@ constexpr std::size_t max_index_digits = 19;
 /// Members listed in a message about a group's names.
 constexpr std::size_t max_listed_members = 10;
 
-/// Shape of a dataset: rank 1 (N) or rank 2 (N, columns). An expected extent
-/// of 0 stands for "any" (the node count of `time`, which sets N).
+/// The rank of a dataset and its shape in the layout's notation, e.g. rank 2
+/// "(N,nx)": what the reader must know to read it into a vector or a matrix.
+/// The extents themselves are validate_solution's (validate_solution.hpp).
 struct shape {
     int rank = 1;
-    std::array<hsize_t, 2> extent{0, 0};
+    const char* notation = "(N)";
 };
 
-std::string to_string(const shape& s, bool any_as_n = true)
+std::string extents_text(int rank, const std::array<hsize_t, H5S_MAX_RANK>& dims)
 {
-    const auto one = [&](hsize_t e) { return e == 0 && any_as_n ? std::string("N") : std::to_string(e); };
-    return s.rank == 1 ? fmt::format("({})", one(s.extent[0]))
-                       : fmt::format("({},{})", one(s.extent[0]), one(s.extent[1]));
+    std::vector<hsize_t> extents(dims.begin(), dims.begin() + rank);
+    return fmt::format("({})", fmt::join(extents, ","));
 }
 
 std::string join_path(const std::string& parent, const std::string& name)
@@ -160,7 +159,6 @@ public:
 
         const auto phases = open_object(root.get(), "/", "phases", H5I_GROUP);
         const auto names = members(phases.get(), "/phases", static_cast<hsize_t>(m_limits.max_phases), "max_phases");
-        if (names.empty()) fail("/phases", "no phases", "at least one phase group /phases/0");
         check_contiguous(names, "/phases", "phase");
         for (std::size_t k = 0; k < names.size(); ++k) sol.phases.push_back(read_phase(phases.get(), k));
 
@@ -172,7 +170,6 @@ private:
     std::string m_path;
     read_limits m_limits;
     hdf5_handle m_file;
-    std::unique_ptr<model> m_model;
 
     [[noreturn]] void fail(const std::string& piece, const std::string& found, const std::string& expected) const
     {
@@ -343,25 +340,17 @@ private:
             long long value = 0;
             if (H5Aread(version->get(), H5T_NATIVE_LLONG, &value) < 0)
                 fail("/@format_version", unreadable("integer"), "the integer 1");
-            if (value != supported_format_version)
-                fail("/@format_version", fmt::format("{} (unsupported format version)", value),
-                     fmt::format("{}, the version this reader supports", supported_format_version));
+            // NOTE: checked here already, not only by validate_solution, so that a
+            // later version's file is refused by its version before its layout.
+            check_format_version(value, m_path + ": /@format_version");
             sol.format_version = static_cast<int>(value);
         }
 
         sol.model = *read_string(root, "/", "model", true, "a string naming the dynamics model");
         const auto cost_text = *read_string(root, "/", "cost", true, "'minimum-time' or 'mayer'");
-        const auto cost = cost_kind_from_string(cost_text);
-        if (!cost) fail("/@cost", fmt::format("'{}'", cost_text), "'minimum-time' or 'mayer'");
-        sol.cost = *cost;
+        sol.cost = parse_cost_kind(cost_text, m_path + ": /@cost");
         sol.producer = read_string(root, "/", "producer", false, "a free-text string").value_or("");
-
         sol.parameters = read_parameters(root);
-        try {
-            m_model = make_model(sol.model, sol.parameters);
-        } catch (const input_error& e) {
-            throw input_error(m_path + ": " + e.what());
-        }
     }
 
     std::map<std::string, double> read_parameters(hid_t root) const
@@ -385,14 +374,20 @@ private:
         return parameters;
     }
 
-    enum class names_rule { none, required, if_present };
+    /// A dataset's values and, when asked for, its `@names` (nullopt when it has none).
+    struct dataset_values {
+        Eigen::MatrixXd values;
+        std::optional<std::vector<std::string>> names;
+    };
 
-    /// Reads a float64 dataset of @p expected shape into an N x columns matrix,
-    /// checking everything about it before the data is allocated and read.
-    Eigen::MatrixXd read_dataset(hid_t group, const std::string& group_path, const char* name, const shape& expected,
-                                 const std::array<hsize_t, 2>& limit, const std::array<const char*, 2>& limit_name,
-                                 names_rule rule = names_rule::none,
-                                 const std::vector<std::string>* names = nullptr) const
+    /// Reads a float dataset of rank @p expected.rank into a rows x columns
+    /// matrix (a vector: one column), checking what reading it safely needs
+    /// (in this file, floating point, a simple dataspace of that rank, extents
+    /// within @p limit) before the data is allocated and read. Its extents and
+    /// values are validate_solution's to judge.
+    dataset_values read_dataset(hid_t group, const std::string& group_path, const char* name, const shape& expected,
+                                const std::array<hsize_t, 2>& limit, const std::array<const char*, 2>& limit_name,
+                                bool with_names = false) const
     {
         const auto piece = join_path(group_path, name);
         const auto dataset = open_object(group, group_path, name, H5I_DATASET);
@@ -408,39 +403,30 @@ private:
 
         const hdf5_handle space(H5Dget_space(dataset.get()), H5Sclose);
         if (!space) fail(piece, unreadable("dataspace"), "a simple dataspace");
-        const auto expected_text = fmt::format("rank {} {}", expected.rank, to_string(expected));
+        const auto expected_text = fmt::format("rank {} {}", expected.rank, expected.notation);
         if (H5Sget_simple_extent_type(space.get()) != H5S_SIMPLE) fail(piece, "a scalar or empty dataspace", expected_text);
         const int rank = H5Sget_simple_extent_ndims(space.get());
         if (rank < 0 || rank > H5S_MAX_RANK) fail(piece, unreadable("dataspace"), expected_text);
         std::array<hsize_t, H5S_MAX_RANK> dims{};
         if (H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0) fail(piece, unreadable("dataspace"), expected_text);
-        shape found{rank, {dims[0], rank > 1 ? dims[1] : 0}};
-        if (rank != expected.rank) {
-            std::vector<hsize_t> extents(dims.begin(), dims.begin() + rank);
-            fail(piece, fmt::format("rank {} ({})", rank, fmt::join(extents, ",")), expected_text);
-        }
+        if (rank != expected.rank) fail(piece, fmt::format("rank {} {}", rank, extents_text(rank, dims)), expected_text);
         for (int d = 0; d < rank; ++d) {
             if (dims[d] > limit[d])
-                fail(piece, to_string(found, false), fmt::format("at most {} {}", limit[d], limit_name[d]));
+                fail(piece, extents_text(rank, dims), fmt::format("at most {} {}", limit[d], limit_name[d]));
         }
-        for (int d = 0; d < rank; ++d) {
-            if (expected.extent[d] != 0 && dims[d] != expected.extent[d]) fail(piece, to_string(found, false), to_string(expected));
+        dataset_values out;
+        if (with_names) {
+            const auto text = read_string(dataset.get(), piece, "names", false, "comma-separated component names");
+            if (text) out.names = split_names(*text);
         }
-        if (rule != names_rule::none) check_names(dataset.get(), piece, rule, *names);
 
         const auto rows = static_cast<Eigen::Index>(dims[0]);
         const auto cols = rank > 1 ? static_cast<Eigen::Index>(dims[1]) : Eigen::Index{1};
         Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> data(rows, cols);
         if (data.size() > 0 && H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
             fail(piece, unreadable("data"), "readable float64 data");
-        for (Eigen::Index i = 0; i < rows; ++i) {
-            for (Eigen::Index j = 0; j < cols; ++j) {
-                if (std::isfinite(data(i, j))) continue;
-                fail(rank == 1 ? fmt::format("{}[{}]", piece, i) : fmt::format("{}[{},{}]", piece, i, j),
-                     fmt::format("{}", data(i, j)), "a finite number");
-            }
-        }
-        return data;
+        out.values = data;
+        return out;
     }
 
     /// Data of the solution must live in this file.
@@ -458,84 +444,62 @@ private:
                  "data stored in this file");
     }
 
-    void check_names(hid_t dataset, const std::string& piece, names_rule rule, const std::vector<std::string>& names) const
-    {
-        const auto wanted = fmt::format("'{}' (model {}, in this order)", fmt::join(names, ","), m_model->id());
-        const auto text = read_string(dataset, piece, "names", rule == names_rule::required, wanted.c_str());
-        if (!text) return;
-        if (split_names(*text) != names) fail(attribute_path(piece, "names"), fmt::format("'{}'", *text), wanted);
-    }
-
     phase read_phase(hid_t phases, std::size_t k) const
     {
         const auto name = std::to_string(k);
         const auto path = join_path("/phases", name);
         const auto group = open_object(phases, "/phases", name.c_str(), H5I_GROUP);
         const auto g = group.get();
-        const auto nodes = static_cast<hsize_t>(m_limits.max_nodes);
-        const auto components = static_cast<hsize_t>(m_limits.max_components);
-        const std::array<hsize_t, 2> limit{nodes, components};
+        const std::array<hsize_t, 2> limit{static_cast<hsize_t>(m_limits.max_nodes),
+                                           static_cast<hsize_t>(m_limits.max_components)};
         const std::array<const char*, 2> limit_name{"nodes (read_limits::max_nodes)",
                                                     "columns (read_limits::max_components)"};
-        const auto nx = static_cast<hsize_t>(m_model->nx());
-        const auto nu = static_cast<hsize_t>(m_model->nu());
+        const auto member = [&](const char* member_name) { return has_link(g, join_path(path, member_name), member_name); };
 
         phase p;
         p.name = read_string(g, path, "name", false, "a string").value_or("");
-        p.time = read_dataset(g, path, "time", shape{1, {0, 0}}, limit, limit_name).col(0);
-        const auto n = static_cast<hsize_t>(p.time.size());
-        const auto time_path = join_path(path, "time");
-        if (n < 2) fail(time_path, fmt::format("{} node(s)", n), "at least 2 nodes");
-        for (Eigen::Index i = 1; i < p.time.size(); ++i) {
-            if (!(p.time(i) > p.time(i - 1)))
-                fail(fmt::format("{}[{}]", time_path, i), fmt::format("{} after {}", p.time(i), p.time(i - 1)),
-                     "strictly increasing times");
+        p.time = read_dataset(g, path, "time", shape{1, "(N)"}, limit, limit_name).values.col(0);
+        auto states = read_dataset(g, path, "states", shape{2, "(N,nx)"}, limit, limit_name, true);
+        p.states = std::move(states.values);
+        p.names.states = std::move(states.names);
+        auto controls = read_dataset(g, path, "controls", shape{2, "(N,nu)"}, limit, limit_name, true);
+        p.controls = std::move(controls.values);
+        p.names.controls = std::move(controls.names);
+        if (member("costates")) {
+            auto costates = read_dataset(g, path, "costates", shape{2, "(N,nx)"}, limit, limit_name, true);
+            p.costates = std::move(costates.values);
+            p.names.costates = std::move(costates.names);
         }
-        p.states = read_dataset(g, path, "states", shape{2, {n, nx}}, limit, limit_name, names_rule::required,
-                                &m_model->state_names());
-        p.controls = read_dataset(g, path, "controls", shape{2, {n, nu}}, limit, limit_name, names_rule::required,
-                                  &m_model->control_names());
-        if (has_link(g, join_path(path, "costates"), "costates"))
-            p.costates = read_dataset(g, path, "costates", shape{2, {n, nx}}, limit, limit_name, names_rule::required,
-                                      &m_model->costate_names());
-        if (has_link(g, join_path(path, "hamiltonian"), "hamiltonian"))
-            p.hamiltonian = read_dataset(g, path, "hamiltonian", shape{1, {n, 0}}, limit, limit_name).col(0);
-        if (has_link(g, join_path(path, "control_multipliers"), "control_multipliers"))
-            p.control_multipliers = read_dataset(g, path, "control_multipliers", shape{2, {n, nu}}, limit, limit_name,
-                                                 names_rule::if_present, &m_model->control_names());
+        if (member("hamiltonian"))
+            p.hamiltonian = read_dataset(g, path, "hamiltonian", shape{1, "(N)"}, limit, limit_name).values.col(0);
+        if (member("control_multipliers")) {
+            auto multipliers = read_dataset(g, path, "control_multipliers", shape{2, "(N,nu)"}, limit, limit_name, true);
+            p.control_multipliers = std::move(multipliers.values);
+            p.names.control_multipliers = std::move(multipliers.names);
+        }
         return p;
     }
 
+    /// Every knot group the file holds; that there are P - 1 is validate_solution's rule.
     void read_knots(hid_t root, solution& sol) const
     {
-        const auto wanted = sol.phases.size() - 1;
-        const auto expected = fmt::format("{} knot group(s), one per junction of {} phase(s)", wanted, sol.phases.size());
-        if (!has_link(root, "/knots", "knots")) {
-            if (wanted == 0) return;
-            fail("/knots", "nothing", expected);
-        }
+        if (!has_link(root, "/knots", "knots")) return;
         const auto knots = open_object(root, "/", "knots", H5I_GROUP);
         const auto names = members(knots.get(), "/knots", static_cast<hsize_t>(m_limits.max_phases), "max_phases");
-        if (names.size() != wanted) fail("/knots", fmt::format("{} member(s)", names.size()), expected);
         check_contiguous(names, "/knots", "knot");
         const std::array<hsize_t, 2> limit{static_cast<hsize_t>(m_limits.max_components), 0};
         const std::array<const char*, 2> limit_name{"entries (read_limits::max_components)", ""};
-        const auto nx = static_cast<hsize_t>(m_model->nx());
-        for (std::size_t k = 0; k < wanted; ++k) {
+        for (std::size_t k = 0; k < names.size(); ++k) {
             const auto name = std::to_string(k);
             const auto path = join_path("/knots", name);
             const auto group = open_object(knots.get(), "/knots", name.c_str(), H5I_GROUP);
             knot kn;
             const auto kind_text =
                 *read_string(group.get(), path, "kind", true, "'continuous', 'swingby', 'impulse' or 'stay'");
-            const auto kind = knot_kind_from_string(kind_text);
-            if (!kind)
-                fail(attribute_path(path, "kind"), fmt::format("'{}'", kind_text),
-                     "'continuous', 'swingby', 'impulse' or 'stay'");
-            kn.kind = *kind;
+            kn.kind = parse_knot_kind(kind_text, m_path + ": " + attribute_path(path, "kind"));
             kn.body = read_string(group.get(), path, "body", false, "a string").value_or("");
             if (has_link(group.get(), join_path(path, "delta_v"), "delta_v"))
-                kn.delta_v = read_dataset(group.get(), path, "delta_v", shape{1, {nx, 0}}, limit, limit_name).col(0);
+                kn.delta_v = read_dataset(group.get(), path, "delta_v", shape{1, "(nx)"}, limit, limit_name).values.col(0);
             sol.knots.push_back(std::move(kn));
         }
     }
@@ -549,22 +513,32 @@ constexpr std::size_t max_message_bytes = 4096;
 
 solution read_solution_in_process(const std::string& path, const read_limits& limits)
 {
-    return file_reader(path, limits).read();
+    solution sol = file_reader(path, limits).read();
+    validate_solution(sol);
+    return sol;
 }
 
 solution read_solution(const std::string& path, const read_limits& limits)
 {
     check_readable_file(path);
     const detail::sandbox_limits sandbox{limits.timeout_seconds, limits.memory_bytes, limits.memory_bytes};
+    // NOTE: the child only reads (HDF5 is what may crash or hang); the parent
+    // validates what it decoded, so the rules are applied by the process that
+    // returns the solution, to the very numbers it returns.
     auto result = detail::run_sandboxed(
-        [&] { return detail::encode_solution(read_solution_in_process(path, limits)); }, sandbox);
+        [&] { return detail::encode_solution(file_reader(path, limits).read()); }, sandbox);
     switch (result.status) {
-    case detail::child_result::kind::ok:
+    case detail::child_result::kind::ok: {
+        solution sol;
         try {
-            return detail::decode_solution(result.payload, limits);
+            sol = detail::decode_solution(result.payload, limits);
         } catch (const std::invalid_argument& e) {
             throw input_error(fmt::format("{}: the reader process sent a malformed result ({})", path, e.what()));
         }
+        sol.source = path;
+        validate_solution(sol);
+        return sol;
+    }
     case detail::child_result::kind::input_error:
         if (result.payload.size() > max_message_bytes) result.payload.resize(max_message_bytes);
         throw input_error(result.payload);

@@ -4,6 +4,7 @@
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/core/validate_solution.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -38,7 +39,7 @@ public:
         const hdf5_handle root(H5Gopen2(file.get(), "/", H5P_DEFAULT), H5Gclose);
         check(root.get(), "/");
         write_string(root.get(), "format", "ocpaudit-solution");
-        write_int64(root.get(), "format_version", 1);
+        write_int64(root.get(), "format_version", supported_format_version);
         write_string(root.get(), "model", sol.model);
         write_string(root.get(), "cost", to_string(sol.cost));
         if (!sol.producer.empty()) write_string(root.get(), "producer", sol.producer);

@@ -103,7 +103,7 @@ std::vector<malformed_case> malformed_cases()
         {"time_rank_2", false, [](e_t e) { e.put_dataset(p0 + "/time", {16, 1}, iota(16)); },
          {p0 + "/time", "found rank 2 (16,1)", "expected rank 1 (N)"}},
         {"states_rank_1", false, [](e_t e) { e.put_dataset(p0 + "/states", {64}, iota(64), H5T_IEEE_F64LE, "r,theta,u,v"); },
-         {p0 + "/states", "found rank 1 (64)", "expected rank 2 (16,4)"}},
+         {p0 + "/states", "found rank 1 (64)", "expected rank 2 (N,nx)"}},
         {"states_scalar", false,
          [](e_t e) {
              e.remove(p0 + "/states");
@@ -138,6 +138,8 @@ std::vector<malformed_case> malformed_cases()
         {"controls_inf", false, [](e_t e) { e.set_element(p0 + "/controls", {7, 0}, -inf); }, {p0 + "/controls[7,0]", "found -inf"}},
         {"time_inf", false, [](e_t e) { e.set_element(p0 + "/time", {3}, inf); }, {p0 + "/time[3]", "found inf"}},
         {"costates_nan", false, [](e_t e) { e.set_element(p0 + "/costates", {15, 3}, nan); }, {p0 + "/costates[15,3]", "found nan"}},
+        {"multipliers_nan", false, [](e_t e) { e.set_element(p0 + "/control_multipliers", {4, 0}, nan); },
+         {p0 + "/control_multipliers[4,0]", "found nan"}},
         {"hamiltonian_nan", false, [](e_t e) { e.set_element(p0 + "/hamiltonian", {0}, nan); }, {p0 + "/hamiltonian[0]", "found nan"}},
         {"time_decreasing", false, [](e_t e) { e.set_element(p0 + "/time", {3}, 0.15); },
          {p0 + "/time[3]", "found 0.15 after 0.2", "expected strictly increasing times"}},
@@ -150,6 +152,10 @@ std::vector<malformed_case> malformed_cases()
          {p0 + "/states/@names", "no such attribute", "'r,theta,u,v'"}},
         {"states_names_not_string", false, [](e_t e) { e.put_number(p0 + "/states", "names", 4.0); },
          {p0 + "/states/@names", "found float64"}},
+        {"controls_names_missing", false, [](e_t e) { e.remove_attribute(p0 + "/controls", "names"); },
+         {p0 + "/controls/@names", "no such attribute", "'alpha'"}},
+        {"costates_names_missing", false, [](e_t e) { e.remove_attribute(p0 + "/costates", "names"); },
+         {p0 + "/costates/@names", "no such attribute"}},
         {"controls_names_wrong", false, [](e_t e) { e.put_string(p0 + "/controls", "names", "beta"); },
          {p0 + "/controls/@names", "found 'beta'", "'alpha'"}},
         {"costates_names_wrong", false, [](e_t e) { e.put_string(p0 + "/costates", "names", "r,theta,u,v"); },
@@ -160,7 +166,8 @@ std::vector<malformed_case> malformed_cases()
         {"knots_missing", true, [](e_t e) { e.remove("/knots"); }, {"/knots", "found nothing", "1 knot group(s)"}},
         {"knots_too_many", true, [](e_t e) { e.create_group("/knots/1"); e.put_string("/knots/1", "kind", "stay"); },
          {"/knots", "found 2 member(s)", "1 knot group(s)"}},
-        {"knot_in_single_phase", false, [](e_t e) { e.create_group("/knots"); e.create_group("/knots/0"); },
+        {"knot_in_single_phase", false,
+         [](e_t e) { e.create_group("/knots"); e.create_group("/knots/0"); e.put_string("/knots/0", "kind", "continuous"); },
          {"/knots", "found 1 member(s)", "0 knot group(s)"}},
         {"knot_misnamed", true, [](e_t e) { check(H5Lmove(e.file(), "/knots/0", e.file(), "/knots/first", H5P_DEFAULT, H5P_DEFAULT)); },
          {"/knots/first", "unexpected member"}},
@@ -217,6 +224,13 @@ std::vector<malformed_case> malformed_cases()
          {p0 + "/states", "found (1000000000,4)", "at most 1000000 nodes"}},
         {"huge_time", false, [](e_t e) { put_huge_dataset(e, p0 + "/time", {1'000'000'000}); },
          {p0 + "/time", "found (1000000000)", "at most 1000000 nodes"}},
+        {"string_beyond_the_limit", false, [](e_t e) { e.put_string("/", "producer", std::string(70'000, 'x')); },
+         {"/@producer", "a string longer than the limit", "at most 65536 bytes"}},
+        {"parameters_beyond_the_limit", false,
+         [](e_t e) {
+             for (int i = 0; i < 1025; ++i) e.put_number("/parameters", "p" + std::to_string(i), 1.0);
+         },
+         {"/parameters", "found more than 1024 attributes"}},
         {"huge_columns", false, [](e_t e) { put_huge_dataset(e, p0 + "/costates", {16, 1'000'000}); },
          {p0 + "/costates", "found (16,1000000)", "at most 64 columns"}},
     };

@@ -181,6 +181,31 @@ TEST(solution_codec, decodes_what_it_encodes_exactly)
     EXPECT_EQ(back.parameters, sol.parameters);
 }
 
+TEST(solution_codec, carries_raw_data_as_the_reader_read_it)
+{
+    // NOTE: the child sends what the file holds; shapes that do not fit one
+    // another and names unlike the model's are validate_solution's to refuse,
+    // in the parent, so the codec must carry them unchanged.
+    auto sol = test::two_phase_solution();
+    sol.phases[1].states = Eigen::MatrixXd::Constant(3, 5, 0.25);
+    sol.phases[1].hamiltonian = Eigen::VectorXd::Zero(7);
+    sol.phases[0].names.states = std::vector<std::string>{"a", "b"};
+    sol.phases[0].names.control_multipliers = std::vector<std::string>{};
+    sol.knots.push_back(knot{});
+    sol.knots[1].delta_v = Eigen::VectorXd::Ones(2);
+    const auto back = decode_solution(encode_solution(sol), read_limits{});
+    EXPECT_TRUE(back.phases[1].states == sol.phases[1].states);
+    EXPECT_EQ(back.phases[1].hamiltonian->size(), 7);
+    EXPECT_EQ(back.phases[0].names.states, sol.phases[0].names.states);
+    EXPECT_EQ(back.phases[0].names.control_multipliers, sol.phases[0].names.control_multipliers);
+    EXPECT_FALSE(back.phases[0].names.controls.has_value());
+    ASSERT_EQ(back.knots.size(), 2U);
+    EXPECT_TRUE(*back.knots[1].delta_v == *sol.knots[1].delta_v);
+    sol.phases.clear();
+    sol.knots.clear();
+    EXPECT_TRUE(decode_solution(encode_solution(sol), read_limits{}).phases.empty());
+}
+
 TEST(solution_codec, refuses_every_truncation)
 {
     const auto bytes = encode_solution(test::one_phase_solution());

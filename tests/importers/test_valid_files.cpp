@@ -150,6 +150,9 @@ TEST_P(valid_file, ascii_strings_blanks_in_names_and_integer_attributes_are_acce
     EXPECT_EQ(sol.model, "sail2d-polar");
     EXPECT_EQ(sol.parameters.at("mu"), 1.0);
     EXPECT_EQ(sol.phases[0].states.cols(), 4);
+    const std::vector<std::string> states{"r", "theta", "u", "v"};
+    EXPECT_EQ(sol.phases[0].names.states, states) << "the names as declared, blanks removed";
+    EXPECT_FALSE(sol.phases[0].names.control_multipliers.has_value()) << "write_solution gives the multipliers none";
 }
 
 TEST_P(valid_file, float32_and_compressed_data_are_accepted)

@@ -13,7 +13,21 @@
 
 namespace ocpaudit {
 
-/// Node data of one phase. Rows are nodes, columns are components.
+/// Component names a file declares for its matrices (`@names`, split at the
+/// commas, blanks around a name removed); std::nullopt where the file has none.
+/// A reader fills them and validate_solution compares them with the model's;
+/// a phase built in memory leaves them empty, its columns being the model's.
+struct declared_names {
+    std::optional<std::vector<std::string>> states;
+    std::optional<std::vector<std::string>> controls;
+    std::optional<std::vector<std::string>> costates;
+    std::optional<std::vector<std::string>> control_multipliers;
+};
+
+/// Node data of one phase. Rows are nodes, columns are components. The shapes
+/// and the other rules of docs/solution-format.md hold once validate_solution
+/// (validate_solution.hpp) has accepted the solution; a reader's raw result
+/// holds whatever the file holds.
 struct phase {
     std::string name;                               ///< optional `@name`
     Eigen::VectorXd time;                           ///< N, strictly increasing
@@ -22,6 +36,7 @@ struct phase {
     std::optional<Eigen::MatrixXd> costates;        ///< N x nx
     std::optional<Eigen::VectorXd> hamiltonian;     ///< N, the producer's own H
     std::optional<Eigen::MatrixXd> control_multipliers; ///< N x nu
+    declared_names names;                           ///< as read from the file
 
     [[nodiscard]] Eigen::Index nodes() const { return time.size(); }
     [[nodiscard]] double t0() const { return time(0); }

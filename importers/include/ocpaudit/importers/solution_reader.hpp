@@ -6,7 +6,16 @@
 /// so read_solution() does the HDF5 work in a forked child process under resource
 /// limits and a timeout; a crash, hang or exhausted limit there becomes an
 /// input_error naming the file. read_solution_in_process() is the unguarded
-/// reader the child runs (also used by tests on files the tests wrote).
+/// reader (also used by tests on files the tests wrote).
+///
+/// The HDF5 reader produces raw data: what the file holds, checked as far as
+/// reading it safely needs (element types, dataset ranks, the sizes it would
+/// allocate against read_limits, links and storage). Both functions then call
+/// validate_solution (ocpaudit/core/validate_solution.hpp) once on the result,
+/// for every rule about the data's meaning (shapes against the model, names,
+/// times, finite values, knot count); read_solution does so in the parent, on
+/// the solution it decoded from the child. So a caller of either gets a
+/// solution that satisfies docs/solution-format.md, or an input_error.
 
 #include "ocpaudit/core/solution.hpp"
 
@@ -25,7 +34,8 @@ struct read_limits {
     std::size_t memory_bytes = std::size_t{2} << 30; ///< RLIMIT_AS of the child
 };
 
-/// Sandboxed read: the result, or input_error "<file>: <piece>: found ..., expected ...",
+/// Sandboxed read, then validate_solution: the result, or input_error
+/// "<file>: <piece>: found ..., expected ...",
 /// e.g. "sol.h5: /phases/0/time[3]: found 1.2 after 1.5, expected strictly increasing times".
 /// A crash, hang or exhausted limit of the child is an input_error too:
 /// "sol.h5: HDF5 crashed: signal 11 (SIGSEGV) while reading the file; ...",
@@ -37,7 +47,8 @@ struct read_limits {
 ///         std::system_error when no pipe or child process can be made.
 [[nodiscard]] solution read_solution(const std::string& path, const read_limits& limits = {});
 
-/// Unguarded read in this process: same checks and messages as read_solution,
+/// Unguarded read in this process, then validate_solution: same checks and
+/// messages as read_solution,
 /// but a file that crashes or hangs HDF5 crashes or hangs the caller. On some
 /// malformed files (e.g. cve-2020-10812) HDF5 1.10.8 refuses the file cleanly
 /// yet crashes later, in its teardown at exit(). Use it only on files this

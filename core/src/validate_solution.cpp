@@ -1,0 +1,154 @@
+#include "ocpaudit/core/validate_solution.hpp"
+
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/model_registry.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <optional>
+#include <vector>
+
+namespace ocpaudit {
+
+namespace {
+
+using names = std::vector<std::string>;
+
+/// A member's shape in the layout's notation: (rows) for a vector, (rows,cols) for a matrix.
+std::string shape_text(Eigen::Index rows, std::optional<Eigen::Index> cols)
+{
+    return cols ? fmt::format("({},{})", rows, *cols) : fmt::format("({})", rows);
+}
+
+/// The first non-finite value in the file's (node, column) order.
+void check_finite(const Eigen::Ref<const Eigen::MatrixXd>& values, const std::string& piece, bool vector)
+{
+    if (values.allFinite()) return;
+    for (Eigen::Index i = 0; i < values.rows(); ++i)
+        for (Eigen::Index j = 0; j < values.cols(); ++j)
+            if (!std::isfinite(values(i, j)))
+                throw_input_error(vector ? fmt::format("{}[{}]", piece, i) : fmt::format("{}[{},{}]", piece, i, j),
+                                  fmt::format("{}", values(i, j)), "a finite number");
+}
+
+/// What the names of a matrix must be: the model's, or nothing (a phase built in memory).
+struct names_rule {
+    const names* wanted = nullptr;  ///< nullptr: names are not checked
+    bool required = false;          ///< refused when the file declares none
+    const std::string* model_id = nullptr;
+};
+
+void check_names(const std::optional<names>& declared, const std::string& piece, const names_rule& rule)
+{
+    if (rule.wanted == nullptr) return;
+    const auto where = piece + "/@names";
+    const auto expected = fmt::format("'{}' (model {}, in this order)", fmt::join(*rule.wanted, ","), *rule.model_id);
+    if (!declared) {
+        if (rule.required) throw_input_error(where, "no such attribute", expected);
+        return;
+    }
+    if (*declared != *rule.wanted) throw_input_error(where, fmt::format("'{}'", fmt::join(*declared, ",")), expected);
+}
+
+/// A node matrix of one phase: N rows of @p cols (or a vector of N when @p cols is empty).
+void check_member(const Eigen::Ref<const Eigen::MatrixXd>& data, const std::string& piece, Eigen::Index n,
+                  std::optional<Eigen::Index> cols, const char* per_column, const std::string& model_id,
+                  const std::optional<names>& declared = std::nullopt, const names_rule& rule = {})
+{
+    const std::optional<Eigen::Index> found_cols = cols ? std::optional(data.cols()) : std::nullopt;
+    if (data.rows() != n || (cols && data.cols() != *cols)) {
+        const auto why = cols ? fmt::format("one row per time and one column per {} of {}", per_column, model_id)
+                              : std::string("one value per time");
+        throw_input_error(piece, shape_text(data.rows(), found_cols),
+                          fmt::format("{}, {}", shape_text(n, cols), why));
+    }
+    check_names(declared, piece, rule);
+    check_finite(data, piece, !cols);
+}
+
+void check_phase(const phase& ph, const model& m, const std::string& where, bool with_names)
+{
+    const auto time_piece = where + "/time";
+    const Eigen::Index n = ph.time.size();
+    if (n < 2) throw_input_error(time_piece, fmt::format("{} node(s)", n), "at least 2 nodes");
+    check_finite(ph.time, time_piece, true);
+    for (Eigen::Index i = 1; i < n; ++i) {
+        if (!(ph.time(i) > ph.time(i - 1)))
+            throw_input_error(fmt::format("{}[{}]", time_piece, i), fmt::format("{} after {}", ph.time(i), ph.time(i - 1)),
+                              "strictly increasing times");
+    }
+    const auto rule = [&](const names& wanted, bool required) {
+        return with_names ? names_rule{&wanted, required, &m.id()} : names_rule{};
+    };
+    check_member(ph.states, where + "/states", n, m.nx(), "state", m.id(), ph.names.states, rule(m.state_names(), true));
+    check_member(ph.controls, where + "/controls", n, m.nu(), "control", m.id(), ph.names.controls,
+                 rule(m.control_names(), true));
+    if (ph.costates)
+        check_member(*ph.costates, where + "/costates", n, m.nx(), "costate", m.id(), ph.names.costates,
+                     rule(m.costate_names(), true));
+    if (ph.hamiltonian) check_member(*ph.hamiltonian, where + "/hamiltonian", n, std::nullopt, "", m.id());
+    if (ph.control_multipliers)
+        check_member(*ph.control_multipliers, where + "/control_multipliers", n, m.nu(), "control", m.id(),
+                     ph.names.control_multipliers, rule(m.control_names(), false));
+}
+
+} // namespace
+
+void check_format_version(long long version, const std::string& where)
+{
+    if (version != supported_format_version)
+        throw_input_error(where, fmt::format("{} (unsupported format version)", version),
+                          fmt::format("{}, the version this reader supports", supported_format_version));
+}
+
+cost_kind parse_cost_kind(const std::string& text, const std::string& where)
+{
+    const auto cost = cost_kind_from_string(text);
+    if (!cost) throw_input_error(where, fmt::format("'{}'", text), "'minimum-time' or 'mayer'");
+    return *cost;
+}
+
+knot_kind parse_knot_kind(const std::string& text, const std::string& where)
+{
+    const auto kind = knot_kind_from_string(text);
+    if (!kind) throw_input_error(where, fmt::format("'{}'", text), "'continuous', 'swingby', 'impulse' or 'stay'");
+    return *kind;
+}
+
+void validate_phase(const phase& ph, const model& m, const std::string& where)
+{
+    check_phase(ph, m, where, false);
+}
+
+void validate_solution(const solution& sol)
+{
+    const auto at = [&](const std::string& piece) { return sol.source + ": " + piece; };
+    check_format_version(sol.format_version, at("/@format_version"));
+    std::unique_ptr<model> m;
+    try {
+        m = make_model(sol.model, sol.parameters);
+    } catch (const input_error& e) {
+        throw input_error(at(e.what()));
+    }
+    if (sol.phases.empty()) throw_input_error(at("/phases"), "no phases", "at least one phase group /phases/0");
+    for (std::size_t k = 0; k < sol.phases.size(); ++k)
+        check_phase(sol.phases[k], *m, at(fmt::format("/phases/{}", k)), true);
+
+    const auto wanted = sol.phases.size() - 1;
+    if (sol.knots.size() != wanted)
+        throw_input_error(at("/knots"), sol.knots.empty() ? std::string("nothing") : fmt::format("{} member(s)", sol.knots.size()),
+                          fmt::format("{} knot group(s), one per junction of {} phase(s)", wanted, sol.phases.size()));
+    for (std::size_t k = 0; k < sol.knots.size(); ++k) {
+        const auto& dv = sol.knots[k].delta_v;
+        if (!dv) continue;
+        const auto piece = at(fmt::format("/knots/{}/delta_v", k));
+        if (dv->size() != m->nx())
+            throw_input_error(piece, shape_text(dv->size(), std::nullopt),
+                              fmt::format("{}, one entry per state of {}", shape_text(m->nx(), std::nullopt), m->id()));
+        check_finite(*dv, piece, true);
+    }
+}
+
+} // namespace ocpaudit
