@@ -15,6 +15,7 @@ else()
 endif()
 option(OCPAUDIT_BUILD_TESTS "Build the GoogleTest suite and the cases" ${ocpaudit_top_level})
 option(OCPAUDIT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${ocpaudit_top_level})
+option(OCPAUDIT_BUILD_PRODUCERS "Build the reference producers (producers/: the IPOPT optimizer, the indirect generator) and their reruns" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -32,6 +33,7 @@ add_subdirectory(importers)
 add_subdirectory(propagator)
 add_subdirectory(checks)
 add_subdirectory(mission)
+add_subdirectory(audit)
 add_subdirectory(reports)
 add_subdirectory(app)
 
@@ -48,9 +50,15 @@ if(OCPAUDIT_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
-# Reference-solution generators are programs; the cases register ctest tests
-# only when OCPAUDIT_BUILD_TESTS is on.
+# The case tools are programs; the cases register ctest tests only when
+# OCPAUDIT_BUILD_TESTS is on. The producers of the reference files (IPOPT) are
+# optional: without them the auditor and every case test build and run.
 add_subdirectory(cases)
+if(OCPAUDIT_BUILD_PRODUCERS)
+  add_subdirectory(producers)
+else()
+  include(producers/skipped.cmake)
+endif()
 if(OCPAUDIT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

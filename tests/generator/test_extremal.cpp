@@ -1,4 +1,4 @@
-// Extremal propagation of the generator (cases/generator/src/extremal.cpp).
+// Extremal propagation of the generator (producers/generator/src/extremal.cpp).
 //
 // Oracles: the Kepler problem (beta = 0) keeps a circular orbit circular with
 // period 2 pi in canonical units; the Hamiltonian of an autonomous problem is

@@ -1,10 +1,10 @@
-// The reference extremals (cases/generator) against the thesis (Stevens 2002,
+// The reference extremals (producers/generator) against the thesis (Stevens 2002,
 // chapter III, beta = 0.17, circular coplanar orbits) and against physics:
 // the Mars-Earth rendezvous is the time reversal of the Earth-Mars one.
 
 #include "ocpaudit/core/units.hpp"
 #include "ocpaudit/generator/reference_solution.hpp"
-#include "ocpaudit/generator/solution_compare.hpp"
+#include "ocpaudit/case_tools/solution_compare.hpp"
 #include "ocpaudit/importers/solution_reader.hpp"
 
 #include <gtest/gtest.h>
@@ -134,6 +134,6 @@ TEST(reference, flyby_16_agrees_with_the_shared_sample)
     ours.phases[0].controls(last, 0) = theirs.phases[0].controls(last, 0);
     // NOTE: 1e-9: the sample's last two nodes differ by 1.3e-10 in u, v (ours
     // are step-sequence independent to 1e-14); every other value by < 4e-12.
-    const auto diff = gen::compare_solutions(theirs, ours);
+    const auto diff = ocpaudit::case_tools::compare_solutions(theirs, ours);
     EXPECT_TRUE(diff.within(1e-9)) << "max |difference| " << diff.max_abs();
 }

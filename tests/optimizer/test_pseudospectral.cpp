@@ -1,5 +1,5 @@
-// Oracles for the reference pseudospectral optimizer (cases/optimizer):
-// - the flyby's indirect extremal (cases/generator, KINSOL shooting at 1e-13) for tf
+// Oracles for the reference pseudospectral optimizer (producers/optimizer):
+// - the flyby's indirect extremal (producers/generator, KINSOL shooting at 1e-13) for tf
 //   and for the closed costates node by node (both on 40 LGL nodes);
 // - the closure conditions: the multiplier estimate violates them, the closed one not;
 // - decoupling: with a free stay at Mars and a transit-time cost, each leg of the
@@ -10,7 +10,7 @@
 //   mirrored, controls antisymmetric, thesis Table 4);
 // - segmenting a smooth phase changes nothing (flyby, two segments);
 // - a fixed mesh placed by equidistribution resolves the rendezvous's control swing:
-//   the indirect extremal's tf and lambda(0) (cases/generator) to 1e-9;
+//   the indirect extremal's tf and lambda(0) (producers/generator) to 1e-9;
 // - p refinement on that mesh from 12 nodes per segment ends with every segment's
 //   Legendre tail under its tolerance and the indirect tf;
 // - the Legendre tail: zero for a polynomial of degree N - 3, exactly 1 for P_{N-1};
@@ -251,9 +251,9 @@ TEST(pseudospectral, node_refinement_resolves_every_segment_of_the_rendezvous_me
         << "a one-phase solution for the four-segment problem";
 }
 
-// NOTE: the guard on re-solves of a refined mesh (wrap knots, primer brackets):
+// NOTE: the one acceptance rule of every re-solve on a refined or moved mesh (acceptance.hpp):
 // Solve_Succeeded and no worse than the current objective by more than
-// wrap_objective_tolerance of it. The two measured cases it was set between: the same
+// objective_tolerance of it. The two measured cases it was set between: the same
 // optimum, 5.4e-9 of the total time lower (kept), and another local optimum, 2.8e-6
 // higher (not kept); and a better point at IPOPT's acceptable level is not kept either.
 TEST(fixed_mesh, a_re_solve_is_adopted_only_when_it_succeeds_no_worse_than_the_guard)
@@ -261,7 +261,7 @@ TEST(fixed_mesh, a_re_solve_is_adopted_only_when_it_succeeds_no_worse_than_the_g
     opt::ps_result current, next;
     current.status = next.status = "Solve_Succeeded";
     current.objective = 13.4119569223;
-    const double tol = opt::wrap_objective_tolerance * current.objective;
+    const double tol = opt::objective_tolerance * current.objective;
     next.objective = 13.4119568498; // -5.4e-9 of it
     EXPECT_TRUE(opt::adoptable(next, current));
     next.objective = current.objective + 2.8e-6 * current.objective;
@@ -435,6 +435,7 @@ namespace {
 /// The sail with its cone angle bounded to [-1, 1] rad: not one period.
 class clipped_sail final : public ocpaudit::model {
 public:
+    const ocpaudit::model_capabilities& capabilities() const override { return m_sail.capabilities(); }
     const std::string& id() const override { return m_sail.id(); }
     int nx() const override { return m_sail.nx(); }
     int nu() const override { return m_sail.nu(); }
@@ -474,6 +475,7 @@ public:
         lo[0] = -1.0;
         hi[0] = 1.0;
     }
+    void typical_states(std::span<double> lo, std::span<double> hi) const override { m_sail.typical_states(lo, hi); }
 
 private:
     ocpaudit::sail2d_polar m_sail{0.17, 1.0};
