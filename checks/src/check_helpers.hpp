@@ -2,10 +2,12 @@
 // Small pieces shared by the node checks (internal to ocpaudit_checks).
 
 #include "ocpaudit/checks/check_result.hpp"
+#include "ocpaudit/core/model.hpp"
 #include "ocpaudit/core/solution.hpp"
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -16,8 +18,9 @@ namespace ocpaudit::detail {
 inline constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 /// Row i of a row-per-node matrix as a span (Eigen is column-major, so copy).
+/// NOTE: sized for the largest model make_model accepts (model.hpp).
 struct row_buffer {
-    double data[16];
+    double data[std::max(max_model_states, max_model_controls)];
     std::span<const double> of(const Eigen::MatrixXd& m, Eigen::Index i, Eigen::Index cols)
     {
         for (Eigen::Index j = 0; j < cols; ++j) data[j] = m(i, j);

@@ -34,6 +34,11 @@ check_result check_second_order(const solution& sol, const model& m, double thre
 {
     const char* name = "second_order";
     const char* unit = "d2H/du2 relative to max |d2H/du2|";
+    if (m.capabilities().control_enters_linearly)
+        return skipped(name, threshold, unit,
+                       fmt::format("model '{}': the control enters H linearly, so d2H/du2 = 0 and Legendre-Clebsch "
+                                   "does not apply (the minimum is bang-bang or singular)",
+                                   m.id()));
     if (int p = phase_without_costates(sol); p >= 0)
         return skipped(name, threshold, unit, fmt::format("phase {} has no costates", p));
     const int nx = m.nx(), nu = m.nu();
@@ -55,7 +60,7 @@ check_result check_second_order(const solution& sol, const model& m, double thre
             ++off_bound_nodes;
             const auto xi = x.of(ph.states, i, nx);
             const auto li = l.of(*ph.costates, i, nx);
-            std::array<double, 16> uk{};
+            std::array<double, max_model_controls> uk{};
             std::copy(ui.begin(), ui.end(), uk.begin());
             // The smallest eigenvalue of d2H/du2 at uk; at the node's own control also its
             // largest entry, the scale (the neighbouring evaluations only judge, never scale).

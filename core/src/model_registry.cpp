@@ -8,22 +8,23 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 
 namespace ocpaudit {
 
 namespace {
 
 struct model_entry {
-    std::string id;
-    std::vector<std::string> parameters;
+    model_description description;
     std::function<std::unique_ptr<model>(const std::map<std::string, double>&)> make;
 };
 
+// NOTE: one entry per model: its id, parameter names, a typical problem's
+// parameters and the thrust-off ones (see model_description), and its constructor.
 const std::vector<model_entry>& registry()
 {
     static const std::vector<model_entry> entries{
-        {sail2d_polar::model_id,
-         {"beta", "mu"},
+        {{sail2d_polar::model_id, {"beta", "mu"}, {{"beta", 0.17}, {"mu", 1.0}}, {{"beta", 0.0}, {"mu", 1.0}}},
          [](const std::map<std::string, double>& p) {
              return std::make_unique<sail2d_polar>(p.at("beta"), p.at("mu"));
          }},
@@ -35,7 +36,8 @@ const std::vector<model_entry>& registry()
 
 std::unique_ptr<model> make_model(const std::string& id, const std::map<std::string, double>& parameters)
 {
-    for (const auto& entry : registry()) {
+    for (const auto& e : registry()) {
+        const auto& entry = e.description;
         if (entry.id != id) continue;
         for (const auto& name : entry.parameters) {
             const auto it = parameters.find(name);
@@ -51,7 +53,11 @@ std::unique_ptr<model> make_model(const std::string& id, const std::map<std::str
                 throw_input_error(fmt::format("/parameters/@{}", name), "an unknown parameter",
                                   fmt::format("only {} for model '{}'", entry.parameters, id));
         }
-        return entry.make(parameters);
+        auto made = e.make(parameters);
+        if (made->nx() < 1 || made->nx() > max_model_states || made->nu() < 1 || made->nu() > max_model_controls)
+            throw std::logic_error(fmt::format("model '{}': {} states and {} controls, at most {} and {} supported",
+                                               id, made->nx(), made->nu(), max_model_states, max_model_controls));
+        return made;
     }
     throw_input_error("/@model", fmt::format("'{}'", id), fmt::format("one of {}", model_ids()));
 }
@@ -59,8 +65,15 @@ std::unique_ptr<model> make_model(const std::string& id, const std::map<std::str
 std::vector<std::string> model_ids()
 {
     std::vector<std::string> ids;
-    for (const auto& entry : registry()) ids.push_back(entry.id);
+    for (const auto& entry : registry()) ids.push_back(entry.description.id);
     return ids;
+}
+
+std::vector<model_description> registered_models()
+{
+    std::vector<model_description> out;
+    for (const auto& entry : registry()) out.push_back(entry.description);
+    return out;
 }
 
 } // namespace ocpaudit

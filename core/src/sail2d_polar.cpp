@@ -14,6 +14,21 @@ constexpr double half_pi = 1.57079632679489661923;
 
 sail2d_polar::sail2d_polar(double beta, double mu) : m_beta(beta), m_mu(mu) {}
 
+const model_capabilities& sail2d_polar::capabilities() const
+{
+    // NOTE: alpha = -pi/2 and +pi/2 are the same sail edge-on (zero thrust, the
+    // same plane), so the cone angle is periodic with period pi over its bounds.
+    static const model_capabilities caps{
+        .geometry = true,
+        .control_periods = {2.0 * half_pi},
+        .control_enters_linearly = false,
+        .state_units = {"DU", "rad", "VU", "VU"},
+        .control_units = {"rad"},
+        .control_metric = "angle between the sail normals",
+    };
+    return caps;
+}
+
 const std::vector<std::string>& sail2d_polar::state_names() const
 {
     static const std::vector<std::string> names{"r", "theta", "u", "v"};
@@ -138,33 +153,46 @@ void sail2d_polar::optimal_control(std::span<const double> /*x*/, std::span<cons
     u[0] = interior ? std::atan(best_t) : -half_pi;
 }
 
-bool sail2d_polar::optimal_control_jacobian(std::span<const double> x, std::span<const double> lambda,
-                                           std::span<double> du_dx, std::span<double> du_dlambda) const
-{
-    const double lu = lambda[2], lv = lambda[3];
-    std::array<double, 1> u{};
-    optimal_control(x, lambda, u);
-    // NOTE: dH/dalpha = (beta mu / r^2) (-cos(alpha)) F with
-    // F = 2 lv sin^2 + 3 lu sin cos - lv cos^2, so the law is F(alpha*, lambda) = 0 also
-    // at edge-on (cos = 0), where dH/dalpha's own alpha derivative vanishes with lv.
-    // Implicitly, dalpha*/dlambda = -dF/dlambda / dF/dalpha, with
-    // dF/dalpha = 3 (lu cos 2 alpha + lv sin 2 alpha): at edge-on -3 lu, so there
-    // dalpha*/dlv = 2 / (3 lu) (the law's slope through the wrap).
-    const double c = std::cos(u[0]), s = std::sin(u[0]);
-    const double f_alpha = 3.0 * (lu * (c * c - s * s) + lv * 2.0 * s * c);
-    if (f_alpha == 0.0 || (lu == 0.0 && lv == 0.0)) return false;
-    std::fill(du_dx.begin(), du_dx.begin() + 4, 0.0);
-    du_dlambda[0] = 0.0;
-    du_dlambda[1] = 0.0;
-    du_dlambda[2] = -3.0 * s * c / f_alpha;
-    du_dlambda[3] = -(2.0 * s * s - c * c) / f_alpha;
-    return true;
-}
-
 void sail2d_polar::control_bounds(std::span<double> lower, std::span<double> upper) const
 {
     lower[0] = -half_pi;
     upper[0] = half_pi;
+}
+
+double sail2d_polar::control_distance(std::span<const double> /*x*/, std::span<const double> u1,
+                                      std::span<const double> u2) const
+{
+    return std::abs(std::remainder(u1[0] - u2[0], 2.0 * half_pi));
+}
+
+cartesian_state sail2d_polar::to_cartesian(std::span<const double> x) const
+{
+    const double c = std::cos(x[1]), s = std::sin(x[1]);
+    cartesian_state out;
+    out.position = {x[0] * c, x[0] * s, 0.0};
+    out.velocity = {x[2] * c - x[3] * s, x[2] * s + x[3] * c, 0.0};
+    return out;
+}
+
+void sail2d_polar::from_cartesian(const cartesian_state& c, std::span<const double> reference,
+                                  std::span<double> x) const
+{
+    const double px = c.position.x(), py = c.position.y();
+    const double r = std::hypot(px, py);
+    const double angle = std::atan2(py, px);
+    const double two_pi = 4.0 * half_pi;
+    x[0] = r;
+    x[1] = angle + two_pi * std::round((reference[1] - angle) / two_pi);
+    const double cr = px / r, sr = py / r;
+    x[2] = c.velocity.x() * cr + c.velocity.y() * sr;
+    x[3] = -c.velocity.x() * sr + c.velocity.y() * cr;
+}
+
+void sail2d_polar::typical_states(std::span<double> lower, std::span<double> upper) const
+{
+    const double lo[4] = {0.5, 0.0, -0.3, 0.5}, hi[4] = {2.0, 4.0 * half_pi, 0.3, 1.5};
+    std::copy(lo, lo + 4, lower.begin());
+    std::copy(hi, hi + 4, upper.begin());
 }
 
 } // namespace ocpaudit

@@ -2,7 +2,10 @@
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/units.hpp"
-#include "ocpaudit/mission/body_constants.hpp"
+#include "ocpaudit/mission/swingby.hpp"
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
 
 #include <array>
 #include <cmath>
@@ -12,44 +15,38 @@ namespace ocpaudit {
 
 namespace {
 
-chain_settings chain_for(const mission_settings& settings, jump_mode mode)
+/// r, z, V, y of the Cartesian state @p c at time t; z against the launch body,
+/// at angle @p angle0 (in the ecliptic) at t0 and moving at its mean motion.
+std::array<double, 4> cycle_quantities(const cartesian_state& c, double t, double angle0, double t0, double n_body)
 {
-    chain_settings chain;
-    chain.jump = mode;
-    chain.central_mu = settings.mu_sun;
-    for (const auto& [name, body] : settings.bodies) chain.body_orbit_radius[name] = body.a;
-    return chain;
+    const Eigen::Vector3d radial = c.position.normalized();
+    const Eigen::Vector3d h = radial.cross(c.velocity);
+    // NOTE: the transverse speed signed by the orbit's sense about z, so a planar
+    // retrograde state keeps a negative one (y beyond 90 deg), as atan2(v, u) did.
+    const double transverse = std::copysign(h.norm(), h.z());
+    const double angle = std::atan2(c.position.y(), c.position.x());
+    const double z = std::remainder(angle - (angle0 + n_body * (t - t0)), 2.0 * units::pi);
+    return {c.position.norm(), units::rad_to_deg(z), c.velocity.norm() * units::vu_km_s(),
+            units::rad_to_deg(std::atan2(transverse, radial.dot(c.velocity)))};
 }
 
-std::map<std::string, double> radii_km(const mission_settings& settings)
-{
-    std::map<std::string, double> radii;
-    for (const auto& [name, body] : settings.bodies)
-        if (std::isfinite(body.radius_km)) radii[name] = body.radius_km;
-    return radii;
-}
-
-/// r, z, V, y of a polar state at time t; z against the launch body started at theta0 at t0.
-std::array<double, 4> cycle_quantities(const Eigen::VectorXd& x, double t, double theta0, double t0, double n_body)
-{
-    const double z = std::remainder(x(1) - (theta0 + n_body * (t - t0)), 2.0 * units::pi);
-    return {x(0), units::rad_to_deg(z), std::hypot(x(2), x(3)) * units::vu_km_s(),
-            units::rad_to_deg(std::atan2(x(3), x(2)))};
-}
-
-std::vector<cyclic_row> cyclic_table(const solution& sol, const Eigen::VectorXd& propagated_final,
+std::vector<cyclic_row> cyclic_table(const solution& sol, const model& m, const Eigen::VectorXd& propagated_final,
                                      const mission_settings& settings)
 {
-    const body_constants* body = find_body(settings, settings.launch_body);
+    const body* body = find_body(settings, settings.launch_body);
     const double n_body = body ? body_mean_motion(*body, settings.mu_sun) : std::numeric_limits<double>::quiet_NaN();
     const phase& first = sol.phases.front();
     const phase& last = sol.phases.back();
-    const Eigen::VectorXd x0 = first.states.row(0).transpose();
-    const Eigen::VectorXd xf = last.states.row(last.nodes() - 1).transpose();
+    const auto cartesian = [&](const Eigen::VectorXd& x) {
+        return m.to_cartesian(std::span<const double>(x.data(), static_cast<std::size_t>(x.size())));
+    };
+    const cartesian_state x0 = cartesian(first.states.row(0).transpose());
+    const cartesian_state xf = cartesian(last.states.row(last.nodes() - 1).transpose());
     const double t0 = first.t0(), tf = last.tf();
-    const auto a = cycle_quantities(x0, t0, x0(1), t0, n_body);
-    const auto b = cycle_quantities(xf, tf, x0(1), t0, n_body);
-    const auto c = cycle_quantities(propagated_final, tf, x0(1), t0, n_body);
+    const double angle0 = std::atan2(x0.position.y(), x0.position.x());
+    const auto a = cycle_quantities(x0, t0, angle0, t0, n_body);
+    const auto b = cycle_quantities(xf, tf, angle0, t0, n_body);
+    const auto c = cycle_quantities(cartesian(propagated_final), tf, angle0, t0, n_body);
     const std::array<const char*, 4> names{"r", "z", "V", "y"}, unit{"DU", "deg", "km/s", "deg"};
     std::vector<cyclic_row> rows;
     for (std::size_t i = 0; i < 4; ++i) {
@@ -66,21 +63,28 @@ mission_audit run_mission_audit(const solution& sol, const model& m, const integ
                                 interpolant_kind kind, const mission_settings& settings)
 {
     mission_audit out;
-    out.checks = check_mission(sol, settings);
+    out.checks = check_mission(sol, m, settings);
     if (sol.phases.size() < 2) return out;
-    out.encounters = encounter_table(sol, settings);
+    out.encounters = encounter_table(sol, m, settings);
     const phase_interpolants controls = make_phase_interpolants(kind, sol, m);
-    const std::map<std::string, double> body_radii = radii_km(settings);
+    const bool geometry = m.capabilities().geometry;
     for (auto mode : {jump_mode::file_delta_v, jump_mode::physical_turn}) {
         chained_record rec;
         rec.mode = mode;
-        const chain_settings chain = chain_for(settings, mode);
+        if (mode == jump_mode::physical_turn && !geometry) {
+            // NOTE: physical turns need positions and velocities; for a model
+            // without a geometry the mode is reported as not applicable.
+            rec.applicable = false;
+            rec.message = fmt::format("model '{}' declares no geometry: no physical turns", m.id());
+            out.chained.push_back(std::move(rec));
+            continue;
+        }
+        chain_settings chain;
+        chain.rule = make_knot_rule(mode, m, sol, settings);
         try {
             rec.result = propagate_chained(m, sol, controls.view, integrator, chain);
-            rec.misses = encounter_misses(m, sol, controls.view, integrator, chain, rec.result, body_radii);
+            if (geometry) rec.misses = encounter_misses(m, sol, controls.view, integrator, chain, rec.result, settings);
         } catch (const input_error& e) {
-            // NOTE: physical turns and encounter geometry need a planar polar
-            // state; for another model the mode is reported as not applicable.
             rec.applicable = false;
             rec.message = e.what();
             out.chained.push_back(std::move(rec));
@@ -93,7 +97,8 @@ mission_audit run_mission_audit(const solution& sol, const model& m, const integ
                               ? (last.row(last.rows() - 1) - nodes.row(nodes.rows() - 1)).cwiseAbs().maxCoeff()
                               : std::numeric_limits<double>::quiet_NaN();
         if (mode == jump_mode::file_delta_v && rec.result.success && settings.cyclic)
-            out.cyclic = cyclic_table(sol, last.row(last.rows() - 1).transpose(), settings);
+            out.cyclic = geometry ? cyclic_table(sol, m, last.row(last.rows() - 1).transpose(), settings)
+                                  : std::vector<cyclic_row>{};
         if (mode == jump_mode::file_delta_v && rec.result.success) {
             try {
                 out.attribution = attribute_final_miss(m, sol, controls.view, integrator, chain, rec.result);

@@ -15,8 +15,6 @@ namespace ocpaudit {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-/// Columns of the planar polar state r, theta, u, v.
-constexpr Eigen::Index polar_columns = 4;
 
 /// The two nodes a knot joins: phase k's last and phase k + 1's first.
 struct knot_sides {
@@ -73,16 +71,20 @@ check_result inconclusive(std::string name, double threshold, std::string unit, 
     return r;
 }
 
-Eigen::Vector2d position_of(const Eigen::VectorXd& x) { return {x(0) * std::cos(x(1)), x(0) * std::sin(x(1))}; }
-Eigen::Vector2d velocity_of(const Eigen::VectorXd& x) { return {x(2), x(3)}; }
-
-check_result position_check(const std::string& prefix, const knot_sides& s, const mission_settings& settings)
+cartesian_state cartesian_of(const model& m, const Eigen::VectorXd& x)
 {
-    // NOTE: Cartesian distance, so theta and theta + 2 pi are the same place.
-    const double d = (position_of(s.plus) - position_of(s.minus)).norm();
-    return make(prefix + ":position", d, settings.position_tolerance, "DU", s.where,
-                fmt::format("(r, theta) = ({:.17g}, {:.17g}) -> ({:.17g}, {:.17g})", s.minus(0), s.minus(1), s.plus(0),
-                            s.plus(1)));
+    return m.to_cartesian(std::span<const double>(x.data(), static_cast<std::size_t>(x.size())));
+}
+
+std::string vector_text(const Eigen::Vector3d& v) { return fmt::format("({:.17g}, {:.17g}, {:.17g})", v(0), v(1), v(2)); }
+
+check_result position_check(const model& m, const std::string& prefix, const knot_sides& s,
+                            const mission_settings& settings)
+{
+    // NOTE: Cartesian distance (the model's geometry), so theta and theta + 2 pi are the same place.
+    const Eigen::Vector3d a = cartesian_of(m, s.minus).position, b = cartesian_of(m, s.plus).position;
+    return make(prefix + ":position", (b - a).norm(), settings.position_tolerance, "DU", s.where,
+                fmt::format("position {} -> {} DU", vector_text(a), vector_text(b)));
 }
 
 check_result time_check(const std::string& prefix, const knot_sides& s, const mission_settings& settings)
@@ -92,7 +94,7 @@ check_result time_check(const std::string& prefix, const knot_sides& s, const mi
 }
 
 /// "unknown body" or "no body" reason, or empty when @p body is usable for a swingby/stay.
-std::string body_problem(const knot& kn, const body_constants* body, const mission_settings& settings,
+std::string body_problem(const knot& kn, const body* body, const mission_settings& settings,
                          bool needs_gravity)
 {
     if (kn.body.empty()) return fmt::format("the {} knot names no @body", to_string(kn.kind));
@@ -109,11 +111,11 @@ std::string body_problem(const knot& kn, const body_constants* body, const missi
     return {};
 }
 
-std::vector<check_result> swingby_checks(const knot& kn, std::size_t k, const knot_sides& s,
+std::vector<check_result> swingby_checks(const model& m, const knot& kn, std::size_t k, const knot_sides& s,
                                          const mission_settings& settings)
 {
     const auto prefix = fmt::format("swingby:{}", k);
-    std::vector<check_result> out{position_check(prefix, s, settings), time_check(prefix, s, settings)};
+    std::vector<check_result> out{position_check(m, prefix, s, settings), time_check(prefix, s, settings)};
     const auto* body = find_body(settings, kn.body);
     const auto limits = limits_for(settings, kn.body);
     const auto problem = body_problem(kn, body, settings, true);
@@ -123,12 +125,14 @@ std::vector<check_result> swingby_checks(const knot& kn, std::size_t k, const kn
         out.push_back(inconclusive(prefix + ":periapsis", limits.rp_min, "body radii", s.where, problem));
         return out;
     }
-    const double miss = std::max(std::abs(s.minus(0) - body->a), std::abs(s.plus(0) - body->a));
+    const cartesian_state minus = cartesian_of(m, s.minus), plus = cartesian_of(m, s.plus);
+    const double r_minus = minus.position.norm(), r_plus = plus.position.norm();
+    const double miss = std::max(std::abs(r_minus - body->a), std::abs(r_plus - body->a));
     out.push_back(make(prefix + ":radius", miss, settings.position_tolerance, "DU", s.where,
-                       fmt::format("r = {:.17g} -> {:.17g}, a_{} = {:.17g}", s.minus(0), s.plus(0), body->name,
+                       fmt::format("|position| = {:.17g} -> {:.17g}, a_{} = {:.17g}", r_minus, r_plus, body->name,
                                    body->a)));
 
-    const auto g = swingby_from_velocities(velocity_of(s.minus), velocity_of(s.plus), *body, settings.mu_sun);
+    const auto g = swingby_from_states(minus, plus, *body, settings.mu_sun);
     const double vu = units::vu_km_s();
     out.push_back(make(prefix + ":vinf", std::abs(g.vinf_minus_norm - g.vinf_plus_norm), settings.vinf_tolerance, "VU",
                        s.where,
@@ -172,11 +176,11 @@ std::vector<check_result> continuous_checks(std::size_t k, const knot_sides& s, 
             time_check(prefix, s, settings)};
 }
 
-std::vector<check_result> impulse_checks(const knot& kn, std::size_t k, const knot_sides& s,
+std::vector<check_result> impulse_checks(const model& m, const knot& kn, std::size_t k, const knot_sides& s,
                                          const mission_settings& settings)
 {
     const auto prefix = fmt::format("impulse:{}", k);
-    std::vector<check_result> out{position_check(prefix, s, settings), time_check(prefix, s, settings)};
+    std::vector<check_result> out{position_check(m, prefix, s, settings), time_check(prefix, s, settings)};
     const auto& dv = kn.delta_v;
     const std::string name = prefix + ":delta_v";
     if (!dv) {
@@ -206,7 +210,7 @@ std::vector<check_result> impulse_checks(const knot& kn, std::size_t k, const kn
     return out;
 }
 
-std::vector<check_result> stay_checks(const knot& kn, std::size_t k, const knot_sides& s,
+std::vector<check_result> stay_checks(const model& m, const knot& kn, std::size_t k, const knot_sides& s,
                                       const mission_settings& settings)
 {
     const auto prefix = fmt::format("stay:{}", k);
@@ -217,42 +221,53 @@ std::vector<check_result> stay_checks(const knot& kn, std::size_t k, const knot_
         out.push_back(inconclusive(prefix + ":arrival", settings.position_tolerance, "DU", s.where, problem));
         out.push_back(inconclusive(prefix + ":departure", settings.position_tolerance, "DU", s.where, problem));
     } else {
-        out.push_back(make(prefix + ":arrival", std::abs(s.minus(0) - body->a), settings.position_tolerance, "DU",
-                           s.where, fmt::format("r = {:.17g} at phase {}'s end, a_{} = {:.17g}", s.minus(0), k,
+        const double r_minus = cartesian_of(m, s.minus).position.norm();
+        const double r_plus = cartesian_of(m, s.plus).position.norm();
+        out.push_back(make(prefix + ":arrival", std::abs(r_minus - body->a), settings.position_tolerance, "DU",
+                           s.where, fmt::format("|position| = {:.17g} at phase {}'s end, a_{} = {:.17g}", r_minus, k,
                                                 body->name, body->a)));
-        out.push_back(make(prefix + ":departure", std::abs(s.plus(0) - body->a), settings.position_tolerance, "DU",
-                           s.where, fmt::format("r = {:.17g} at phase {}'s start, a_{} = {:.17g}", s.plus(0), k + 1,
-                                                body->name, body->a)));
+        out.push_back(make(prefix + ":departure", std::abs(r_plus - body->a), settings.position_tolerance, "DU",
+                           s.where, fmt::format("|position| = {:.17g} at phase {}'s start, a_{} = {:.17g}", r_plus,
+                                                k + 1, body->name, body->a)));
     }
     out.push_back(make(prefix + ":time", std::max(0.0, s.t_minus - s.t_plus), settings.time_tolerance, "TU", s.where,
                        fmt::format("stay from t = {:.17g} to {:.17g}", s.t_minus, s.t_plus)));
     return out;
 }
 
-std::string state_problem(const solution& sol, std::size_t phase_index, Eigen::Index columns)
+/// Why a knot of @p kind cannot be judged with @p m, or empty. A continuous knot
+/// compares whole states, whatever the model; the other kinds need positions and
+/// velocities, which only a model declaring its geometry gives.
+std::string geometry_problem(const model& m, knot_kind kind)
+{
+    if (kind == knot_kind::continuous || m.capabilities().geometry) return {};
+    return fmt::format("model '{}' declares no geometry (position and velocity), which a {} knot needs", m.id(),
+                       to_string(kind));
+}
+
+/// Why phase @p phase_index cannot give a knot side of @p kind, or empty. NOTE:
+/// a continuous knot compares whole states as they are; the others convert
+/// them with the model's geometry, which needs the model's own state size.
+std::string state_problem(const model& m, const solution& sol, std::size_t phase_index,
+                          knot_kind kind = knot_kind::swingby)
 {
     const auto& ph = sol.phases[phase_index];
     if (ph.states.rows() == 0 || ph.nodes() == 0) return fmt::format("phase {} has no node", phase_index);
-    if (ph.states.cols() < columns)
-        return fmt::format("phase {} has {} state columns, the planar polar state r, theta, u, v needs {}",
-                           phase_index, ph.states.cols(), polar_columns);
+    if (kind != knot_kind::continuous && ph.states.cols() != m.nx())
+        return fmt::format("phase {} has {} state columns, model '{}' has {}", phase_index, ph.states.cols(), m.id(),
+                           m.nx());
     return {};
 }
 
-std::string polar_state_problem(const solution& sol, std::size_t phase_index)
-{
-    return state_problem(sol, phase_index, polar_columns);
-}
-
-std::vector<check_result> checks_of(const knot& kn, std::size_t k, const knot_sides& s,
+std::vector<check_result> checks_of(const model& m, const knot& kn, std::size_t k, const knot_sides& s,
                                     const mission_settings& settings, const std::string& name_suffix)
 {
     std::vector<check_result> out;
     switch (kn.kind) {
-    case knot_kind::swingby: out = swingby_checks(kn, k, s, settings); break;
+    case knot_kind::swingby: out = swingby_checks(m, kn, k, s, settings); break;
     case knot_kind::continuous: out = continuous_checks(k, s, settings); break;
-    case knot_kind::impulse: out = impulse_checks(kn, k, s, settings); break;
-    case knot_kind::stay: out = stay_checks(kn, k, s, settings); break;
+    case knot_kind::impulse: out = impulse_checks(m, kn, k, s, settings); break;
+    case knot_kind::stay: out = stay_checks(m, kn, k, s, settings); break;
     }
     for (auto& r : out) r.name += name_suffix;
     return out;
@@ -262,39 +277,39 @@ std::vector<check_result> checks_of(const knot& kn, std::size_t k, const knot_si
 
 double tu_to_months(double t) { return 12.0 * units::tu_to_years(t); }
 
-std::vector<check_result> check_knot(const solution& sol, std::size_t k, const mission_settings& settings)
+std::vector<check_result> check_knot(const solution& sol, const model& m, std::size_t k,
+                                     const mission_settings& settings)
 {
     if (k >= sol.knots.size() || k + 1 >= sol.phases.size())
         throw std::out_of_range(fmt::format("check_knot: knot {} of a solution with {} knots and {} phases", k,
                                             sol.knots.size(), sol.phases.size()));
     const auto& kn = sol.knots[k];
-    // NOTE: a continuous knot compares whole states, whatever the model; the
-    // other kinds read r, theta, u, v.
-    const Eigen::Index needed = kn.kind == knot_kind::continuous ? 1 : polar_columns;
-    auto problem = state_problem(sol, k, needed);
-    if (problem.empty()) problem = state_problem(sol, k + 1, needed);
+    auto problem = geometry_problem(m, kn.kind);
+    if (problem.empty()) problem = state_problem(m, sol, k, kn.kind);
+    if (problem.empty()) problem = state_problem(m, sol, k + 1, kn.kind);
     if (!problem.empty()) {
         return {inconclusive(fmt::format("{}:{}", to_string(kn.kind), k), 0.0, "", fmt::format("knot {}", k),
                              problem)};
     }
-    return checks_of(kn, k, sides_of(sol, k), settings, "");
+    return checks_of(m, kn, k, sides_of(sol, k), settings, "");
 }
 
-std::vector<check_result> check_knot_sides(const knot& kn, std::size_t k, const Eigen::VectorXd& x_minus,
-                                           double t_minus, const Eigen::VectorXd& x_plus, double t_plus,
+std::vector<check_result> check_knot_sides(const model& m, const knot& kn, std::size_t k,
+                                           const Eigen::VectorXd& x_minus, double t_minus,
+                                           const Eigen::VectorXd& x_plus, double t_plus,
                                            const mission_settings& settings, const std::string& name_suffix)
 {
     knot_sides s{x_minus, x_plus, t_minus, t_plus, fmt::format("knot {}: end of phase {} -> start of phase {}", k, k, k + 1)};
-    const Eigen::Index needed = kn.kind == knot_kind::continuous ? 1 : polar_columns;
-    if (x_minus.size() < needed || x_plus.size() < needed)
-        return {inconclusive(fmt::format("{}:{}{}", to_string(kn.kind), k, name_suffix), 0.0, "", s.where,
-                             fmt::format("states of {} and {} components, the planar polar state r, theta, u, v "
-                                         "needs {}",
-                                         x_minus.size(), x_plus.size(), polar_columns))};
-    return checks_of(kn, k, s, settings, name_suffix);
+    auto problem = geometry_problem(m, kn.kind);
+    if (problem.empty() && kn.kind != knot_kind::continuous && (x_minus.size() != m.nx() || x_plus.size() != m.nx()))
+        problem = fmt::format("states of {} and {} components, model '{}' has {}", x_minus.size(), x_plus.size(),
+                              m.id(), m.nx());
+    if (!problem.empty())
+        return {inconclusive(fmt::format("{}:{}{}", to_string(kn.kind), k, name_suffix), 0.0, "", s.where, problem)};
+    return checks_of(m, kn, k, s, settings, name_suffix);
 }
 
-check_result check_launch_delta_v(const solution& sol, const mission_settings& settings)
+check_result check_launch_delta_v(const solution& sol, const model& m, const mission_settings& settings)
 {
     const std::string name = "launch_delta_v";
     const std::string where = "phase 0 node 0";
@@ -309,31 +324,34 @@ check_result check_launch_delta_v(const solution& sol, const mission_settings& s
     }
     const double limit = *settings.launch_delta_v_max_km_s;
     if (sol.phases.empty()) return inconclusive(name, limit, "km/s", where, "the solution has no phase");
-    if (const auto problem = polar_state_problem(sol, 0); !problem.empty())
-        return inconclusive(name, limit, "km/s", where, problem);
+    auto problem = m.capabilities().geometry
+                       ? state_problem(m, sol, 0)
+                       : fmt::format("model '{}' declares no geometry (position and velocity)", m.id());
+    if (!problem.empty()) return inconclusive(name, limit, "km/s", where, problem);
     const auto* body = find_body(settings, settings.launch_body);
     if (!body)
         return inconclusive(name, limit, "km/s", where,
                             fmt::format("launch body '{}' is not a body of the mission settings", settings.launch_body));
-    const Eigen::VectorXd x0 = sol.phases[0].states.row(0).transpose();
-    const double excess = launch_excess(velocity_of(x0), *body, settings.mu_sun);
+    const cartesian_state x0 = cartesian_of(m, sol.phases[0].states.row(0).transpose());
+    const double excess = launch_excess(x0, *body, settings.mu_sun);
     return make(name, excess * units::vu_km_s(), limit, "km/s", where,
-                fmt::format("|V_0 - V_{}| = {:.17g} VU; V_0 = ({:.17g}, {:.17g}), V_{} = (0, {:.17g})", body->name,
-                            excess, x0(2), x0(3), body->name, body_orbital_speed(*body, settings.mu_sun)));
+                fmt::format("|V_0 - V_{}| = {:.17g} VU; V_0 = {}, V_{} = {}", body->name, excess,
+                            vector_text(x0.velocity), body->name,
+                            vector_text(body_velocity_at(*body, x0.position, settings.mu_sun))));
 }
 
-std::vector<check_result> check_mission(const solution& sol, const mission_settings& settings)
+std::vector<check_result> check_mission(const solution& sol, const model& m, const mission_settings& settings)
 {
     std::vector<check_result> out;
     for (std::size_t k = 0; k < sol.knots.size() && k + 1 < sol.phases.size(); ++k) {
-        auto r = check_knot(sol, k, settings);
+        auto r = check_knot(sol, m, k, settings);
         out.insert(out.end(), std::make_move_iterator(r.begin()), std::make_move_iterator(r.end()));
     }
-    if (settings.launch_delta_v_max_km_s) out.push_back(check_launch_delta_v(sol, settings));
+    if (settings.launch_delta_v_max_km_s) out.push_back(check_launch_delta_v(sol, m, settings));
     return out;
 }
 
-std::vector<encounter_summary> encounter_table(const solution& sol, const mission_settings& settings)
+std::vector<encounter_summary> encounter_table(const solution& sol, const model& m, const mission_settings& settings)
 {
     std::vector<encounter_summary> out;
     for (std::size_t k = 0; k < sol.knots.size() && k + 1 < sol.phases.size(); ++k) {
@@ -349,14 +367,16 @@ std::vector<encounter_summary> encounter_table(const solution& sol, const missio
         e.time_to_body_months = tu_to_months(sol.phases[k].tf() - sol.phases[first].t0());
         const auto* body = find_body(settings, kn.body);
         auto problem = body_problem(kn, body, settings, true);
-        if (problem.empty()) problem = polar_state_problem(sol, k);
-        if (problem.empty()) problem = polar_state_problem(sol, k + 1);
+        if (problem.empty()) problem = geometry_problem(m, kn.kind);
+        if (problem.empty()) problem = state_problem(m, sol, k);
+        if (problem.empty()) problem = state_problem(m, sol, k + 1);
         if (!problem.empty()) {
             e.vinf_km_s = e.vinf_minus_km_s = e.vinf_plus_km_s = e.periapsis_body_radii = e.turn_angle_deg = nan;
             e.detail = problem;
         } else {
             const auto s = sides_of(sol, k);
-            const auto g = swingby_from_velocities(velocity_of(s.minus), velocity_of(s.plus), *body, settings.mu_sun);
+            const auto g = swingby_from_states(cartesian_of(m, s.minus), cartesian_of(m, s.plus), *body,
+                                               settings.mu_sun);
             e.vinf_km_s = g.vinf_km_s;
             e.vinf_minus_km_s = g.vinf_minus_norm * units::vu_km_s();
             e.vinf_plus_km_s = g.vinf_plus_norm * units::vu_km_s();

@@ -5,11 +5,11 @@ namespace ocpaudit {
 mission_settings default_mission_settings()
 {
     mission_settings s;
-    for (const auto& b : {earth_constants(), mars_constants()}) s.bodies[b.name] = b;
+    for (const auto& b : builtin_bodies()) s.bodies[b.name] = b;
     return s;
 }
 
-const body_constants* find_body(const mission_settings& settings, const std::string& name)
+const body* find_body(const mission_settings& settings, const std::string& name)
 {
     const auto it = settings.bodies.find(name);
     return it == settings.bodies.end() ? nullptr : &it->second;

@@ -2,6 +2,7 @@
 // Internal: the concrete control interpolants, built by make_control_interpolant
 // (interpolant_factory.cpp) from a phase whose shape the factory has checked.
 
+#include "ocpaudit/core/model.hpp"
 #include "ocpaudit/propagator/interpolant.hpp"
 
 #include <algorithm>
@@ -12,8 +13,10 @@
 namespace ocpaudit::detail {
 
 /// Components a hot-path function keeps on its stack (controls, costates, the
-/// state-costate vector of the adjoint rhs). The factories reject larger models.
-constexpr std::size_t max_stack_components = 32;
+/// state-costate vector of the adjoint rhs, 2 nx). NOTE: make_model refuses a
+/// model beyond max_model_states / max_model_controls, so none overflows it.
+constexpr std::size_t max_stack_components =
+    2 * static_cast<std::size_t>(std::max(max_model_states, max_model_controls));
 
 /// Outside [t0, tf] every interpolant returns its end values.
 [[nodiscard]] inline double clamp_time(double t, double t0, double tf) { return std::clamp(t, t0, tf); }

@@ -2,7 +2,9 @@
 // Multi-phase solutions with exactly known knots, built from Keplerian arcs
 // (sail2d-polar with beta = 0: the sail is off, so the arcs are conics).
 
+#include "ocpaudit/core/body.hpp"
 #include "ocpaudit/core/lgl.hpp"
+#include "ocpaudit/core/sail2d_polar.hpp"
 #include "ocpaudit/core/solution.hpp"
 #include "ocpaudit/core/units.hpp"
 
@@ -17,6 +19,13 @@
 namespace ocpaudit::test {
 
 using polar_state = std::array<double, 4>; // r, theta, u, v
+
+/// The model of these solutions: the planar sail with the sail off (Kepler).
+inline const model& planar_sail()
+{
+    static const sail2d_polar m(0.0, 1.0);
+    return m;
+}
 
 /// Two-body motion in polar coordinates, mu = 1 (thesis eq. 2 with beta = 0).
 inline void kepler_rhs(const polar_state& x, polar_state& dx, double /*t*/)
@@ -73,8 +82,8 @@ inline solution empty_solution(const char* source)
     return sol;
 }
 
-/// Mars of the tests: a = 1.524 DU, the thesis's.
-inline constexpr double a_mars = 1.524;
+/// Mars of the tests: the core table's (thesis Table 1: a = 1.524 DU).
+inline const double a_mars = builtin_body_named("mars").a;
 /// The knot's angle, rad; any value (the problem is rotation invariant).
 inline constexpr double knot_theta = 2.0;
 /// Phase durations, TU: 4 TU = 7.64 months (about an Earth-Mars leg), 5 TU after.

@@ -16,6 +16,8 @@
 namespace ocpaudit {
 namespace {
 
+using test::planar_sail;
+
 const check_result& find(const std::vector<check_result>& results, const std::string& name)
 {
     for (const auto& r : results)
@@ -119,7 +121,7 @@ TEST(mission_case, mission_section_sets_the_periapsis_limits)
     const double delta = 2.0 * std::asin(1.0 / (v * v * 1.27 + 1.0));
     const Eigen::Vector2d vinf_minus = 2.53 / units::vu_km_s() * Eigen::Vector2d(0.6, -0.8);
     const auto sol = test::two_arc_swingby(vinf_minus, test::rotated(vinf_minus, delta));
-    const auto results = check_mission(sol, c.mission);
+    const auto results = check_mission(sol, planar_sail(), c.mission);
     EXPECT_EQ(find(results, "swingby:0:periapsis").status, check_status::fail);
     EXPECT_EQ(find(results, "swingby:0:periapsis").threshold, 1.5);
     EXPECT_EQ(find(results, "swingby:0:vinf").status, check_status::pass);

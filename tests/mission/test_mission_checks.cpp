@@ -18,6 +18,7 @@ namespace ocpaudit {
 namespace {
 
 using test::a_mars;
+using test::planar_sail;
 using test::rotated;
 using test::two_arc_swingby;
 
@@ -73,7 +74,7 @@ TEST(mission_checks, exact_swingby_passes_with_its_turn_angle_and_periapsis)
 {
     const double delta = turn_for(1.27);
     const auto sol = two_arc_swingby(vinf_minus, rotated(vinf_minus, delta));
-    const auto results = check_mission(sol, default_mission_settings());
+    const auto results = check_mission(sol, planar_sail(), default_mission_settings());
     ASSERT_EQ(results.size(), 5U) << "no launch limit: the five swingby checks only";
     EXPECT_EQ(with_status(results, check_status::pass), swingby_names);
     // Both sides are the same point, bit for bit, on Mars' orbit.
@@ -86,7 +87,7 @@ TEST(mission_checks, exact_swingby_passes_with_its_turn_angle_and_periapsis)
     // rotation (1e-13) amplified by dr_p/ddelta (about 2 r_p), so 1e-11.
     EXPECT_NEAR(find(results, "swingby:0:periapsis").value, 1.27, 1e-11);
 
-    const auto table = encounter_table(sol, default_mission_settings());
+    const auto table = encounter_table(sol, planar_sail(), default_mission_settings());
     ASSERT_EQ(table.size(), 1U);
     EXPECT_EQ(table[0].body, "mars");
     EXPECT_EQ(table[0].knot, 0U);
@@ -113,7 +114,7 @@ TEST(mission_checks, encounter_time_spans_the_segments_of_a_leg)
     const auto early = test::kepler_arc(row(late, 0), 1.5, 1.5, true, test::arc_nodes);
     sol.phases = {early, late, sol.phases[1]};
     sol.knots.insert(sol.knots.begin(), knot{knot_kind::continuous, "", std::nullopt});
-    const auto table = encounter_table(sol, default_mission_settings());
+    const auto table = encounter_table(sol, planar_sail(), default_mission_settings());
     ASSERT_EQ(table.size(), 1U);
     EXPECT_EQ(table[0].knot, 1U);
     EXPECT_NEAR(table[0].time_to_body_months, 24.0 / units::pi, 1e-12);
@@ -124,7 +125,7 @@ TEST(mission_checks, unequal_vinf_fails_vinf_only)
 {
     // |V_inf+| = 1.001 |V_inf-|: a powered swingby of 2.5 m/s (8.5e-5 VU).
     const auto sol = two_arc_swingby(vinf_minus, 1.001 * rotated(vinf_minus, turn_for(1.27)));
-    const auto results = check_mission(sol, default_mission_settings());
+    const auto results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(with_status(results, check_status::fail), std::set<std::string>{"swingby:0:vinf"});
     EXPECT_NEAR(find(results, "swingby:0:vinf").value, 0.001 * vinf_mars, 1e-15);
 }
@@ -133,7 +134,7 @@ TEST(mission_checks, turn_beyond_the_surface_fails_periapsis_only)
 {
     // A turn that needs r_p = 0.5 Mars radii: inside the planet (default rp_min = 1).
     const auto sol = two_arc_swingby(vinf_minus, rotated(vinf_minus, turn_for(0.5)));
-    const auto results = check_mission(sol, default_mission_settings());
+    const auto results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(with_status(results, check_status::fail), std::set<std::string>{"swingby:0:periapsis"});
     const auto& p = find(results, "swingby:0:periapsis");
     EXPECT_NEAR(p.value, 0.5, 1e-11);
@@ -146,7 +147,7 @@ TEST(mission_checks, periapsis_against_mission_limits)
     auto settings = default_mission_settings();
     settings.periapsis["mars"] = periapsis_limits{1.5, 3.0};
     const auto status_for = [&](double rp) {
-        const auto results = check_mission(two_arc_swingby(vinf_minus, rotated(vinf_minus, turn_for(rp))), settings);
+        const auto results = check_mission(two_arc_swingby(vinf_minus, rotated(vinf_minus, turn_for(rp))), planar_sail(), settings);
         EXPECT_EQ(with_status(results, check_status::fail).size(),
                   find(results, "swingby:0:periapsis").status == check_status::fail ? 1U : 0U);
         return find(results, "swingby:0:periapsis");
@@ -164,7 +165,7 @@ TEST(mission_checks, position_jump_fails_position_only)
     // rotation invariant): the chord 2 a sin(0.5e-4) = 1.524e-4 DU = 22 800 km.
     const double jump = 1e-4;
     const auto sol = two_arc_swingby(vinf_minus, rotated(vinf_minus, turn_for(1.27)), "mars", jump);
-    const auto results = check_mission(sol, default_mission_settings());
+    const auto results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(with_status(results, check_status::fail), std::set<std::string>{"swingby:0:position"});
     EXPECT_NEAR(find(results, "swingby:0:position").value, 2.0 * a_mars * std::sin(jump / 2.0), 1e-15);
 }
@@ -176,9 +177,9 @@ TEST(mission_checks, knot_sides_given_as_states_carry_the_suffix)
     const auto sol = two_arc_swingby(vinf_minus, 1.001 * rotated(vinf_minus, turn_for(1.27)));
     const Eigen::VectorXd minus = sol.phases[0].states.row(sol.phases[0].nodes() - 1).transpose();
     const Eigen::VectorXd plus = sol.phases[1].states.row(0).transpose();
-    const auto results = check_knot_sides(sol.knots[0], 0, minus, sol.phases[0].tf(), plus, sol.phases[1].t0(),
+    const auto results = check_knot_sides(planar_sail(), sol.knots[0], 0, minus, sol.phases[0].tf(), plus, sol.phases[1].t0(),
                                           default_mission_settings(), ":propagated");
-    const auto reference = check_knot(sol, 0, default_mission_settings());
+    const auto reference = check_knot(sol, planar_sail(), 0, default_mission_settings());
     ASSERT_EQ(results.size(), reference.size());
     for (std::size_t i = 0; i < results.size(); ++i) {
         EXPECT_EQ(results[i].name, reference[i].name + ":propagated");
@@ -186,7 +187,7 @@ TEST(mission_checks, knot_sides_given_as_states_carry_the_suffix)
         EXPECT_EQ(results[i].value, reference[i].value) << results[i].name;
     }
     EXPECT_EQ(with_status(results, check_status::fail), std::set<std::string>{"swingby:0:vinf:propagated"});
-    const auto short_state = check_knot_sides(sol.knots[0], 0, minus.head(2), 0.0, plus, 0.0,
+    const auto short_state = check_knot_sides(planar_sail(), sol.knots[0], 0, minus.head(2), 0.0, plus, 0.0,
                                               default_mission_settings(), ":propagated");
     ASSERT_EQ(short_state.size(), 1U);
     EXPECT_EQ(short_state[0].status, check_status::inconclusive);
@@ -197,14 +198,14 @@ TEST(mission_checks, unknown_or_missing_body_is_inconclusive_with_the_reason)
     for (const char* body : {"venus", ""}) {
         const auto sol = two_arc_swingby(vinf_minus, rotated(vinf_minus, turn_for(1.27)), body);
         std::vector<check_result> results;
-        ASSERT_NO_THROW(results = check_mission(sol, default_mission_settings()));
+        ASSERT_NO_THROW(results = check_mission(sol, planar_sail(), default_mission_settings()));
         EXPECT_EQ(with_status(results, check_status::pass),
                   (std::set<std::string>{"swingby:0:position", "swingby:0:time"}));
         EXPECT_EQ(with_status(results, check_status::inconclusive),
                   (std::set<std::string>{"swingby:0:radius", "swingby:0:vinf", "swingby:0:periapsis"}));
         const auto& detail = find(results, "swingby:0:vinf").detail;
         EXPECT_NE(detail.find(*body ? "'venus' is not a body" : "names no @body"), std::string::npos) << detail;
-        const auto table = encounter_table(sol, default_mission_settings());
+        const auto table = encounter_table(sol, planar_sail(), default_mission_settings());
         ASSERT_EQ(table.size(), 1U);
         EXPECT_TRUE(std::isnan(table[0].periapsis_body_radii));
         EXPECT_FALSE(table[0].detail.empty());
@@ -215,7 +216,7 @@ TEST(mission_checks, body_without_gravity_cannot_host_a_swingby)
 {
     auto settings = default_mission_settings();
     settings.bodies["mars"].mu_km3_s2 = std::nan("");
-    const auto results = check_mission(two_arc_swingby(vinf_minus, rotated(vinf_minus, turn_for(1.27))), settings);
+    const auto results = check_mission(two_arc_swingby(vinf_minus, rotated(vinf_minus, turn_for(1.27))), planar_sail(), settings);
     EXPECT_EQ(find(results, "swingby:0:periapsis").status, check_status::inconclusive);
     EXPECT_NE(find(results, "swingby:0:periapsis").detail.find("no gravitational parameter"), std::string::npos);
 }
@@ -233,20 +234,20 @@ solution circular_two_phase(knot_kind kind)
 TEST(mission_checks, continuous_knot_requires_state_and_time)
 {
     auto sol = circular_two_phase(knot_kind::continuous);
-    auto results = check_mission(sol, default_mission_settings());
+    auto results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(with_status(results, check_status::pass),
               (std::set<std::string>{"continuous:0:state", "continuous:0:time"}));
     // lgl_times puts both phases' end nodes at exactly pi; theta = pi on both sides.
     EXPECT_EQ(find(results, "continuous:0:state").value, 0.0);
 
     sol.phases[1].states(0, 3) += 1e-5; // 30 cm/s in v
-    results = check_mission(sol, default_mission_settings());
+    results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(with_status(results, check_status::fail), std::set<std::string>{"continuous:0:state"});
     EXPECT_NEAR(find(results, "continuous:0:state").value, 1e-5, 1e-16);
 
     sol = circular_two_phase(knot_kind::continuous);
     sol.phases[1].time(0) -= 1e-4;
-    results = check_mission(sol, default_mission_settings());
+    results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(with_status(results, check_status::fail), std::set<std::string>{"continuous:0:time"});
 }
 
@@ -254,24 +255,24 @@ TEST(mission_checks, impulse_delta_v_must_be_the_jump)
 {
     auto sol = two_arc_swingby(vinf_minus, 1.5 * rotated(vinf_minus, 0.3));
     sol.knots[0] = knot{knot_kind::impulse, "", std::nullopt};
-    auto results = check_mission(sol, default_mission_settings());
+    auto results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(find(results, "impulse:0:delta_v").status, check_status::skipped);
     EXPECT_EQ(with_status(results, check_status::pass),
               (std::set<std::string>{"impulse:0:position", "impulse:0:time"}));
 
     const Eigen::VectorXd jump = sol.phases[1].states.row(0) - sol.phases[0].states.row(sol.phases[0].nodes() - 1);
     sol.knots[0].delta_v = jump;
-    results = check_mission(sol, default_mission_settings());
+    results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(find(results, "impulse:0:delta_v").status, check_status::pass);
     EXPECT_EQ(find(results, "impulse:0:delta_v").value, 0.0);
 
     (*sol.knots[0].delta_v)(3) += 1e-4;
-    results = check_mission(sol, default_mission_settings());
+    results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(with_status(results, check_status::fail), std::set<std::string>{"impulse:0:delta_v"});
     EXPECT_NEAR(find(results, "impulse:0:delta_v").value, 1e-4, 1e-16);
 
     sol.knots[0].delta_v = Eigen::VectorXd::Zero(3);
-    EXPECT_EQ(find(check_mission(sol, default_mission_settings()), "impulse:0:delta_v").status, check_status::fail);
+    EXPECT_EQ(find(check_mission(sol, planar_sail(), default_mission_settings()), "impulse:0:delta_v").status, check_status::fail);
 }
 
 TEST(mission_checks, stay_requires_the_body_at_both_ends)
@@ -281,23 +282,23 @@ TEST(mission_checks, stay_requires_the_body_at_both_ends)
     sol.phases.push_back(test::circular_arc(a_mars, 0.0, 0.0, 2.0, 5));
     sol.phases.push_back(test::circular_arc(a_mars, 1.0, 3.0, 5.0, 5));
     sol.knots.push_back(knot{knot_kind::stay, "mars", std::nullopt});
-    auto results = check_mission(sol, default_mission_settings());
+    auto results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(with_status(results, check_status::pass),
               (std::set<std::string>{"stay:0:arrival", "stay:0:departure", "stay:0:time"}));
 
     sol.phases[1].states(0, 0) = 1.53;
-    results = check_mission(sol, default_mission_settings());
+    results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(with_status(results, check_status::fail), std::set<std::string>{"stay:0:departure"});
     EXPECT_NEAR(find(results, "stay:0:departure").value, 0.006, 1e-15);
 
     sol.phases[1].states(0, 0) = a_mars;
     sol.phases[1].time(0) = 1.5; // starts before phase 0 ends at 2
-    results = check_mission(sol, default_mission_settings());
+    results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(with_status(results, check_status::fail), std::set<std::string>{"stay:0:time"});
     EXPECT_EQ(find(results, "stay:0:time").value, 0.5);
 
     sol.knots[0].body = "phobos";
-    results = check_mission(sol, default_mission_settings());
+    results = check_mission(sol, planar_sail(), default_mission_settings());
     EXPECT_EQ(find(results, "stay:0:arrival").status, check_status::inconclusive);
 }
 
@@ -308,11 +309,11 @@ TEST(mission_checks, launch_delta_v_against_its_limit)
     sol.phases.push_back(test::kepler_arc({1.0, 0.0, 0.05, 1.1}, 0.0, 2.0, false, 6));
     const double expected_km_s = std::sqrt(0.0125) * vu;
     auto settings = default_mission_settings();
-    EXPECT_TRUE(check_mission(sol, settings).empty()) << "one phase and no limit: nothing to check";
-    EXPECT_EQ(check_launch_delta_v(sol, settings).status, check_status::skipped);
+    EXPECT_TRUE(check_mission(sol, planar_sail(), settings).empty()) << "one phase and no limit: nothing to check";
+    EXPECT_EQ(check_launch_delta_v(sol, planar_sail(), settings).status, check_status::skipped);
 
     settings.launch_delta_v_max_km_s = 4.0;
-    auto results = check_mission(sol, settings);
+    auto results = check_mission(sol, planar_sail(), settings);
     ASSERT_EQ(results.size(), 1U);
     EXPECT_EQ(results[0].name, "launch_delta_v");
     EXPECT_EQ(results[0].status, check_status::pass);
@@ -320,24 +321,24 @@ TEST(mission_checks, launch_delta_v_against_its_limit)
     EXPECT_EQ(results[0].unit, "km/s");
 
     settings.launch_delta_v_max_km_s = 3.0;
-    EXPECT_EQ(check_launch_delta_v(sol, settings).status, check_status::fail);
+    EXPECT_EQ(check_launch_delta_v(sol, planar_sail(), settings).status, check_status::fail);
     settings.launch_body = "venus";
-    EXPECT_EQ(check_launch_delta_v(sol, settings).status, check_status::inconclusive);
+    EXPECT_EQ(check_launch_delta_v(sol, planar_sail(), settings).status, check_status::inconclusive);
 }
 
 TEST(mission_checks, too_few_state_columns_is_inconclusive_except_for_continuous_knots)
 {
     auto sol = circular_two_phase(knot_kind::stay);
     for (auto& ph : sol.phases) ph.states = ph.states.leftCols(3).eval();
-    const auto results = check_mission(sol, default_mission_settings());
+    const auto results = check_mission(sol, planar_sail(), default_mission_settings());
     ASSERT_EQ(results.size(), 1U);
     EXPECT_EQ(results[0].name, "stay:0");
     EXPECT_EQ(results[0].status, check_status::inconclusive);
     EXPECT_NE(results[0].detail.find("3 state columns"), std::string::npos);
-    EXPECT_THROW((void)check_knot(sol, 1, default_mission_settings()), std::out_of_range);
+    EXPECT_THROW((void)check_knot(sol, planar_sail(), 1, default_mission_settings()), std::out_of_range);
     // A continuous knot compares whole states of any model.
     sol.knots[0] = knot{knot_kind::continuous, "", std::nullopt};
-    EXPECT_EQ(with_status(check_mission(sol, default_mission_settings()), check_status::pass),
+    EXPECT_EQ(with_status(check_mission(sol, planar_sail(), default_mission_settings()), check_status::pass),
               (std::set<std::string>{"continuous:0:state", "continuous:0:time"}));
 }
 

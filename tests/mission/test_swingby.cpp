@@ -3,9 +3,11 @@
 // and turn angle delta = 2 asin(1 / e), written here in km and km/s, apart from
 // the code's scaled form (V in units of sqrt(mu / R), r_p in radii R).
 
+#include "ocpaudit/core/body.hpp"
 #include "ocpaudit/core/units.hpp"
 #include "ocpaudit/mission/swingby.hpp"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,29 +17,36 @@ namespace {
 
 constexpr double deg = units::pi / 180.0;
 
+const body& mars() { return builtin_body_named("mars"); }
+const body& earth() { return builtin_body_named("earth"); }
+
+/// The spacecraft at distance @p r on the x axis with velocity @p v: there the
+/// local polar frame (r_hat, theta_hat) is (x, y), so (u, v) = (v_x, v_y).
+cartesian_state on_x_axis(double r, const Eigen::Vector3d& v) { return {Eigen::Vector3d(r, 0.0, 0.0), v}; }
+
 TEST(swingby_geometry, thesis_table_5_mars)
 {
     // Table 5: V_inf 2.53 km/s, turn 75 deg at Mars -> r_p 1.27 Mars radii.
     // Tolerance: the table's rounding. r_p is quoted to 0.01, so within 0.005;
     // the formula gives 1.2662 (mu = 42828.37 km^3/s^2, R = 3396.19 km).
-    const double rp = periapsis_radius(2.53, 75.0 * deg, mars_constants());
+    const double rp = periapsis_radius(2.53, 75.0 * deg, mars());
     EXPECT_NEAR(rp, 1.27, 0.005);
     // The turn angle for r_p = 1.27 is 74.9 deg: within the table's 0.5 deg.
-    EXPECT_NEAR(turn_angle_for_periapsis(2.53, 1.27, mars_constants()) / deg, 75.0, 0.5);
+    EXPECT_NEAR(turn_angle_for_periapsis(2.53, 1.27, mars()) / deg, 75.0, 0.5);
 }
 
 TEST(swingby_geometry, thesis_table_5_earth)
 {
     // Table 5: 4.3 km/s, 29 deg at Earth -> r_p 10 Earth radii, quoted to the
     // integer, so within 0.5; the formula gives 10.12.
-    const double rp = periapsis_radius(4.3, 29.0 * deg, earth_constants());
+    const double rp = periapsis_radius(4.3, 29.0 * deg, earth());
     EXPECT_NEAR(rp, 10.0, 0.5);
-    EXPECT_NEAR(turn_angle_for_periapsis(4.3, 10.0, earth_constants()) / deg, 29.0, 0.5);
+    EXPECT_NEAR(turn_angle_for_periapsis(4.3, 10.0, earth()) / deg, 29.0, 0.5);
 }
 
 TEST(swingby_geometry, periapsis_matches_the_hyperbola_in_kilometres)
 {
-    for (const auto& body : {earth_constants(), mars_constants()}) {
+    for (const auto& body : {earth(), mars()}) {
         for (const double vinf : {0.5, 2.53, 4.3, 9.0}) {
             for (const double rp_km : {1.0 * body.radius_km, 1.3 * body.radius_km, 25.0 * body.radius_km}) {
                 const double e = 1.0 + rp_km * vinf * vinf / body.mu_km3_s2;
@@ -54,63 +63,73 @@ TEST(swingby_geometry, periapsis_matches_the_hyperbola_in_kilometres)
 TEST(swingby_geometry, limits_of_the_periapsis_formula)
 {
     // delta = 0: no turn, any distance (infinite); delta = pi: sin = 1, r_p = 0.
-    EXPECT_TRUE(std::isinf(periapsis_radius(2.53, 0.0, mars_constants())));
-    EXPECT_EQ(periapsis_radius(2.53, units::pi, mars_constants()), 0.0);
-    EXPECT_EQ(turn_angle_for_periapsis(2.53, std::numeric_limits<double>::infinity(), mars_constants()), 0.0);
-    EXPECT_TRUE(std::isnan(periapsis_radius(0.0, 1.0, mars_constants())));
-    EXPECT_TRUE(std::isnan(periapsis_radius(2.53, -0.1, mars_constants())));
-    EXPECT_TRUE(std::isnan(periapsis_radius(2.53, 4.0, mars_constants())));
-    body_constants unknown{"x", 1.0, std::nan(""), std::nan("")};
+    EXPECT_TRUE(std::isinf(periapsis_radius(2.53, 0.0, mars())));
+    EXPECT_EQ(periapsis_radius(2.53, units::pi, mars()), 0.0);
+    EXPECT_EQ(turn_angle_for_periapsis(2.53, std::numeric_limits<double>::infinity(), mars()), 0.0);
+    EXPECT_TRUE(std::isnan(periapsis_radius(0.0, 1.0, mars())));
+    EXPECT_TRUE(std::isnan(periapsis_radius(2.53, -0.1, mars())));
+    EXPECT_TRUE(std::isnan(periapsis_radius(2.53, 4.0, mars())));
+    body unknown;
+    unknown.name = "x";
+    unknown.a = 1.0;
+    unknown.mu_km3_s2 = unknown.radius_km = std::nan("");
     EXPECT_TRUE(std::isnan(periapsis_radius(2.53, 1.0, unknown)));
 }
 
 TEST(swingby_geometry, turn_angle_of_a_rotated_vector)
 {
-    const Eigen::Vector2d v(0.03, -0.07);
-    for (const double delta : {1e-3, 0.5, 75.0 * deg, 2.0, units::pi - 1e-3}) {
-        const Eigen::Vector2d w(std::cos(delta) * v(0) - std::sin(delta) * v(1),
-                                std::sin(delta) * v(0) + std::cos(delta) * v(1));
-        // NOTE: acos loses digits near 0 and pi (d acos / dc = -1 / sin); 1e-9 holds for delta >= 1e-3.
-        EXPECT_NEAR(turn_angle(v, w), delta, 1e-9) << delta;
-        // The magnitude does not enter: |V-| |V+| is the denominator.
-        EXPECT_NEAR(turn_angle(v, 3.0 * w), delta, 1e-9) << delta;
+    const Eigen::Vector3d v(0.03, -0.07, 0.02);
+    const Eigen::Vector3d axis = Eigen::Vector3d(0.2, 0.5, -1.0).cross(v).normalized(); // normal to v
+    for (const double delta : {1e-6, 1e-3, 0.5, 75.0 * deg, 2.0, units::pi - 1e-3, units::pi - 1e-6}) {
+        const Eigen::Vector3d w = Eigen::AngleAxisd(delta, axis) * v;
+        // NOTE: atan2(|v x w|, v . w) keeps every digit near 0 and pi, where acos
+        // of the cosine would lose half of them (d acos / dc = -1 / sin).
+        EXPECT_NEAR(turn_angle(v, w), delta, 1e-14) << delta;
+        // The magnitude does not enter.
+        EXPECT_NEAR(turn_angle(v, 3.0 * w), delta, 1e-14) << delta;
     }
-    // Parallel and antiparallel: the clamp keeps acos defined when rounding puts
-    // the cosine past +-1. NOTE: a cosine off by one ulp (1.1e-16) from +-1 moves
-    // acos by sqrt(2 * 1.1e-16) = 1.5e-8, hence 3e-8.
-    EXPECT_NEAR(turn_angle(v, 7.0 * v), 0.0, 3e-8);
-    EXPECT_NEAR(turn_angle(v, -v), units::pi, 3e-8);
-    EXPECT_FALSE(std::isnan(turn_angle(v, 7.0 * v)));
-    EXPECT_TRUE(std::isnan(turn_angle(v, Eigen::Vector2d::Zero())));
+    // Parallel: |v x 7v| is rounding of the products (~1e-17 relative).
+    EXPECT_NEAR(turn_angle(v, 7.0 * v), 0.0, 1e-15);
+    EXPECT_NEAR(turn_angle(v, -v), units::pi, 1e-15);
+    EXPECT_TRUE(std::isnan(turn_angle(v, Eigen::Vector3d::Zero())));
 }
 
 TEST(swingby_geometry, excess_velocity_and_launch_excess)
 {
-    // Mars' circular velocity sqrt(1 / 1.524) in the local polar frame.
-    const Eigen::Vector2d vm = body_velocity(mars_constants());
+    // Mars' circular velocity sqrt(1 / a) along z x r: on the x axis, along y.
+    const Eigen::Vector3d vm = body_velocity_at(mars(), Eigen::Vector3d(mars().a, 0.0, 0.0));
     EXPECT_EQ(vm(0), 0.0);
-    EXPECT_EQ(vm(1), std::sqrt(1.0 / 1.524));
-    const Eigen::Vector2d vinf = excess_velocity(Eigen::Vector2d(0.25, 0.5), mars_constants());
+    EXPECT_EQ(vm(1), std::sqrt(1.0 / mars().a));
+    EXPECT_EQ(vm(2), 0.0);
+    // At theta = 90 deg the body moves along -x.
+    const Eigen::Vector3d vm90 = body_velocity_at(mars(), Eigen::Vector3d(0.0, mars().a, 0.0));
+    EXPECT_NEAR(vm90(0), -std::sqrt(1.0 / mars().a), 1e-16);
+    EXPECT_NEAR(vm90(1), 0.0, 1e-16);
+    const Eigen::Vector3d vinf = excess_velocity(on_x_axis(mars().a, {0.25, 0.5, 0.0}), mars());
     EXPECT_EQ(vinf(0), 0.25);
-    EXPECT_EQ(vinf(1), 0.5 - std::sqrt(1.0 / 1.524));
+    EXPECT_EQ(vinf(1), 0.5 - std::sqrt(1.0 / mars().a));
     // Earth's velocity at a = 1 is (0, 1): excess of (0.5, 1.25) is |(0.5, 0.25)| = sqrt(0.3125).
-    EXPECT_EQ(launch_excess(Eigen::Vector2d(0.5, 1.25), earth_constants()), std::sqrt(0.3125));
+    EXPECT_EQ(launch_excess(on_x_axis(1.0, {0.5, 1.25, 0.0}), earth()), std::sqrt(0.3125));
     // Mean motion of Earth in canonical units is 1 rad/TU (one orbit in 2 pi TU).
-    EXPECT_EQ(body_mean_motion(earth_constants()), 1.0);
+    EXPECT_EQ(body_mean_motion(earth()), 1.0);
+    // On the z axis the body's direction is undefined.
+    EXPECT_TRUE(std::isnan(body_velocity_at(mars(), Eigen::Vector3d(0.0, 0.0, 1.0))(0)));
 }
 
-TEST(swingby_geometry, swingby_from_velocities_in_km_s)
+TEST(swingby_geometry, swingby_from_states_in_km_s)
 {
-    const auto mars = mars_constants();
     const double vu = units::vu_km_s();
-    const Eigen::Vector2d vinf_minus = 2.53 / vu * Eigen::Vector2d(0.6, -0.8);
+    const Eigen::Vector3d position(mars().a, 0.0, 0.0);
+    const Eigen::Vector3d v_body = body_velocity_at(mars(), position);
+    const Eigen::Vector3d vinf_minus = 2.53 / vu * Eigen::Vector3d(0.6, -0.8, 0.0);
     const double delta = 75.0 * deg;
-    const Eigen::Vector2d vinf_plus(std::cos(delta) * vinf_minus(0) - std::sin(delta) * vinf_minus(1),
-                                    std::sin(delta) * vinf_minus(0) + std::cos(delta) * vinf_minus(1));
-    const auto g = swingby_from_velocities(body_velocity(mars) + vinf_minus, body_velocity(mars) + vinf_plus, mars);
+    // An out-of-plane turn: the geometry is 3-D.
+    const Eigen::Vector3d axis = vinf_minus.cross(Eigen::Vector3d(0.1, 0.3, 0.9)).normalized();
+    const Eigen::Vector3d vinf_plus = Eigen::AngleAxisd(delta, axis) * vinf_minus;
+    const auto g = swingby_from_states({position, v_body + vinf_minus}, {position, v_body + vinf_plus}, mars());
     EXPECT_NEAR(g.vinf_km_s, 2.53, 1e-13);
     EXPECT_NEAR(g.turn_angle_rad, delta, 1e-12);
-    EXPECT_NEAR(g.periapsis_body_radii, periapsis_radius(2.53, delta, mars), 1e-11);
+    EXPECT_NEAR(g.periapsis_body_radii, periapsis_radius(2.53, delta, mars()), 1e-11);
 }
 
 } // namespace

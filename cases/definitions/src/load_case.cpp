@@ -3,7 +3,7 @@
 #include "ocpaudit/checks/audit_settings.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/model_registry.hpp"
-#include "ocpaudit/mission/body_constants.hpp"
+#include "ocpaudit/core/body.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -152,12 +152,21 @@ double bound(const case_reader& rd, const json& j, const std::string& pointer, c
 }
 
 /// A case body as the mission checks see it: the built-in body of that name
-/// supplies mu and R the case leaves out, NaN when there is none.
-body_constants mission_body(const case_body& b)
+/// (core/body.hpp) supplies the elements, mu and R the case leaves out; a body
+/// the table does not hold has only the case's a (circular, coplanar) and NaN
+/// mu and R unless the case gives them.
+body mission_body(const case_body& b)
 {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-    const auto builtin = builtin_body(b.name);
-    body_constants out{b.name, b.a, builtin ? builtin->mu_km3_s2 : nan, builtin ? builtin->radius_km : nan};
+    body out;
+    if (const auto builtin = builtin_body(b.name)) {
+        out = *builtin;
+    } else {
+        out.name = b.name;
+        out.mu_km3_s2 = nan;
+        out.radius_km = nan;
+    }
+    out.a = b.a;
     if (b.mu_km3_s2) out.mu_km3_s2 = *b.mu_km3_s2;
     if (b.radius_km) out.radius_km = *b.radius_km;
     return out;
@@ -321,10 +330,19 @@ case_definition parse_case(std::string_view text, const std::string& source, con
         for (std::size_t i = 0; i < bodies.size(); ++i) {
             const auto pointer = fmt::format("/bodies/{}", i);
             const auto& b = rd.object(bodies[i], pointer);
-            rd.keys(b, pointer, {"name", "a"}, {"mu_km3_s2", "radius_km"});
+            rd.keys(b, pointer, {"name"}, {"a", "mu_km3_s2", "radius_km"});
             case_body body;
             body.name = rd.identifier(b["name"], pointer + "/name");
-            body.a = rd.positive(b["a"], pointer + "/a");
+            // NOTE: a built-in body (core/body.hpp) takes its a from the table
+            // unless the case overrides it; any other body must give its a.
+            const auto builtin = builtin_body(body.name);
+            if (b.contains("a"))
+                body.a = rd.positive(b["a"], pointer + "/a");
+            else if (builtin)
+                body.a = builtin->a;
+            else
+                rd.fail(pointer + "/a", "no such member",
+                        fmt::format("the orbit radius a (DU) of '{}', which is not a built-in body", body.name));
             if (b.contains("mu_km3_s2")) body.mu_km3_s2 = rd.positive(b["mu_km3_s2"], pointer + "/mu_km3_s2");
             if (b.contains("radius_km")) body.radius_km = rd.positive(b["radius_km"], pointer + "/radius_km");
             define("a_" + body.name, body.a, pointer + "/name");

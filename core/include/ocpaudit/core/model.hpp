@@ -2,8 +2,15 @@
 /// @file
 /// A dynamics model of an optimal-control problem: f(x, u), the Hamiltonian
 /// H = F + lambda . f, its control derivatives, the costate dynamics and the
-/// control law that minimises H (Pontryagin). Models are looked up by the id a
-/// solution file names (see model_registry.hpp), so the checks never name one.
+/// control law that minimises H (Pontryagin), and what the model declares about
+/// itself (model_capabilities): its geometry, its control metric, its periodic
+/// controls, whether the control enters H linearly, its units. Models are looked
+/// up by the id a solution file names (see model_registry.hpp); nothing outside a
+/// model's own files names one of its states: the mission checks, the chained
+/// propagation and the steering-law check go through geometry() and
+/// control_distance().
+
+#include <Eigen/Core>
 
 #include <span>
 #include <string>
@@ -11,9 +18,48 @@
 
 namespace ocpaudit {
 
+/// Largest state and control dimensions a model may have. NOTE: the hot paths
+/// (right-hand sides, check scratch rows) use stack buffers of these sizes; a
+/// propagation with the adjoint carries 2 nx components. make_model refuses a
+/// model that exceeds them (a programming error of the model, caught by the
+/// conformance suite), so no caller can overflow.
+inline constexpr int max_model_states = 16;
+inline constexpr int max_model_controls = 16;
+
+/// Inertial Cartesian position and velocity, canonical units (DU, DU/TU), the
+/// ecliptic frame: x towards the reference direction, z normal to the ecliptic.
+struct cartesian_state {
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+};
+
+/// What a model declares about itself, so callers query rather than probe.
+struct model_capabilities {
+    /// to_cartesian() and from_cartesian() are defined: the state holds a
+    /// heliocentric position and velocity (a planar model with z = 0). Without
+    /// it, the mission checks and the physical jumps say "not applicable".
+    bool geometry = false;
+    /// Per control: its period (the bounds span one period and the two bounds
+    /// are the same control, e.g. the sail edge-on at -pi/2 and +pi/2), or 0
+    /// when the control is not periodic. nu entries.
+    std::vector<double> control_periods;
+    /// H is affine in the control (d2H/du2 = 0 everywhere): the minimum is
+    /// bang-bang or singular, and Legendre-Clebsch does not apply.
+    bool control_enters_linearly = false;
+    /// Units of each state component for reports, nx entries (e.g. "DU", "rad", "VU").
+    std::vector<std::string> state_units;
+    /// Units of each control for reports, nu entries.
+    std::vector<std::string> control_units;
+    /// What control_distance() measures, for reports (e.g. "angle between the sail normals").
+    std::string control_metric;
+};
+
 class model {
 public:
     virtual ~model() = default;
+
+    /// What the model declares; the same value on every call.
+    [[nodiscard]] virtual const model_capabilities& capabilities() const = 0;
 
     [[nodiscard]] virtual const std::string& id() const = 0;
     [[nodiscard]] virtual int nx() const = 0;
@@ -48,17 +94,31 @@ public:
     /// The control minimising H over the admissible set (the steering law).
     virtual void optimal_control(std::span<const double> x, std::span<const double> lambda,
                                  std::span<double> u) const = 0;
-    /// The derivatives of optimal_control at (x, lambda): du*/dx and du*/dlambda, nu x nx
-    /// entries each, row-major (du_dx[c * nx + j] = du*_c/dx_j).
-    /// @return false, leaving both untouched, when the model has no analytic derivative of
-    ///         its steering law (the default) or it is not differentiable at (x, lambda).
-    virtual bool optimal_control_jacobian(std::span<const double> /*x*/, std::span<const double> /*lambda*/,
-                                          std::span<double> /*du_dx*/, std::span<double> /*du_dlambda*/) const
-    {
-        return false;
-    }
     /// Box bounds of the controls, nu entries each.
     virtual void control_bounds(std::span<double> lower, std::span<double> upper) const = 0;
+
+    /// The distance between two controls at state @p x, rad: by default the
+    /// largest component difference, a periodic control's taken on its circle.
+    /// A model whose controls are directions overrides it with the angle between
+    /// the directions they give (the sail: between its normals), so a clock angle
+    /// undefined at a zero cone angle never reads as a difference.
+    [[nodiscard]] virtual double control_distance(std::span<const double> x, std::span<const double> u1,
+                                                  std::span<const double> u2) const;
+
+    /// Position and velocity of state @p x. Only when capabilities().geometry;
+    /// @throws std::logic_error otherwise (a caller that did not ask).
+    [[nodiscard]] virtual cartesian_state to_cartesian(std::span<const double> x) const;
+    /// The state at position and velocity @p c, written to @p x (nx entries).
+    /// Components the geometry does not fix, and the branch of angle-like
+    /// components (theta and theta + 2 pi are one place), come from
+    /// @p reference: of the states at @p c, the one nearest it. Only when
+    /// capabilities().geometry; @throws std::logic_error otherwise.
+    virtual void from_cartesian(const cartesian_state& c, std::span<const double> reference,
+                                std::span<double> x) const;
+
+    /// A box of states where the model is regular (away from its singularities)
+    /// and of the size its problems visit: where the conformance suite samples.
+    virtual void typical_states(std::span<double> lower, std::span<double> upper) const = 0;
 };
 
 } // namespace ocpaudit

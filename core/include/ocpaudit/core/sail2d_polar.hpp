@@ -5,7 +5,8 @@
 ///   r' = u, theta' = v / r,
 ///   u' = v^2/r - mu/r^2 + beta mu cos^3(alpha)/r^2,
 ///   v' = -u v/r + beta mu cos^2(alpha) sin(alpha)/r^2.
-/// With beta = 0 it is the Kepler problem.
+/// With beta = 0 it is the Kepler problem. Geometry: the ecliptic plane (z = 0),
+/// position r (cos theta, sin theta, 0), velocity u r_hat + v theta_hat.
 
 #include "ocpaudit/core/model.hpp"
 
@@ -17,6 +18,7 @@ public:
 
     sail2d_polar(double beta, double mu);
 
+    [[nodiscard]] const model_capabilities& capabilities() const override;
     [[nodiscard]] const std::string& id() const override { return model_id; }
     [[nodiscard]] int nx() const override { return 4; }
     [[nodiscard]] int nu() const override { return 1; }
@@ -41,13 +43,18 @@ public:
     /// roots and the edge-on bounds alpha = +-pi/2, the one with the least H.
     void optimal_control(std::span<const double> x, std::span<const double> lambda,
                          std::span<double> u) const override;
-    /// du*/dx = 0 (the law sees only lambda_u and lambda_v); du*/dlambda by implicit
-    /// differentiation of dH/dalpha = 0 written without the cos(alpha) factor (smooth
-    /// through edge-on, where the law passes from -pi/2 to pi/2 continuously modulo pi).
-    /// False where lambda_u = lambda_v = 0 (the law is undefined there).
-    bool optimal_control_jacobian(std::span<const double> x, std::span<const double> lambda,
-                                  std::span<double> du_dx, std::span<double> du_dlambda) const override;
     void control_bounds(std::span<double> lower, std::span<double> upper) const override;
+    /// The angle between the sail normals (cos alpha, sin alpha) as lines, rad:
+    /// |alpha1 - alpha2| modulo pi, so edge-on at -pi/2 and +pi/2 is one sail.
+    [[nodiscard]] double control_distance(std::span<const double> x, std::span<const double> u1,
+                                          std::span<const double> u2) const override;
+    [[nodiscard]] cartesian_state to_cartesian(std::span<const double> x) const override;
+    /// The planar state of @p c projected on the ecliptic (z ignored), theta on the
+    /// branch nearest reference[1].
+    void from_cartesian(const cartesian_state& c, std::span<const double> reference,
+                        std::span<double> x) const override;
+    /// r in [0.5, 2] DU, theta in [0, 2 pi), u in [-0.3, 0.3], v in [0.5, 1.5] VU.
+    void typical_states(std::span<double> lower, std::span<double> upper) const override;
 
     [[nodiscard]] double beta() const { return m_beta; }
     [[nodiscard]] double mu() const { return m_mu; }

@@ -8,6 +8,8 @@
 #include "ocpaudit/checks/check_result.hpp"
 #include "ocpaudit/core/model.hpp"
 #include "ocpaudit/core/solution.hpp"
+#include "ocpaudit/mission/encounter_misses.hpp"
+#include "ocpaudit/mission/knot_jumps.hpp"
 #include "ocpaudit/mission/mission_checks.hpp"
 #include "ocpaudit/mission/mission_settings.hpp"
 #include "ocpaudit/propagator/chained_propagation.hpp"
@@ -47,11 +49,13 @@ struct mission_audit {
     std::vector<encounter_summary> encounters;  ///< thesis Table 5 rows
     std::vector<chained_record> chained;        ///< file_delta_v, then physical_turn (multi-phase only)
     std::optional<miss_attribution> attribution; ///< of the file_delta_v chain's final miss
-    /// mission_settings::cyclic only, from the file_delta_v chain. NOTE: the
-    /// definitions used: r the radius; V = |(u, v)|; zenith angle y = atan2(v, u),
-    /// the velocity's angle from the local vertical; lead angle z = theta -
-    /// theta_body(t), the launch body's angle advanced at its mean motion from
-    /// the first node (so z = 0 there), wrapped to (-180, 180] deg.
+    /// mission_settings::cyclic only, from the file_delta_v chain, for a model
+    /// with a geometry. NOTE: the definitions used, from the Cartesian state: r
+    /// = |position|; V = |velocity|; zenith angle y, the velocity's angle from
+    /// the local vertical (atan2 of the transverse and radial speeds; planar:
+    /// atan2(v, u)); lead angle z, the position's angle in the ecliptic minus the
+    /// launch body's, advanced at its mean motion from the first node (so z = 0
+    /// there), wrapped to (-180, 180] deg.
     std::vector<cyclic_row> cyclic;
 };
 

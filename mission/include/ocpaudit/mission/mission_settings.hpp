@@ -4,7 +4,7 @@
 /// periapsis limits of each swingby body, the launch excess limit and the knot
 /// tolerances. Plain data, so a report can print exactly what was used.
 
-#include "ocpaudit/mission/body_constants.hpp"
+#include "ocpaudit/core/body.hpp"
 
 #include <limits>
 #include <map>
@@ -36,8 +36,8 @@ inline constexpr double default_knot_state_tolerance = 1e-6;
 inline constexpr double default_vinf_tolerance = 1e-6;
 
 struct mission_settings {
-    /// Bodies by name (a knot's @body). Default: earth_constants(), mars_constants().
-    std::map<std::string, body_constants> bodies;
+    /// Bodies by name (a knot's @body). Default: the core table's (builtin_bodies()).
+    std::map<std::string, body> bodies;
     /// Periapsis limits by body name; a body not listed gets periapsis_limits{}.
     std::map<std::string, periapsis_limits> periapsis;
     /// Largest launch excess |V_0 - V_launch_body| (eq. 20), km/s.
@@ -57,11 +57,11 @@ struct mission_settings {
     std::string note; ///< the reason for the limits (a case file's /mission/note)
 };
 
-/// Earth and Mars of the thesis, default limits and tolerances, no launch limit.
+/// The built-in bodies (core/body.hpp), default limits and tolerances, no launch limit.
 [[nodiscard]] mission_settings default_mission_settings();
 
 /// The body named @p name, or nullptr.
-[[nodiscard]] const body_constants* find_body(const mission_settings& settings, const std::string& name);
+[[nodiscard]] const body* find_body(const mission_settings& settings, const std::string& name);
 /// The limits for @p name (periapsis_limits{} when the settings name none).
 [[nodiscard]] periapsis_limits limits_for(const mission_settings& settings, const std::string& name);
 

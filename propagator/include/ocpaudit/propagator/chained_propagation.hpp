@@ -6,10 +6,9 @@
 /// (controls are never interpolated across a knot), the miss of the propagated
 /// path at each encounter, and the node-aware step limit near the knots.
 ///
-/// The jumps, the body geometry and the encounter figures assume the planar
-/// polar state x = [r, theta, u, v] (sail2d-polar) where they need positions or
-/// velocities: see the @throws of each function. The `file_delta_v` jumps are
-/// model-independent.
+/// Model-independent: how the state crosses a knot is a knot_rule the caller
+/// supplies (mission/ gives the physical swingby turn and the stay with the
+/// body); without one, the file's delta_v (or the node difference) is added.
 
 #include "ocpaudit/core/model.hpp"
 #include "ocpaudit/core/solution.hpp"
@@ -19,7 +18,7 @@
 
 #include <Eigen/Core>
 
-#include <map>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -28,30 +27,29 @@
 
 namespace ocpaudit {
 
-/// How the propagated state crosses a knot.
-enum class jump_mode {
-    /// Add the knot's delta_v; when the knot has none, the node difference
-    /// x(k+1, first) - x(k, last). Every knot kind, any model.
-    file_delta_v,
-    /// Swingby knots: the propagated V_inf- (velocity relative to the body) is
-    /// rotated by the solution's own turn angle (the signed angle from the
-    /// solution's V_inf- to its V_inf+), keeping |V_inf| (zero-sphere patched
-    /// conic); position unchanged. Stay knots: the spacecraft rides with the
-    /// body over the time gap, so phase k + 1 starts from the body's state
-    /// [a, theta_k + n gap, 0, sqrt(mu/a)], n = sqrt(mu/a^3), where theta_k is
-    /// the solution's knot angle (the solution says the body is there); the
-    /// incoming miss does not carry over (encounter_misses reports it).
-    /// Continuous and impulse knots: as file_delta_v.
-    physical_turn
+/// What a knot rule does to the propagated state at one knot.
+struct knot_jump {
+    std::string rule;            ///< e.g. "file delta_v", "node difference", "physical turn"
+    Eigen::VectorXd state_after; ///< x the propagation of phase k + 1 starts from
+    /// d state_after / d state_before, nx x nx.
+    Eigen::MatrixXd jacobian;
+    /// The same rule applied to the solution's own x(k, last), minus the
+    /// solution's x(k + 1, first): what the jump itself gets wrong.
+    Eigen::VectorXd jump_error;
+    double turn_angle = 0.0;     ///< rad, when the rule turns a velocity (else 0)
+    double v_inf = 0.0;          ///< when the rule works with an excess speed (else 0)
 };
 
-[[nodiscard]] const char* to_string(jump_mode mode);
-[[nodiscard]] std::optional<jump_mode> jump_mode_from_string(const std::string& text);
+/// How the chain crosses knot k, given the propagated state at the last node of
+/// phase k; std::nullopt leaves that knot to file_delta_v_jump.
+using knot_rule = std::function<std::optional<knot_jump>(std::size_t k, const Eigen::VectorXd& before)>;
 
-/// Circular heliocentric orbit radii of the bodies, DU: earth 1, mars 1.524 (thesis Table 1).
-[[nodiscard]] std::map<std::string, double> default_body_orbit_radii();
-/// Equatorial radii of the bodies, km: earth 6378.14, mars 3396.19.
-[[nodiscard]] std::map<std::string, double> default_body_radii_km();
+/// The default rule: add the knot's delta_v or, when it has none, the node
+/// difference x(k+1, first) - x(k, last). Any model, every knot kind.
+[[nodiscard]] knot_jump file_delta_v_jump(const solution& sol, std::size_t k, const Eigen::VectorXd& before);
+
+/// dx/dt = f(x, u(t, x)) of @p m with the controls of @p u (both must outlive it). No allocation per call.
+[[nodiscard]] rhs_function control_rhs(const model& m, const control_interpolant& u);
 
 // NOTE: defaults of the node-aware step limit. LGL nodes crowd towards the
 // ends of a phase (end spacing ~ T pi^2 / (2 N^2) against T pi / (2 N) in the
@@ -68,12 +66,8 @@ inline constexpr int default_knot_window = 3;
 inline constexpr double default_knot_step_fraction = 4.0;
 
 struct chain_settings {
-    jump_mode jump = jump_mode::file_delta_v;
-    /// Circular orbit radius (DU) by body name, for V_body = (0, sqrt(mu/a)) at
-    /// swingby knots and the body's motion over a stay. A body not listed (or a
-    /// knot without @body) uses the radius of the solution's knot node.
-    std::map<std::string, double> body_orbit_radius = default_body_orbit_radii();
-    double central_mu = 1.0; ///< the Sun's mu in canonical units
+    /// The knot crossings; empty: file_delta_v_jump at every knot.
+    knot_rule rule;
     /// Node intervals on each side of a knot whose step is bounded (0: none).
     int knot_window = default_knot_window;
     /// Within the window, max_step = min(settings.max_step or inf, local node spacing / this).
@@ -84,7 +78,7 @@ struct chain_settings {
 struct knot_crossing {
     knot_kind kind = knot_kind::continuous;
     std::string body;
-    std::string rule;              ///< "file delta_v", "node difference", "physical turn", "ride with body"
+    std::string rule;              ///< knot_jump::rule, or "not applied: phase failed"
     Eigen::VectorXd state_before;  ///< propagated x at the last node of phase k
     Eigen::VectorXd state_after;   ///< x the propagation of phase k + 1 starts from
     /// The same rule applied to the solution's own x(k, last), minus the
@@ -94,11 +88,10 @@ struct knot_crossing {
     /// d state_after / d state_before of the rule (identity, rotation of the
     /// velocity block, or zero when riding with the body).
     Eigen::MatrixXd jump_jacobian;
-    double turn_angle = 0.0;       ///< rad, signed, swingby with physical_turn (0 otherwise)
-    double v_inf = 0.0;            ///< |propagated V_inf-|, swingby with physical_turn
-    /// t(k + 1, first) - t(k, last): spanned by the body's motion at a stay
-    /// knot with physical_turn; any other rule crosses the knot instantly and
-    /// restarts at phase k + 1's first time, so a gap there is only reported.
+    double turn_angle = 0.0;       ///< knot_jump::turn_angle
+    double v_inf = 0.0;            ///< knot_jump::v_inf
+    /// t(k + 1, first) - t(k, last). The propagation restarts at phase k + 1's
+    /// first time; a rule may span the gap (a stay riding with the body).
     double time_gap = 0.0;
     bool applied = false;          ///< false when phase k failed
 };
@@ -143,8 +136,8 @@ struct phase_interpolants {
 /// controls[1], and so on. A phase that fails ends the chain (later phases
 /// hold NaN and say why); failure is a value, never thrown.
 /// @p controls: one per phase, e.g. make_control_interpolant(kind, sol.phases[k], m).
-/// @throws input_error when the phase/knot counts or shapes do not fit, or
-///         when physical_turn meets a model whose state is not [r, theta, u, v].
+/// @throws input_error when the phase/knot counts or shapes do not fit;
+///         std::logic_error when a rule returns a jump of the wrong size.
 [[nodiscard]] chained_result propagate_chained(const model& m, const solution& sol,
                                                std::span<const control_interpolant* const> controls,
                                                const integrator_settings& settings, const chain_settings& chain);
@@ -152,39 +145,5 @@ struct phase_interpolants {
 /// As above, building each phase's interpolant of @p kind.
 [[nodiscard]] chained_result propagate_chained(const model& m, const solution& sol, interpolant_kind kind,
                                                const integrator_settings& settings, const chain_settings& chain);
-
-/// Miss of the chained propagation at the end of phase k, against the
-/// solution's knot position (its last node of phase k).
-struct encounter_miss {
-    std::size_t knot = 0;
-    std::string body;
-    bool success = false;
-    std::string message;
-    double knot_time = 0.0;                ///< t(k, last), TU
-    double distance_du = 0.0;              ///< |propagated position - knot position| at knot_time
-    double distance_km = 0.0;
-    std::optional<double> distance_body_radii; ///< when the body's radius is known
-    double closest_approach_time = 0.0;    ///< TU, minimiser of |r(t) - r_k| in the search window
-    double closest_approach_du = 0.0;
-    double closest_approach_km = 0.0;
-    std::optional<double> closest_approach_body_radii;
-    double window_start = 0.0;             ///< search window, TU
-    double window_end = 0.0;
-};
-
-/// For each knot: the distance at the knot time and the closest approach of
-/// the propagated path to the knot position. The path is re-integrated with
-/// phase k's dynamics and controls from the chained state at node N - 2 over
-/// [t(N-2), t(N-1) + (t(N-1) - t(N-2))]: one last node interval each side of
-/// the knot, since a late arrival passes closest after it (past t(N-1) the
-/// interpolant holds its last value: controls never cross a knot). The
-/// minimum is bracketed on a dense sample of the window and refined with
-/// Brent's method (boost::math::tools::brent_find_minima) on |r(t) - r_k|^2.
-/// @p body_radius_km: by body name (see default_body_radii_km()).
-/// @throws input_error when the model's state is not [r, theta, u, v] or the sizes do not fit.
-[[nodiscard]] std::vector<encounter_miss>
-encounter_misses(const model& m, const solution& sol, std::span<const control_interpolant* const> controls,
-                 const integrator_settings& settings, const chain_settings& chain, const chained_result& chained,
-                 const std::map<std::string, double>& body_radius_km);
 
 } // namespace ocpaudit

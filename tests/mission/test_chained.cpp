@@ -10,6 +10,8 @@
 
 #include "ocpaudit/core/sail2d_polar.hpp"
 #include "ocpaudit/core/units.hpp"
+#include "ocpaudit/mission/encounter_misses.hpp"
+#include "ocpaudit/mission/knot_jumps.hpp"
 #include "ocpaudit/propagator/chained_propagation.hpp"
 
 #include <gtest/gtest.h>
@@ -32,6 +34,10 @@ constexpr double reproduce_tol = 1e-11;
 // NOTE: rounding only: the turn angle is recovered by atan2 from velocities
 // built by rotating with it exactly (|V_inf| ~ 0.3, components ~ 1).
 constexpr double rounding_tol = 1e-13;
+// NOTE: the physical rules' Jacobians are central differences of the rules
+// (knot_jumps.hpp: step 1e-7 relative, error eps / step ~ 1e-9; measured 2.6e-10
+// here), which a first-order attribution of a ~1e-6 miss cannot resolve.
+constexpr double rule_jacobian_tol = 1e-9;
 
 integrator_settings audit_settings()
 {
@@ -57,7 +63,7 @@ TEST(chained, exact_swingby_is_reproduced_with_file_delta_v_and_with_the_physica
 
     for (const jump_mode mode : {jump_mode::file_delta_v, jump_mode::physical_turn}) {
         chain_settings chain;
-        chain.jump = mode;
+        chain.rule = make_knot_rule(mode, kepler, sol, default_mission_settings());
         const chained_result r = propagate_chained(kepler, sol, interpolant_kind::lagrange, audit_settings(), chain);
         ASSERT_TRUE(r.success) << r.message;
         ASSERT_EQ(r.knots.size(), 1u);
@@ -73,8 +79,11 @@ TEST(chained, exact_swingby_is_reproduced_with_file_delta_v_and_with_the_physica
             const Eigen::RowVectorXd x = sol.phases[0].states.row(first_arc_nodes - 1);
             EXPECT_NEAR(kc.v_inf, std::hypot(x(2), x(3) - std::sqrt(1.0 / mars_a)), reproduce_tol);
             // velocity block is the rotation by the turn angle
-            EXPECT_NEAR(kc.jump_jacobian(2, 2), std::cos(swingby_turn), rounding_tol);
-            EXPECT_NEAR(kc.jump_jacobian(3, 2), std::sin(swingby_turn), rounding_tol);
+            EXPECT_NEAR(kc.jump_jacobian(2, 2), std::cos(swingby_turn), rule_jacobian_tol);
+            EXPECT_NEAR(kc.jump_jacobian(3, 2), std::sin(swingby_turn), rule_jacobian_tol);
+            EXPECT_NEAR(kc.jump_jacobian(2, 3), -std::sin(swingby_turn), rule_jacobian_tol);
+            EXPECT_NEAR(kc.jump_jacobian(3, 3), std::cos(swingby_turn), rule_jacobian_tol);
+            EXPECT_TRUE(kc.jump_jacobian.topLeftCorner(2, 2).isIdentity(rule_jacobian_tol)) << "position unchanged";
         } else {
             EXPECT_EQ(kc.rule, "file delta_v");
             EXPECT_TRUE(kc.jump_jacobian.isIdentity());
@@ -101,7 +110,7 @@ TEST(chained, non_physical_swingby_shows_as_the_jump_error_of_the_physical_turn)
     constexpr double scale = 1.001;
     const solution sol = make_kepler_swingby_solution(kepler, scale);
     chain_settings chain;
-    chain.jump = jump_mode::physical_turn;
+    chain.rule = make_knot_rule(jump_mode::physical_turn, kepler, sol, default_mission_settings());
     const chained_result r = propagate_chained(kepler, sol, interpolant_kind::lagrange, audit_settings(), chain);
     ASSERT_TRUE(r.success) << r.message;
     const Eigen::RowVectorXd x = sol.phases[0].states.row(first_arc_nodes - 1);
@@ -159,7 +168,7 @@ encounter_run run_encounter(const model& m, const solution& sol)
     const chain_settings chain;
     encounter_run run;
     run.chained = propagate_chained(m, sol, u.view, audit_settings(), chain);
-    run.misses = encounter_misses(m, sol, u.view, audit_settings(), chain, run.chained, default_body_radii_km());
+    run.misses = encounter_misses(m, sol, u.view, audit_settings(), chain, run.chained, default_mission_settings());
     return run;
 }
 
@@ -255,7 +264,7 @@ TEST(chained, stay_knot_rides_with_the_body_over_the_gap)
     sol.knots.push_back(kn);
 
     chain_settings chain;
-    chain.jump = jump_mode::physical_turn;
+    chain.rule = make_knot_rule(jump_mode::physical_turn, kepler, sol, default_mission_settings());
     const chained_result r = propagate_chained(kepler, sol, interpolant_kind::linear, audit_settings(), chain);
     ASSERT_TRUE(r.success) << r.message;
     const knot_crossing& kc = r.knots[0];
@@ -291,7 +300,7 @@ TEST(chained, a_failed_phase_ends_the_chain_as_a_value)
     EXPECT_TRUE(r.phases[1].states.array().isNaN().all());
     EXPECT_FALSE(r.knots[0].applied);
     const std::vector<encounter_miss> misses =
-        encounter_misses(kepler, sol, u.view, audit_settings(), {}, r, default_body_radii_km());
+        encounter_misses(kepler, sol, u.view, audit_settings(), {}, r, default_mission_settings());
     ASSERT_EQ(misses.size(), 1u);
     EXPECT_FALSE(misses[0].success);
     EXPECT_TRUE(std::isnan(misses[0].distance_du));

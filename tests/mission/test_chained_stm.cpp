@@ -6,6 +6,8 @@
 #include "test_chained_solutions.hpp"
 
 #include "ocpaudit/core/sail2d_polar.hpp"
+#include "ocpaudit/mission/encounter_misses.hpp"
+#include "ocpaudit/mission/knot_jumps.hpp"
 #include "ocpaudit/propagator/chained_propagation.hpp"
 #include "ocpaudit/propagator/state_transition.hpp"
 
@@ -171,7 +173,7 @@ TEST(miss_attribution, a_non_physical_swingby_is_attributed_to_its_knot)
     }
     const integrator_settings s;
     chain_settings chain;
-    chain.jump = jump_mode::physical_turn;
+    chain.rule = make_knot_rule(jump_mode::physical_turn, kepler, sol, default_mission_settings());
     const chained_result chained = propagate_chained(kepler, sol, view, s, chain);
     ASSERT_TRUE(chained.success) << chained.message;
     const miss_attribution a = attribute_final_miss(kepler, sol, view, s, chain, chained);

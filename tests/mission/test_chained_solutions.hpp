@@ -7,6 +7,7 @@
 //  - a sail (beta > 0, alpha = 0) pair of phases joined by a swingby knot;
 //  - a ride on Mars' circular orbit with a stay knot and a time gap.
 
+#include "ocpaudit/core/body.hpp"
 #include "ocpaudit/core/lgl.hpp"
 #include "ocpaudit/core/model.hpp"
 #include "ocpaudit/core/solution.hpp"
@@ -19,7 +20,7 @@
 
 namespace ocpaudit::testing {
 
-inline constexpr double mars_a = 1.524;           // DU, the knot radius (thesis Table 1)
+inline const double mars_a = builtin_body_named("mars").a; // DU, the knot radius (thesis Table 1)
 inline constexpr double node_rel_tol = 1e-13;     // the nodes' own integration
 inline constexpr double node_abs_tol = 1e-14;
 

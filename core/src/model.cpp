@@ -1,0 +1,34 @@
+#include "ocpaudit/core/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ocpaudit {
+
+double model::control_distance(std::span<const double> /*x*/, std::span<const double> u1,
+                               std::span<const double> u2) const
+{
+    const auto& periods = capabilities().control_periods;
+    double d = 0.0;
+    for (std::size_t k = 0; k < u1.size(); ++k) {
+        const double period = k < periods.size() ? periods[k] : 0.0;
+        const double diff = u1[k] - u2[k];
+        d = std::max(d, period > 0.0 ? std::abs(std::remainder(diff, period)) : std::abs(diff));
+    }
+    return d;
+}
+
+cartesian_state model::to_cartesian(std::span<const double> /*x*/) const
+{
+    throw std::logic_error("model " + id() + " declares no geometry: to_cartesian called without asking capabilities()");
+}
+
+void model::from_cartesian(const cartesian_state& /*c*/, std::span<const double> /*reference*/,
+                           std::span<double> /*x*/) const
+{
+    throw std::logic_error("model " + id() +
+                           " declares no geometry: from_cartesian called without asking capabilities()");
+}
+
+} // namespace ocpaudit

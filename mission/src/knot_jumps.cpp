@@ -1,0 +1,194 @@
+#include "ocpaudit/mission/knot_jumps.hpp"
+
+#include "ocpaudit/core/units.hpp"
+#include "ocpaudit/mission/swingby.hpp"
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ocpaudit {
+
+namespace {
+
+// NOTE: the rules are smooth maps of the state (a rotation of the velocity
+// block in the local frame, or a constant); central differences with a step of
+// 1e-7 of each component's size (at least 1e-7) are exact to ~1e-9 relative,
+// far below what the attribution of the final miss resolves.
+constexpr double jacobian_step = 1e-7;
+// NOTE: a stay's ride with the body is rebuilt in steps of at most this angle,
+// each converted back with the previous step as the reference, so an angle-like
+// state component follows the body continuously past pi (a Mars stay turns ~4 rad).
+constexpr double ride_step = units::pi / 4.0;
+
+std::span<const double> view(const Eigen::VectorXd& x) { return {x.data(), static_cast<std::size_t>(x.size())}; }
+
+/// Orthonormal local frame at @p position: radial, transverse (z x radial,
+/// prograde in the ecliptic), normal. Columns.
+Eigen::Matrix3d local_frame(const Eigen::Vector3d& position)
+{
+    const Eigen::Vector3d radial = position.normalized();
+    const Eigen::Vector3d transverse = Eigen::Vector3d::UnitZ().cross(radial).normalized();
+    Eigen::Matrix3d f;
+    f.col(0) = radial;
+    f.col(1) = transverse;
+    f.col(2) = radial.cross(transverse);
+    return f;
+}
+
+class physical_rule {
+public:
+    physical_rule(const model& m, const solution& sol, const mission_settings& settings)
+        : m_model(m), m_sol(sol), m_settings(settings)
+    {
+    }
+
+    std::optional<knot_jump> operator()(std::size_t k, const Eigen::VectorXd& before) const
+    {
+        const knot& kn = m_sol.knots.at(k);
+        if (kn.kind != knot_kind::swingby && kn.kind != knot_kind::stay) return std::nullopt;
+        const Eigen::VectorXd sol_last = last_node(k), sol_next = first_node(k + 1);
+        const double a = orbit_radius(kn, sol_last);
+        knot_jump out;
+        if (kn.kind == knot_kind::swingby) {
+            const auto turn = solution_turn(sol_last, sol_next, a);
+            out.rule = "physical turn";
+            out.state_after = turned(before, a, turn);
+            out.jump_error = turned(sol_last, a, turn) - sol_next;
+            out.jacobian = differentiate([&](const Eigen::VectorXd& x) { return turned(x, a, turn); }, before);
+            out.turn_angle = turn.angle();
+            const cartesian_state c = m_model.to_cartesian(view(before));
+            out.v_inf = (c.velocity - circular_velocity(c.position, a)).norm();
+            return out;
+        }
+        const double gap = m_sol.phases[k + 1].t0() - m_sol.phases[k].tf();
+        const double angle = std::sqrt(m_settings.mu_sun / (a * a * a)) * gap;
+        const Eigen::Vector3d start = m_model.to_cartesian(view(sol_last)).position;
+        out.rule = "ride with body";
+        out.state_after = ride(before, start, a, angle);
+        out.jump_error = ride(sol_last, start, a, angle) - sol_next;
+        out.jacobian = differentiate([&](const Eigen::VectorXd& x) { return ride(x, start, a, angle); }, before);
+        return out;
+    }
+
+private:
+    Eigen::VectorXd last_node(std::size_t k) const
+    {
+        const phase& ph = m_sol.phases[k];
+        return ph.states.row(ph.nodes() - 1).transpose();
+    }
+    Eigen::VectorXd first_node(std::size_t k) const { return m_sol.phases[k].states.row(0).transpose(); }
+
+    double orbit_radius(const knot& kn, const Eigen::VectorXd& knot_state) const
+    {
+        if (const body* b = find_body(m_settings, kn.body)) return b->a;
+        return m_model.to_cartesian(view(knot_state)).position.norm();
+    }
+
+    Eigen::Vector3d circular_velocity(const Eigen::Vector3d& position, double a) const
+    {
+        body circular;
+        circular.a = a;
+        return body_velocity_at(circular, position, m_settings.mu_sun);
+    }
+
+    /// V_inf of @p x in the local frame of its own position.
+    Eigen::Vector3d local_vinf(const Eigen::VectorXd& x, double a) const
+    {
+        const cartesian_state c = m_model.to_cartesian(view(x));
+        return local_frame(c.position).transpose() * (c.velocity - circular_velocity(c.position, a));
+    }
+
+    /// The rotation taking the solution's local V_inf- into the direction of its V_inf+.
+    Eigen::AngleAxisd solution_turn(const Eigen::VectorXd& sol_last, const Eigen::VectorXd& sol_next, double a) const
+    {
+        const Eigen::Vector3d minus = local_vinf(sol_last, a), plus = local_vinf(sol_next, a);
+        Eigen::Vector3d axis = minus.cross(plus);
+        const double angle = std::atan2(axis.norm(), minus.dot(plus));
+        // NOTE: V- parallel to V+ (no turn, or a half turn) leaves the axis to
+        // rounding; the local normal is then the axis (the plane of a planar model).
+        axis = axis.norm() > 0.0 ? Eigen::Vector3d(axis.normalized()) : Eigen::Vector3d::UnitZ();
+        return {angle, axis};
+    }
+
+    /// @p x with its V_inf turned by @p turn (local frame), position unchanged.
+    Eigen::VectorXd turned(const Eigen::VectorXd& x, double a, const Eigen::AngleAxisd& turn) const
+    {
+        cartesian_state c = m_model.to_cartesian(view(x));
+        const Eigen::Matrix3d frame = local_frame(c.position);
+        const Eigen::Vector3d v_body = circular_velocity(c.position, a);
+        c.velocity = v_body + frame * (turn * (frame.transpose() * (c.velocity - v_body)));
+        Eigen::VectorXd out(x.size());
+        m_model.from_cartesian(c, view(x), {out.data(), static_cast<std::size_t>(out.size())});
+        return out;
+    }
+
+    /// The body's state on its circular orbit of radius @p a, @p angle past the
+    /// direction of @p start (about the orbit normal z), as a state of the model;
+    /// components the geometry does not fix come from @p x.
+    Eigen::VectorXd ride(const Eigen::VectorXd& x, const Eigen::Vector3d& start, double a, double angle) const
+    {
+        const Eigen::Vector3d direction = Eigen::Vector3d(start.x(), start.y(), 0.0).normalized();
+        const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(angle) / ride_step)));
+        Eigen::VectorXd reference = x, out(x.size());
+        for (int i = 1; i <= steps; ++i) {
+            cartesian_state c;
+            c.position = a * (Eigen::AngleAxisd(angle * i / steps, Eigen::Vector3d::UnitZ()) * direction);
+            c.velocity = circular_velocity(c.position, a);
+            m_model.from_cartesian(c, view(reference), {out.data(), static_cast<std::size_t>(out.size())});
+            reference = out;
+        }
+        return out;
+    }
+
+    template <class F>
+    Eigen::MatrixXd differentiate(const F& f, const Eigen::VectorXd& x) const
+    {
+        const Eigen::Index n = x.size();
+        Eigen::MatrixXd jac(n, n);
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const double h = jacobian_step * std::max(1.0, std::abs(x(j)));
+            Eigen::VectorXd lo = x, hi = x;
+            lo(j) -= h;
+            hi(j) += h;
+            jac.col(j) = (f(hi) - f(lo)) / (2.0 * h);
+        }
+        return jac;
+    }
+
+    const model& m_model;
+    const solution& m_sol;
+    mission_settings m_settings; // a copy: the rule may outlive the caller's settings
+};
+
+} // namespace
+
+const char* to_string(jump_mode mode)
+{
+    switch (mode) {
+    case jump_mode::file_delta_v: return "file-delta-v";
+    case jump_mode::physical_turn: return "physical-turn";
+    }
+    return "?";
+}
+
+std::optional<jump_mode> jump_mode_from_string(const std::string& text)
+{
+    for (const jump_mode m : {jump_mode::file_delta_v, jump_mode::physical_turn})
+        if (text == to_string(m)) return m;
+    return std::nullopt;
+}
+
+knot_rule make_knot_rule(jump_mode mode, const model& m, const solution& sol, const mission_settings& settings)
+{
+    if (mode == jump_mode::file_delta_v) return {};
+    if (!m.capabilities().geometry)
+        throw std::logic_error(fmt::format("make_knot_rule: physical turns need a geometry, which model '{}' does not "
+                                           "declare",
+                                           m.id()));
+    return physical_rule(m, sol, settings);
+}
+
+} // namespace ocpaudit
