@@ -22,14 +22,22 @@ std::string shape_text(Eigen::Index rows, std::optional<Eigen::Index> cols)
     return cols ? fmt::format("({},{})", rows, *cols) : fmt::format("({})", rows);
 }
 
+/// A member of a phase or knot: "<where>/<member>", composed only for a message
+/// (validate_phase runs on every interpolant's construction).
+struct piece {
+    const std::string& where;
+    const char* member;
+    [[nodiscard]] std::string text() const { return where + "/" + member; }
+};
+
 /// The first non-finite value in the file's (node, column) order.
-void check_finite(const Eigen::Ref<const Eigen::MatrixXd>& values, const std::string& piece, bool vector)
+void check_finite(const Eigen::Ref<const Eigen::MatrixXd>& values, const piece& at, bool vector)
 {
     if (values.allFinite()) return;
     for (Eigen::Index i = 0; i < values.rows(); ++i)
         for (Eigen::Index j = 0; j < values.cols(); ++j)
             if (!std::isfinite(values(i, j)))
-                throw_input_error(vector ? fmt::format("{}[{}]", piece, i) : fmt::format("{}[{},{}]", piece, i, j),
+                throw_input_error(vector ? fmt::format("{}[{}]", at.text(), i) : fmt::format("{}[{},{}]", at.text(), i, j),
                                   fmt::format("{}", values(i, j)), "a finite number");
 }
 
@@ -40,57 +48,55 @@ struct names_rule {
     const std::string* model_id = nullptr;
 };
 
-void check_names(const std::optional<names>& declared, const std::string& piece, const names_rule& rule)
+void check_names(const std::optional<names>& declared, const piece& at, const names_rule& rule)
 {
     if (rule.wanted == nullptr) return;
-    const auto where = piece + "/@names";
+    if (declared && *declared == *rule.wanted) return;
+    if (!declared && !rule.required) return;
+    const auto where = at.text() + "/@names";
     const auto expected = fmt::format("'{}' (model {}, in this order)", fmt::join(*rule.wanted, ","), *rule.model_id);
-    if (!declared) {
-        if (rule.required) throw_input_error(where, "no such attribute", expected);
-        return;
-    }
-    if (*declared != *rule.wanted) throw_input_error(where, fmt::format("'{}'", fmt::join(*declared, ",")), expected);
+    if (!declared) throw_input_error(where, "no such attribute", expected);
+    throw_input_error(where, fmt::format("'{}'", fmt::join(*declared, ",")), expected);
 }
 
 /// A node matrix of one phase: N rows of @p cols (or a vector of N when @p cols is empty).
-void check_member(const Eigen::Ref<const Eigen::MatrixXd>& data, const std::string& piece, Eigen::Index n,
+void check_member(const Eigen::Ref<const Eigen::MatrixXd>& data, const piece& at, Eigen::Index n,
                   std::optional<Eigen::Index> cols, const char* per_column, const std::string& model_id,
                   const std::optional<names>& declared = std::nullopt, const names_rule& rule = {})
 {
-    const std::optional<Eigen::Index> found_cols = cols ? std::optional(data.cols()) : std::nullopt;
     if (data.rows() != n || (cols && data.cols() != *cols)) {
+        const std::optional<Eigen::Index> found_cols = cols ? std::optional(data.cols()) : std::nullopt;
         const auto why = cols ? fmt::format("one row per time and one column per {} of {}", per_column, model_id)
                               : std::string("one value per time");
-        throw_input_error(piece, shape_text(data.rows(), found_cols),
-                          fmt::format("{}, {}", shape_text(n, cols), why));
+        throw_input_error(at.text(), shape_text(data.rows(), found_cols), fmt::format("{}, {}", shape_text(n, cols), why));
     }
-    check_names(declared, piece, rule);
-    check_finite(data, piece, !cols);
+    check_names(declared, at, rule);
+    check_finite(data, at, !cols);
 }
 
 void check_phase(const phase& ph, const model& m, const std::string& where, bool with_names)
 {
-    const auto time_piece = where + "/time";
+    const piece time{where, "time"};
     const Eigen::Index n = ph.time.size();
-    if (n < 2) throw_input_error(time_piece, fmt::format("{} node(s)", n), "at least 2 nodes");
-    check_finite(ph.time, time_piece, true);
+    if (n < 2) throw_input_error(time.text(), fmt::format("{} node(s)", n), "at least 2 nodes");
+    check_finite(ph.time, time, true);
     for (Eigen::Index i = 1; i < n; ++i) {
         if (!(ph.time(i) > ph.time(i - 1)))
-            throw_input_error(fmt::format("{}[{}]", time_piece, i), fmt::format("{} after {}", ph.time(i), ph.time(i - 1)),
+            throw_input_error(fmt::format("{}[{}]", time.text(), i), fmt::format("{} after {}", ph.time(i), ph.time(i - 1)),
                               "strictly increasing times");
     }
     const auto rule = [&](const names& wanted, bool required) {
         return with_names ? names_rule{&wanted, required, &m.id()} : names_rule{};
     };
-    check_member(ph.states, where + "/states", n, m.nx(), "state", m.id(), ph.names.states, rule(m.state_names(), true));
-    check_member(ph.controls, where + "/controls", n, m.nu(), "control", m.id(), ph.names.controls,
+    check_member(ph.states, {where, "states"}, n, m.nx(), "state", m.id(), ph.names.states, rule(m.state_names(), true));
+    check_member(ph.controls, {where, "controls"}, n, m.nu(), "control", m.id(), ph.names.controls,
                  rule(m.control_names(), true));
     if (ph.costates)
-        check_member(*ph.costates, where + "/costates", n, m.nx(), "costate", m.id(), ph.names.costates,
+        check_member(*ph.costates, {where, "costates"}, n, m.nx(), "costate", m.id(), ph.names.costates,
                      rule(m.costate_names(), true));
-    if (ph.hamiltonian) check_member(*ph.hamiltonian, where + "/hamiltonian", n, std::nullopt, "", m.id());
+    if (ph.hamiltonian) check_member(*ph.hamiltonian, {where, "hamiltonian"}, n, std::nullopt, "", m.id());
     if (ph.control_multipliers)
-        check_member(*ph.control_multipliers, where + "/control_multipliers", n, m.nu(), "control", m.id(),
+        check_member(*ph.control_multipliers, {where, "control_multipliers"}, n, m.nu(), "control", m.id(),
                      ph.names.control_multipliers, rule(m.control_names(), false));
 }
 
@@ -143,11 +149,12 @@ void validate_solution(const solution& sol)
     for (std::size_t k = 0; k < sol.knots.size(); ++k) {
         const auto& dv = sol.knots[k].delta_v;
         if (!dv) continue;
-        const auto piece = at(fmt::format("/knots/{}/delta_v", k));
+        const auto knot_path = at(fmt::format("/knots/{}", k));
+        const piece delta_v{knot_path, "delta_v"};
         if (dv->size() != m->nx())
-            throw_input_error(piece, shape_text(dv->size(), std::nullopt),
+            throw_input_error(delta_v.text(), shape_text(dv->size(), std::nullopt),
                               fmt::format("{}, one entry per state of {}", shape_text(m->nx(), std::nullopt), m->id()));
-        check_finite(*dv, piece, true);
+        check_finite(*dv, delta_v, true);
     }
 }
 

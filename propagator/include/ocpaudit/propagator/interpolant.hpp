@@ -39,9 +39,10 @@ public:
 };
 
 /// The result keeps a reference to @p m (steering): @p m must outlive it.
-/// @throws input_error when @p kind is steering and the phase has no costates,
-///         when the phase's shape does not fit the model, or when pchip is asked
-///         for fewer than 4 nodes.
+/// @throws input_error when the phase breaks a rule of validate_phase
+///         (validate_solution.hpp: times, shapes against @p m, finite values),
+///         when @p kind is steering and the phase has no costates, or when
+///         pchip is asked for fewer than 4 nodes.
 [[nodiscard]] std::unique_ptr<control_interpolant>
 make_control_interpolant(interpolant_kind kind, const phase& ph, const model& m);
 
