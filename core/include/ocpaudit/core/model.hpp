@@ -64,7 +64,7 @@ public:
     [[nodiscard]] virtual const std::string& id() const = 0;
     [[nodiscard]] virtual int nx() const = 0;
     [[nodiscard]] virtual int nu() const = 0;
-    /// Component names in file order, e.g. {"r", "theta", "u", "v"}.
+    /// Component names in file order (the names a solution file's @names must hold).
     [[nodiscard]] virtual const std::vector<std::string>& state_names() const = 0;
     [[nodiscard]] virtual const std::vector<std::string>& control_names() const = 0;
     [[nodiscard]] virtual const std::vector<std::string>& costate_names() const = 0;
