@@ -1,6 +1,7 @@
 add_library(ocpaudit_checks
   src/check_result.cpp
   src/audit_settings.cpp
+  src/check_registry.cpp
   src/audit.cpp
   src/feasibility.cpp
   src/control_bounds.cpp

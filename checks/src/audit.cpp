@@ -1,5 +1,6 @@
 #include "ocpaudit/checks/audit.hpp"
 
+#include "ocpaudit/checks/check_registry.hpp"
 #include "ocpaudit/checks/checks.hpp"
 #include "ocpaudit/core/input_error.hpp"
 
@@ -52,16 +53,9 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
         }
     }
 
-    const audit_thresholds& thr = settings.thresholds;
-    report.checks.push_back(check_feasibility(primary, report.state_names, thr));
-    report.checks.push_back(
-        check_control_bounds(sol, m, report.interpolant, settings.samples_per_interval, thr.control_bounds));
-    report.checks.push_back(check_hamiltonian_spread(sol, m, thr.hamiltonian_spread));
-    report.checks.push_back(check_hamiltonian_zero(sol, m, thr.hamiltonian_zero, settings.time_dependent_events));
-    report.checks.push_back(check_hamiltonian_file(sol, m, thr.hamiltonian_file));
-    report.checks.push_back(check_second_order(sol, m, thr.second_order));
-    report.checks.push_back(check_steering_law(sol, m, thr.steering_law_deg));
-    report.checks.push_back(check_adjoint(sol, m, report.interpolant, *integrators.front(), thr.adjoint));
+    const node_check_context context{sol, m, settings, report.interpolant, primary, report.state_names,
+                                     *integrators.front()};
+    for (const auto& check : node_checks()) report.checks.push_back(check.run(context));
     report.verdict = overall_verdict(report.checks);
     return report;
 }

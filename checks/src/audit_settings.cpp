@@ -1,36 +1,17 @@
 #include "ocpaudit/checks/audit_settings.hpp"
 
+#include "ocpaudit/checks/check_registry.hpp"
 #include "ocpaudit/core/input_error.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <utility>
-
 namespace ocpaudit {
 
 namespace {
-using member = double audit_thresholds::*;
-const std::vector<std::pair<std::string, member>>& threshold_table()
+const threshold_definition& find_threshold(const std::string& name)
 {
-    static const std::vector<std::pair<std::string, member>> table{
-        {"feasibility", &audit_thresholds::feasibility},
-        {"integrator_agreement", &audit_thresholds::integrator_agreement},
-        {"control_bounds", &audit_thresholds::control_bounds},
-        {"hamiltonian_spread", &audit_thresholds::hamiltonian_spread},
-        {"hamiltonian_zero", &audit_thresholds::hamiltonian_zero},
-        {"hamiltonian_file", &audit_thresholds::hamiltonian_file},
-        {"second_order", &audit_thresholds::second_order},
-        {"steering_law", &audit_thresholds::steering_law_deg},
-        {"adjoint", &audit_thresholds::adjoint},
-    };
-    return table;
-}
-
-member find_threshold(const std::string& name)
-{
-    for (const auto& [n, m] : threshold_table())
-        if (n == name) return m;
+    if (const auto* t = find_threshold_definition(name)) return *t;
     throw_input_error(fmt::format("threshold '{}'", name), "an unknown name", fmt::format("one of {}", threshold_names()));
 }
 } // namespace
@@ -38,18 +19,25 @@ member find_threshold(const std::string& name)
 std::vector<std::string> threshold_names()
 {
     std::vector<std::string> names;
-    for (const auto& entry : threshold_table()) names.push_back(entry.first);
+    for (const auto& t : registered_thresholds()) names.push_back(t.name);
     return names;
 }
 
 void set_threshold(audit_thresholds& thresholds, const std::string& name, double value)
 {
-    thresholds.*find_threshold(name) = value;
+    const auto& t = find_threshold(name);
+    if (t.member)
+        thresholds.*t.member = value;
+    else
+        thresholds.more[name] = value;
 }
 
 double get_threshold(const audit_thresholds& thresholds, const std::string& name)
 {
-    return thresholds.*find_threshold(name);
+    const auto& t = find_threshold(name);
+    if (t.member) return thresholds.*t.member;
+    const auto it = thresholds.more.find(name);
+    return it == thresholds.more.end() ? t.default_value : it->second;
 }
 
 audit_settings default_audit_settings()

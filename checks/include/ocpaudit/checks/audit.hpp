@@ -41,6 +41,10 @@ struct audit_report {
     [[nodiscard]] Eigen::VectorXd propagated_final_state() const;
 };
 
+/// Propagates every phase (settings.integrators with the primary interpolant, the
+/// compared interpolants with the reference one) and runs the node checks of the
+/// registry (check_registry.hpp) in order; verdict = overall_verdict(checks).
+/// The whole audit (knots, chained propagation, a case's events) is audit/audit.hpp's.
 [[nodiscard]] audit_report run_audit(const solution& sol, const model& m, const audit_settings& settings);
 
 } // namespace ocpaudit

@@ -49,12 +49,17 @@ struct audit_thresholds {
     double steering_law_deg = 0.5;
     /// max_i |lambda_prop,i - lambda_file,i|_inf / max_i |lambda_file,i|_inf.
     double adjoint = 1e-4;
+    /// The thresholds a registered check declares without a member above
+    /// (check_registry.hpp), by name; one not set here has its registered default.
+    std::map<std::string, double> more;
 };
 
-/// Names used on the command line (`--threshold NAME=VALUE`) and in case files.
+/// Names used on the command line (`--threshold NAME=VALUE`) and in case files:
+/// every threshold of the check registry (check_registry.hpp), in its order.
 [[nodiscard]] std::vector<std::string> threshold_names();
 /// Sets the named threshold. @throws input_error for an unknown name.
 void set_threshold(audit_thresholds& thresholds, const std::string& name, double value);
+/// The named threshold's value. @throws input_error for an unknown name.
 [[nodiscard]] double get_threshold(const audit_thresholds& thresholds, const std::string& name);
 
 struct audit_settings {
