@@ -1,0 +1,127 @@
+#include "ocpaudit/audit/audit.hpp"
+
+#include "ocpaudit/cases/check_event_constraints.hpp"
+#include "ocpaudit/checks/audit.hpp"
+#include "ocpaudit/mission/mission_audit.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <utility>
+
+namespace ocpaudit {
+
+namespace {
+
+std::vector<double> values(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+solution_summary summarize(const solution& sol)
+{
+    solution_summary out{sol.model, to_string(sol.cost), sol.producer, sol.parameters, {}};
+    for (const auto& ph : sol.phases)
+        out.phases.push_back({ph.name, static_cast<long>(ph.nodes()), ph.t0(), ph.tf(), ph.costates.has_value(),
+                              ph.hamiltonian.has_value()});
+    return out;
+}
+
+propagation_entry entry_of(const propagation_record& r)
+{
+    propagation_entry e;
+    e.phase = r.phase;
+    e.integrator = to_string(r.integrator.kind);
+    e.interpolant = to_string(r.interpolant);
+    e.success = r.success;
+    e.message = r.message;
+    e.steps = r.stats.steps;
+    e.rhs_calls = r.stats.rhs_calls;
+    e.mean_square_error = values(r.mean_square_error);
+    e.max_error = values(r.max_error);
+    e.max_error_node.assign(r.max_error_node.data(), r.max_error_node.data() + r.max_error_node.size());
+    return e;
+}
+
+mission_section section_of(const mission_audit& mission)
+{
+    mission_section out;
+    for (const auto& e : mission.encounters)
+        out.encounters.push_back({e.knot, e.body, e.vinf_km_s, e.vinf_minus_km_s, e.vinf_plus_km_s,
+                                  e.periapsis_body_radii, e.turn_angle_deg, e.time_to_body_months, e.detail});
+    for (const auto& c : mission.chained) {
+        chain_entry chain;
+        chain.mode = to_string(c.mode);
+        chain.applicable = c.applicable;
+        chain.success = c.result.success;
+        chain.message = c.message;
+        chain.final_error = c.final_error;
+        chain.steps = c.result.stats.steps;
+        chain.rhs_calls = c.result.stats.rhs_calls;
+        for (const auto& m : c.misses)
+            chain.misses.push_back({m.knot, m.body, m.success, m.message, m.knot_time, m.distance_du, m.distance_km,
+                                    m.distance_body_radii, m.closest_approach_time, m.closest_approach_km,
+                                    m.closest_approach_body_radii});
+        for (const auto& k : c.result.knots)
+            chain.knots.push_back(
+                {to_string(k.kind), k.body, k.rule, k.applied, values(k.jump_error), k.turn_angle, k.time_gap});
+        out.chained.push_back(std::move(chain));
+    }
+    for (const auto& r : mission.cyclic)
+        out.cyclic.push_back({r.name, r.unit, r.initial, r.final_solution, r.final_propagated, r.error, r.percent});
+    if (mission.attribution) {
+        const auto& a = *mission.attribution;
+        attribution_entry e{a.success, a.message, values(a.actual), values(a.predicted), {}, {}};
+        for (const auto& v : a.phase_contributions) e.phase_contributions.push_back(values(v));
+        for (const auto& v : a.knot_contributions) e.knot_contributions.push_back(values(v));
+        out.attribution = std::move(e);
+    }
+    return out;
+}
+
+} // namespace
+
+audit_settings settings_for_case(const case_definition& the_case, audit_settings base)
+{
+    for (const auto& [name, value] : the_case.thresholds) set_threshold(base.thresholds, name, value);
+    if (the_case.program && the_case.program->depends_on_time()) base.time_dependent_events = true;
+    return base;
+}
+
+audit_document audit(const solution& sol, const model& m, const case_definition* the_case,
+                     const audit_settings& settings)
+{
+    audit_report report = run_audit(sol, m, settings);
+    std::vector<check_result> checks = std::move(report.checks);
+
+    // Knots, swingbys and the chained propagation: for every multi-phase
+    // solution, and for a case that declares mission limits (e.g. launch).
+    std::optional<mission_audit> mission;
+    if (sol.phases.size() > 1 || (the_case && the_case->has_mission_section)) {
+        mission = run_mission_audit(sol, m, settings.integrators.front(), report.interpolant,
+                                    the_case ? the_case->mission : default_mission_settings());
+        checks.insert(checks.end(), mission->checks.begin(), mission->checks.end());
+    }
+    if (the_case) {
+        // NOTE: the propagated final state of a multi-phase solution is the
+        // chained one (one initial state through every knot, the file's jumps):
+        // the restart mode's last phase starts from its own first node.
+        Eigen::VectorXd final_state = report.propagated_final_state();
+        if (mission && !mission->chained.empty() && mission->chained.front().result.success) {
+            const Eigen::MatrixXd& last = mission->chained.front().result.phases.back().states;
+            final_state = last.row(last.rows() - 1).transpose();
+        }
+        for (auto& c : check_case(*the_case, sol, final_state)) checks.push_back(std::move(c));
+    }
+
+    audit_document doc;
+    doc.settings = summarize(settings);
+    doc.solution = summarize(sol);
+    doc.interpolant = to_string(report.interpolant);
+    doc.state_names = report.state_names;
+    doc.propagations.reserve(report.propagations.size());
+    for (const auto& r : report.propagations) doc.propagations.push_back(entry_of(r));
+    if (mission) doc.mission = section_of(*mission);
+    doc.verdict = overall_verdict(checks);
+    doc.checks = std::move(checks);
+    return doc;
+}
+
+} // namespace ocpaudit
