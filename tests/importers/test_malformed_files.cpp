@@ -126,6 +126,8 @@ std::vector<malformed_case> malformed_cases()
         // Element type.
         {"time_integer", false, [](e_t e) { e.put_dataset(p0 + "/time", {16}, iota(16), H5T_STD_I64LE); },
          {p0 + "/time", "found integer (64 bits), expected float64"}},
+        {"time_long_double", false, [](e_t e) { e.put_dataset(p0 + "/time", {16}, iota(16), H5T_NATIVE_LDOUBLE); },
+         {p0 + "/time", "found float128, expected float64"}},
         {"states_string", false,
          [](e_t e) {
              const detail::hdf5_handle type(H5Tcopy(H5T_C_S1), H5Tclose);
@@ -231,6 +233,8 @@ std::vector<malformed_case> malformed_cases()
              for (int i = 0; i < 1025; ++i) e.put_number("/parameters", "p" + std::to_string(i), 1.0);
          },
          {"/parameters", "found more than 1024 attributes"}},
+        {"huge_delta_v", true, [](e_t e) { put_huge_dataset(e, "/knots/0/delta_v", {100'000}); },
+         {"/knots/0/delta_v", "found (100000)", "at most 64 entries"}},
         {"huge_columns", false, [](e_t e) { put_huge_dataset(e, p0 + "/costates", {16, 1'000'000}); },
          {p0 + "/costates", "found (16,1000000)", "at most 64 columns"}},
     };
