@@ -1,23 +1,22 @@
 #include "check_command.hpp"
 
-#include "ocpaudit/cases/check_event_constraints.hpp"
+#include "ocpaudit/audit/audit.hpp"
 #include "ocpaudit/cases/load_case.hpp"
-#include "ocpaudit/checks/audit.hpp"
+#include "ocpaudit/checks/check_registry.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/model_registry.hpp"
 #include "ocpaudit/importers/solution_reader.hpp"
-#include "ocpaudit/mission/mission_audit.hpp"
-#include "ocpaudit/reports/json_report.hpp"
-#include "ocpaudit/reports/text_report.hpp"
+#include "ocpaudit/reports/renderers.hpp"
+#include "ocpaudit/reports/sha256.hpp"
 #include "ocpaudit/version.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <fstream>
-#include <map>
-#include <optional>
 #include <iostream>
+#include <optional>
+#include <utility>
 
 namespace ocpaudit::app {
 
@@ -38,17 +37,24 @@ std::vector<std::string> names_of_interpolants()
 
 std::string threshold_help()
 {
-    const audit_thresholds defaults;
     std::string text = "Sets a check threshold, NAME=VALUE, repeatable. Names and defaults:";
-    for (const auto& name : threshold_names()) text += fmt::format(" {}={:g}", name, get_threshold(defaults, name));
+    for (const auto& t : registered_thresholds()) text += fmt::format(" {}={:g}", t.name, t.default_value);
     return text + ". See README.md, 'Checks and thresholds'.";
 }
 
-/// @param case_thresholds the case file's, applied before the command line's.
-audit_settings make_settings(const check_options& o, const std::map<std::string, double>& case_thresholds)
+std::string report_help()
 {
-    audit_settings s = default_audit_settings();
-    for (const auto& [name, value] : case_thresholds) set_threshold(s.thresholds, name, value);
+    std::string text = "Also writes the report in FORMAT to PATH, FORMAT=PATH, repeatable (--json PATH is json=PATH). "
+                       "Formats:";
+    for (const auto& r : registered_renderers()) text += fmt::format(" {} ({});", r.format, r.description);
+    text.back() = '.';
+    return text;
+}
+
+/// @param base the defaults, or a case's (settings_for_case), before the command line's options.
+audit_settings make_settings(const check_options& o, audit_settings base)
+{
+    audit_settings s = std::move(base);
     if (!o.integrators.empty()) {
         s.integrators.clear();
         for (const auto& name : o.integrators) {
@@ -98,11 +104,41 @@ audit_settings make_settings(const check_options& o, const std::map<std::string,
     return s;
 }
 
-void write_file(const std::string& path, const std::string& text)
+void write_file(const std::string& option, const std::string& path, const std::string& text)
 {
     std::ofstream out(path);
     out << text;
-    if (!out) throw_input_error(fmt::format("--json {}", path), "a file that cannot be written", "a writable path");
+    if (!out) throw_input_error(fmt::format("{} {}", option, path), "a file that cannot be written", "a writable path");
+}
+
+/// A report file to write: the option that asked for it, its format and path.
+struct report_output {
+    std::string option;
+    std::string format;
+    std::string path;
+};
+
+/// --json and every --report FORMAT=PATH. @p strict: a malformed item or an
+/// unknown format throws input_error; otherwise it is left out (the error path).
+std::vector<report_output> report_outputs(const check_options& o, bool strict)
+{
+    std::vector<report_output> out;
+    if (!o.json_out.empty()) out.push_back({"--json", "json", o.json_out});
+    for (const auto& item : o.reports) {
+        const auto eq = item.find('=');
+        const std::string option = fmt::format("--report '{}'", item);
+        if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+            if (strict) throw_input_error(option, "no FORMAT=PATH", "FORMAT=PATH, e.g. json=report.json");
+            continue;
+        }
+        const std::string format = item.substr(0, eq);
+        bool known = false;
+        for (const auto& r : registered_renderers()) known = known || r.format == format;
+        if (!known && !strict) continue;
+        (void)find_renderer(format); // NOTE: throws input_error naming the known formats
+        out.push_back({"--report", format, item.substr(eq + 1)});
+    }
+    return out;
 }
 
 } // namespace
@@ -112,6 +148,7 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
     CLI::App* c = app.add_subcommand("check", "Audit one solution file (format version 1, docs/solution-format.md).");
     c->add_option("FILE", o.file, "Solution file (HDF5).")->required();
     c->add_option("--json", o.json_out, "Also write the machine-readable report to this file.");
+    c->add_option("--report", o.reports, report_help());
     c->add_option("--case", o.case_file,
                   "Case file (JSON, cases/README.md): adds its event constraints, checked on the solution's "
                   "first and last nodes and on the propagated final state, and a check that the file's model "
@@ -153,59 +190,33 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
 
 int run_check(const check_options& o)
 {
-    report_context ctx;
-    ctx.version = version;
-    ctx.input_file = o.file;
-    ctx.case_file = o.case_file;
+    report_provenance provenance{std::string(version), o.file, "", o.case_file};
     // NOTE: outside the try block, so the error report of the catch below can
-    // still print the settings (a local of the try block is gone by then).
-    audit_settings settings;
+    // still print the settings once they were made.
+    std::optional<settings_summary> ran_with;
     try {
+        const auto outputs = report_outputs(o, true);
         std::optional<case_definition> the_case;
         if (!o.case_file.empty()) the_case = load_case(o.case_file);
-        settings = make_settings(o, the_case ? the_case->thresholds : std::map<std::string, double>{});
-        if (the_case) settings.time_dependent_events = the_case->program->depends_on_time();
-        ctx.settings = &settings;
-        ctx.input_sha256 = sha256_file(o.file);
+        const audit_settings settings = make_settings(o, the_case ? settings_for_case(*the_case) : default_audit_settings());
+        ran_with = summarize(settings);
+        provenance.input_sha256 = sha256_file(o.file);
         read_limits limits;
         limits.timeout_seconds = o.read_timeout;
         limits.max_nodes = o.max_nodes;
         const solution sol = read_solution(o.file, limits);
-        ctx.sol = &sol;
         const auto m = make_model(sol.model, sol.parameters);
-        audit_report report = run_audit(sol, *m, settings);
-        // Knots, swingbys and the chained propagation: for every multi-phase
-        // solution, and for a case that declares mission limits (e.g. launch).
-        std::optional<mission_audit> mission;
-        if (sol.phases.size() > 1 || (the_case && the_case->has_mission_section)) {
-            mission = run_mission_audit(sol, *m, settings.integrators.front(), report.interpolant,
-                                        the_case ? the_case->mission : default_mission_settings());
-            for (const auto& c : mission->checks) report.checks.push_back(c);
-            report.verdict = overall_verdict(report.checks);
-            ctx.mission = &*mission;
-        }
-        if (the_case) {
-            // NOTE: the propagated final state of a multi-phase solution is the
-            // chained one (one initial state through every knot, the file's jumps):
-            // the restart mode's last phase starts from its own first node.
-            Eigen::VectorXd final_state = report.propagated_final_state();
-            if (mission && !mission->chained.empty() && mission->chained.front().result.success) {
-                const Eigen::MatrixXd& last = mission->chained.front().result.phases.back().states;
-                final_state = last.row(last.rows() - 1).transpose();
-            }
-            for (auto& c : check_case(*the_case, sol, final_state)) report.checks.push_back(std::move(c));
-            report.verdict = overall_verdict(report.checks);
-        }
-        write_text_report(std::cout, report, ctx);
-        if (!o.json_out.empty()) write_file(o.json_out, json_report(report, ctx));
-        return report.verdict == check_status::pass ? 0 : 1;
+        audit_document doc = audit(sol, *m, the_case ? &*the_case : nullptr, settings);
+        doc.provenance = provenance;
+        std::cout << render("text", doc);
+        for (const auto& r : outputs) write_file(r.option, r.path, render(r.format, doc));
+        return doc.verdict == check_status::pass ? 0 : 1;
     } catch (const input_error& e) {
         std::cerr << "ocpaudit: input error: " << e.what() << '\n';
-        ctx.sol = nullptr;
-        ctx.mission = nullptr;
-        if (!o.json_out.empty()) {
+        const audit_document doc = error_document(e.what(), provenance, ran_with);
+        for (const auto& r : report_outputs(o, false)) {
             try {
-                write_file(o.json_out, json_error_report(e.what(), ctx));
+                write_file(r.option, r.path, render(r.format, doc));
             } catch (const std::exception& w) {
                 std::cerr << "ocpaudit: " << w.what() << '\n';
             }

@@ -18,6 +18,7 @@ struct check_options {
     std::vector<std::string> integrators;
     std::vector<std::string> compared_interpolants;
     std::vector<std::string> thresholds; ///< NAME=VALUE
+    std::vector<std::string> reports;    ///< FORMAT=PATH (reports/renderers.hpp)
     double rel_tol = 1e-11;
     double abs_tol = 1e-12;
     double max_step = 0.0;

@@ -1,5 +1,5 @@
 #include "ocpaudit/core/input_error.hpp"
-#include "ocpaudit/reports/report_context.hpp"
+#include "ocpaudit/reports/sha256.hpp"
 
 #include <fmt/format.h>
 #include <openssl/evp.h>

@@ -160,6 +160,30 @@ TEST_F(cli, bad_input_exits_2_naming_the_file_and_writes_an_error_report)
     EXPECT_EQ(run("check '" + source(flyby16) + "' --json '" + (m_dir / "no/such/dir/r.json").string() + "'").status, 2);
 }
 
+TEST_F(cli, report_option_writes_any_registered_format_from_one_document)
+{
+    const auto json_path = m_dir / "a.json", copy = m_dir / "b.json", text = m_dir / "report.txt";
+    const auto r = run("check '" + source(flyby16) + "' --json '" + json_path.string() + "' --report 'json=" +
+                       copy.string() + "' --report 'text=" + text.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_EQ(slurp(json_path), slurp(copy)) << "--json PATH is --report json=PATH";
+    EXPECT_EQ(slurp(text), r.out) << "the text on stdout is the text format";
+
+    const auto unknown = run("check '" + source(flyby16) + "' --report 'html=" + (m_dir / "r.html").string() + "'");
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_NE(unknown.err.find("html"), std::string::npos) << unknown.err;
+    EXPECT_NE(unknown.err.find("json"), std::string::npos) << "names the known formats: " << unknown.err;
+    EXPECT_EQ(run("check '" + source(flyby16) + "' --report nonsense").status, 2);
+
+    // an input error writes the error report in every format asked for
+    const auto bad = m_dir / "not_hdf5.h5", error_json = m_dir / "error.json";
+    std::ofstream(bad) << "this is not an HDF5 file\n";
+    EXPECT_EQ(run("check '" + bad.string() + "' --report 'json=" + error_json.string() + "'").status, 2);
+    const auto j = nlohmann::json::parse(slurp(error_json));
+    EXPECT_EQ(j.at("verdict"), "error");
+    EXPECT_TRUE(j.at("provenance").contains("settings")) << "made before the file was read";
+}
+
 TEST_F(cli, phases_beyond_the_node_limit_are_refused_before_the_audit)
 {
     ocpaudit::solution sol = ocpaudit::read_solution_in_process(source(flyby16));

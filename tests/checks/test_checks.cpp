@@ -8,13 +8,9 @@
 #include "ocpaudit/checks/checks.hpp"
 #include "ocpaudit/core/model_registry.hpp"
 #include "ocpaudit/core/units.hpp"
-#include "ocpaudit/reports/json_report.hpp"
-#include "ocpaudit/reports/text_report.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
-#include <sstream>
 
 namespace ocpaudit {
 namespace {
@@ -308,29 +304,6 @@ TEST(hamiltonian_zero, applies_to_minimum_time_only)
     sol.cost = cost_kind::mayer;
     const auto m = make_model(sol.model, sol.parameters);
     EXPECT_EQ(check_hamiltonian_zero(sol, *m, 1e-6).status, check_status::skipped);
-}
-
-TEST(reports, json_report_has_verdict_checks_errors_and_provenance)
-{
-    const solution sol = flyby_extremal(16);
-    const audit_settings settings = default_audit_settings();
-    const audit_report r = audit(sol, settings);
-    report_context ctx{"test", "flyby.h5", "00", "", &sol, &settings};
-    const auto j = nlohmann::json::parse(json_report(r, ctx));
-    EXPECT_EQ(j.at("verdict"), "pass");
-    ASSERT_EQ(j.at("checks").size(), r.checks.size());
-    for (const auto& c : j.at("checks"))
-        for (const char* key : {"name", "status", "value", "threshold"}) EXPECT_TRUE(c.contains(key)) << key;
-    // primary interpolant with each of the 6 integrators, then the other 4 with the reference
-    EXPECT_EQ(j.at("propagations").size(), 10u);
-    EXPECT_TRUE(j.at("propagations")[0].at("mean_square_error").contains("theta"));
-    EXPECT_EQ(j.at("provenance").at("settings").at("thresholds").at("steering_law"), 0.5);
-    EXPECT_EQ(j.at("provenance").at("settings").at("integrators").size(), 6u);
-
-    std::ostringstream text;
-    write_text_report(text, r, ctx);
-    EXPECT_NE(text.str().find("Mean-square error"), std::string::npos);
-    EXPECT_NE(text.str().find("Verdict: PASS"), std::string::npos);
 }
 
 } // namespace

@@ -1,4 +1,7 @@
-#include "ocpaudit/reports/json_report.hpp"
+// The "json" format: the report a CI reads (README.md, "JSON report"), from the
+// document alone. Non-finite numbers are written as null.
+
+#include "ocpaudit/reports/renderers.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -12,52 +15,51 @@ using nlohmann::json;
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-json provenance(const report_context& ctx)
+json optional_number(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
+
+json vector(const std::vector<double>& v)
 {
-    json p{{"ocpaudit_version", ctx.version}, {"input_file", ctx.input_file}, {"input_sha256", ctx.input_sha256}};
-    if (!ctx.case_file.empty()) p["case_file"] = ctx.case_file;
-    if (!ctx.settings) return p;
-    const audit_settings& s = *ctx.settings;
+    json a = json::array();
+    for (double x : v) a.push_back(number(x));
+    return a;
+}
+
+json provenance(const audit_document& doc)
+{
+    const report_provenance& p = doc.provenance;
+    json out{{"ocpaudit_version", p.ocpaudit_version}, {"input_file", p.input_file}, {"input_sha256", p.input_sha256}};
+    if (!p.case_file.empty()) out["case_file"] = p.case_file;
+    if (!doc.settings) return out;
+    const settings_summary& s = *doc.settings;
     json integrators = json::array();
     for (const auto& i : s.integrators)
-        integrators.push_back({{"kind", to_string(i.kind)},
+        integrators.push_back({{"kind", i.kind},
                                {"rel_tol", i.rel_tol},
                                {"abs_tol", i.abs_tol},
                                {"max_step", i.max_step},
                                {"node_to_node", i.node_to_node}});
-    json compared = json::array();
-    for (auto k : s.compared_interpolants) compared.push_back(to_string(k));
     json thresholds = json::object();
-    for (const auto& name : threshold_names()) thresholds[name] = get_threshold(s.thresholds, name);
-    p["settings"] = {{"integrators", integrators},
-                     {"interpolant", s.interpolant ? json(to_string(*s.interpolant)) : json("auto")},
-                     {"compared_interpolants", compared},
-                     {"full_matrix", s.full_matrix},
-                     {"samples_per_interval", s.samples_per_interval},
-                     {"thresholds", thresholds}};
-    return p;
+    for (const auto& [name, value] : s.thresholds) thresholds[name] = value;
+    out["settings"] = {{"integrators", integrators},
+                       {"interpolant", s.interpolant},
+                       {"compared_interpolants", s.compared_interpolants},
+                       {"full_matrix", s.full_matrix},
+                       {"samples_per_interval", s.samples_per_interval},
+                       {"thresholds", thresholds}};
+    return out;
 }
 
-json solution_summary(const solution& sol)
+json solution_json(const solution_summary& sol)
 {
     json phases = json::array();
     for (const auto& ph : sol.phases)
-        phases.push_back({{"name", ph.name}, {"nodes", ph.nodes()}, {"t0", ph.t0()}, {"tf", ph.tf()},
-                          {"costates", ph.costates.has_value()}, {"hamiltonian", ph.hamiltonian.has_value()}});
-    return {{"model", sol.model}, {"cost", to_string(sol.cost)}, {"producer", sol.producer},
+        phases.push_back({{"name", ph.name}, {"nodes", ph.nodes}, {"t0", ph.t0}, {"tf", ph.tf},
+                          {"costates", ph.costates}, {"hamiltonian", ph.hamiltonian}});
+    return {{"model", sol.model}, {"cost", sol.cost}, {"producer", sol.producer},
             {"parameters", sol.parameters}, {"phases", phases}};
 }
 
-json vector(const Eigen::VectorXd& v)
-{
-    json a = json::array();
-    for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(number(v(i)));
-    return a;
-}
-
-json optional_number(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
-
-json mission_json(const mission_audit& mission)
+json mission_json(const mission_section& mission)
 {
     json encounters = json::array();
     for (const auto& e : mission.encounters)
@@ -78,13 +80,13 @@ json mission_json(const mission_audit& mission)
                               {"closest_approach_km", number(m.closest_approach_km)},
                               {"closest_approach_body_radii", optional_number(m.closest_approach_body_radii)}});
         json knots = json::array();
-        for (const auto& k : c.result.knots)
-            knots.push_back({{"kind", to_string(k.kind)}, {"body", k.body}, {"rule", k.rule}, {"applied", k.applied},
+        for (const auto& k : c.knots)
+            knots.push_back({{"kind", k.kind}, {"body", k.body}, {"rule", k.rule}, {"applied", k.applied},
                              {"jump_error", vector(k.jump_error)}, {"turn_angle", number(k.turn_angle)},
                              {"time_gap", number(k.time_gap)}});
-        chained.push_back({{"mode", to_string(c.mode)}, {"applicable", c.applicable}, {"success", c.result.success},
+        chained.push_back({{"mode", c.mode}, {"applicable", c.applicable}, {"success", c.success},
                            {"message", c.message}, {"final_error", number(c.final_error)}, {"misses", misses},
-                           {"knots", knots}, {"steps", c.result.stats.steps}, {"rhs_calls", c.result.stats.rhs_calls}});
+                           {"knots", knots}, {"steps", c.steps}, {"rhs_calls", c.rhs_calls}});
     }
     json cyclic = json::array();
     for (const auto& r : mission.cyclic)
@@ -106,40 +108,37 @@ json mission_json(const mission_audit& mission)
 
 } // namespace
 
-std::string json_report(const audit_report& report, const report_context& context)
+std::string render_json(const audit_document& doc)
 {
+    if (doc.error) {
+        const json out{{"verdict", "error"}, {"error", *doc.error}, {"checks", json::array()},
+                       {"provenance", provenance(doc)}};
+        return out.dump(2) + "\n";
+    }
     json checks = json::array();
-    for (const auto& c : report.checks)
+    for (const auto& c : doc.checks)
         checks.push_back({{"name", c.name}, {"status", to_string(c.status)}, {"value", number(c.value)},
                           {"threshold", number(c.threshold)}, {"unit", c.unit}, {"where", c.where},
                           {"detail", c.detail}});
     json props = json::array();
-    for (const auto& r : report.propagations) {
+    for (const auto& r : doc.propagations) {
         json mse = json::object(), max = json::object();
-        for (std::size_t j = 0; j < report.state_names.size(); ++j) {
-            const auto& n = report.state_names[j];
-            const auto jj = static_cast<Eigen::Index>(j);
-            mse[n] = number(r.mean_square_error(jj));
-            max[n] = {{"value", number(r.max_error(jj))}, {"node", r.max_error_node(jj)}};
+        for (std::size_t j = 0; j < doc.state_names.size(); ++j) {
+            const auto& n = doc.state_names[j];
+            mse[n] = number(r.mean_square_error.at(j));
+            max[n] = {{"value", number(r.max_error.at(j))}, {"node", r.max_error_node.at(j)}};
         }
-        props.push_back({{"phase", r.phase}, {"integrator", to_string(r.integrator.kind)},
-                         {"interpolant", to_string(r.interpolant)}, {"success", r.success}, {"message", r.message},
-                         {"steps", r.stats.steps}, {"rhs_calls", r.stats.rhs_calls}, {"mean_square_error", mse},
-                         {"max_error", max}});
+        props.push_back({{"phase", r.phase}, {"integrator", r.integrator}, {"interpolant", r.interpolant},
+                         {"success", r.success}, {"message", r.message}, {"steps", r.steps},
+                         {"rhs_calls", r.rhs_calls}, {"mean_square_error", mse}, {"max_error", max}});
     }
-    json out{{"verdict", to_string(report.verdict)},
-             {"interpolant", to_string(report.interpolant)},
+    json out{{"verdict", doc.verdict_name()},
+             {"interpolant", doc.interpolant},
              {"checks", checks},
              {"propagations", props},
-             {"provenance", provenance(context)}};
-    if (context.sol) out["solution"] = solution_summary(*context.sol);
-    if (context.mission) out["mission"] = mission_json(*context.mission);
-    return out.dump(2) + "\n";
-}
-
-std::string json_error_report(const std::string& message, const report_context& context)
-{
-    json out{{"verdict", "error"}, {"error", message}, {"checks", json::array()}, {"provenance", provenance(context)}};
+             {"provenance", provenance(doc)}};
+    if (doc.solution) out["solution"] = solution_json(*doc.solution);
+    if (doc.mission) out["mission"] = mission_json(*doc.mission);
     return out.dump(2) + "\n";
 }
 

@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// Report formats by name: each renders an audit_document (audit/audit_document.hpp)
+/// to text, and reads nothing else. Built in: "text" (the table a person reads:
+/// checks, thesis Table 8 errors, Table 5 encounters, chained propagation,
+/// Table 6, attribution) and "json" (the report a CI reads, README "JSON report").
+///
+/// Adding a format: one new file src/<format>_renderer.cpp defining
+/// `std::string render_<format>(const audit_document&)`, one line
+/// `RENDERER(<format>, "<what it is>")` in renderer_registry.cpp (plus the file in
+/// reports/CMakeLists.txt). The command line's `--report FORMAT=PATH` then offers it.
+
+#include "ocpaudit/audit/audit_document.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ocpaudit {
+
+using renderer_function = std::string (*)(const audit_document&);
+
+struct renderer {
+    std::string format;      ///< e.g. "json"
+    std::string description; ///< one line, for --help
+    renderer_function render = nullptr;
+};
+
+/// Every registered format, in registration order.
+[[nodiscard]] const std::vector<renderer>& registered_renderers();
+
+/// The renderer of @p format. @throws input_error naming the known formats.
+[[nodiscard]] const renderer& find_renderer(std::string_view format);
+
+/// find_renderer(@p format).render(@p document).
+[[nodiscard]] std::string render(std::string_view format, const audit_document& document);
+
+} // namespace ocpaudit

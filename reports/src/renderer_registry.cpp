@@ -1,0 +1,42 @@
+#include "ocpaudit/reports/renderers.hpp"
+
+#include "ocpaudit/core/input_error.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace ocpaudit {
+
+// NOTE: the registration list, one line per format: RENDERER(x, description)
+// calls `std::string render_x(const audit_document&)`, defined in x_renderer.cpp.
+#define OCPAUDIT_RENDERERS(RENDERER)                                                                                   \
+    RENDERER(text, "the table a person reads (checks, errors per state, encounters, chained propagation)")            \
+    RENDERER(json, "the machine-readable report a CI gates on (README.md, JSON report)")
+
+#define OCPAUDIT_DECLARE_RENDERER(x, description) std::string render_##x(const audit_document&);
+OCPAUDIT_RENDERERS(OCPAUDIT_DECLARE_RENDERER)
+#undef OCPAUDIT_DECLARE_RENDERER
+
+const std::vector<renderer>& registered_renderers()
+{
+#define OCPAUDIT_MAKE_RENDERER(x, description) renderer{#x, description, &render_##x},
+    static const std::vector<renderer> all{OCPAUDIT_RENDERERS(OCPAUDIT_MAKE_RENDERER)};
+#undef OCPAUDIT_MAKE_RENDERER
+    return all;
+}
+
+const renderer& find_renderer(std::string_view format)
+{
+    for (const auto& r : registered_renderers())
+        if (r.format == format) return r;
+    std::vector<std::string> known;
+    for (const auto& r : registered_renderers()) known.push_back(r.format);
+    throw_input_error(fmt::format("report format '{}'", format), "an unknown format", fmt::format("one of {}", known));
+}
+
+std::string render(std::string_view format, const audit_document& document)
+{
+    return find_renderer(format).render(document);
+}
+
+} // namespace ocpaudit

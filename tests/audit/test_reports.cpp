@@ -1,0 +1,126 @@
+// The renderers read the document and nothing else: a document built by
+// audit(), one built by hand, and an error document render in every format.
+
+#include "ocpaudit/testing/extremal.hpp"
+
+#include "ocpaudit/audit/audit.hpp"
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/reports/renderers.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace ocpaudit {
+namespace {
+
+TEST(reports, json_report_has_verdict_checks_errors_and_provenance)
+{
+    const solution sol = testing::flyby_extremal(16);
+    const auto m = make_model(sol.model, sol.parameters);
+    audit_document doc = audit(sol, *m, nullptr, default_audit_settings());
+    doc.provenance = {"test", "flyby.h5", "00", ""};
+    const auto j = nlohmann::json::parse(render("json", doc));
+    EXPECT_EQ(j.at("verdict"), "pass");
+    ASSERT_EQ(j.at("checks").size(), doc.checks.size());
+    for (const auto& c : j.at("checks"))
+        for (const char* key : {"name", "status", "value", "threshold"}) EXPECT_TRUE(c.contains(key)) << key;
+    // primary interpolant with each of the 6 integrators, then the other 4 with the reference
+    EXPECT_EQ(j.at("propagations").size(), 10u);
+    EXPECT_TRUE(j.at("propagations")[0].at("mean_square_error").contains("theta"));
+    EXPECT_EQ(j.at("provenance").at("settings").at("thresholds").at("steering_law"), 0.5);
+    EXPECT_EQ(j.at("provenance").at("settings").at("integrators").size(), 6u);
+    EXPECT_EQ(j.at("provenance").at("input_file"), "flyby.h5");
+    EXPECT_FALSE(j.contains("mission")) << "single phase, no case: the mission audit does not run";
+
+    const std::string text = render("text", doc);
+    EXPECT_NE(text.find("ocpaudit test: flyby.h5"), std::string::npos);
+    EXPECT_NE(text.find("Mean-square error"), std::string::npos);
+    EXPECT_NE(text.find("Verdict: PASS"), std::string::npos);
+}
+
+/// A document made by hand: what a renderer must print, with no audit behind it.
+audit_document hand_made()
+{
+    audit_document doc;
+    doc.provenance = {"1.2.3", "in.h5", "ab", "case.json"};
+    doc.solution = solution_summary{"m", "mayer", "", {{"beta", 0.1}}, {{"leg", 3, 0.0, 1.0, true, false}}};
+    doc.interpolant = "linear";
+    doc.state_names = {"a", "b"};
+    check_result c;
+    c.name = "swingby:0:vinf";
+    c.status = check_status::fail;
+    c.value = 2e-5;
+    c.threshold = 1e-6;
+    c.unit = "VU";
+    doc.checks = {c};
+    doc.propagations = {{0, "odeint-rkf78", "linear", true, "", 10, 100, {1e-9, 2e-9}, {1e-5, 3e-5}, {1, 2}}};
+    mission_section mission;
+    mission.encounters = {{0, "mars", 3.0, 3.0, 3.0, 2.5, 40.0, 8.0, ""}};
+    chain_entry chain;
+    chain.mode = "file delta_v";
+    chain.success = true;
+    chain.final_error = std::numeric_limits<double>::quiet_NaN();
+    chain.misses = {{0, "mars", true, "", 1.0, 1e-4, 15000.0, 4.4, 1.01, 14000.0, std::nullopt}};
+    chain.knots = {{"swingby", "mars", "file delta_v", true, {0.0, 1e-7}, 0.0, 0.0}};
+    mission.chained = {chain};
+    mission.attribution = attribution_entry{true, "", {1e-4, -2e-4}, {1e-4, -2e-4}, {{1e-4, 0.0}}, {}};
+    doc.mission = mission;
+    doc.verdict = check_status::fail;
+    return doc;
+}
+
+TEST(reports, every_format_renders_a_document_made_by_hand)
+{
+    const audit_document doc = hand_made();
+    for (const auto& r : registered_renderers()) EXPECT_FALSE(r.render(doc).empty()) << r.format;
+
+    const auto j = nlohmann::json::parse(render("json", doc));
+    EXPECT_EQ(j.at("verdict"), "fail");
+    EXPECT_EQ(j.at("provenance").at("case_file"), "case.json");
+    EXPECT_FALSE(j.at("provenance").contains("settings")) << "none in the document";
+    EXPECT_EQ(j.at("propagations")[0].at("max_error").at("b").at("node"), 2);
+    EXPECT_TRUE(j.at("mission").at("chained")[0].at("final_error").is_null()) << "NaN is null";
+    EXPECT_TRUE(j.at("mission").at("chained")[0].at("misses")[0].at("closest_approach_body_radii").is_null());
+    EXPECT_EQ(j.at("solution").at("phases")[0].at("nodes"), 3);
+
+    const std::string text = render("text", doc);
+    EXPECT_NE(text.find("case case.json"), std::string::npos);
+    EXPECT_NE(text.find("3.000e-05 b (2)"), std::string::npos) << "the largest error, its state and node:\n" << text;
+    EXPECT_NE(text.find("Encounters (thesis Table 5 form)"), std::string::npos);
+    EXPECT_NE(text.find("final drift: max |propagated - node| at the last node = -"), std::string::npos);
+    EXPECT_NE(text.find("actual |miss|_inf 2.000e-04"), std::string::npos) << text;
+    EXPECT_NE(text.find("Verdict: FAIL"), std::string::npos);
+}
+
+TEST(reports, an_error_document_is_verdict_error_with_no_checks)
+{
+    settings_summary s = summarize(default_audit_settings());
+    const audit_document doc = error_document("bad.h5: found X, expected Y", {"1", "bad.h5", "", ""}, s);
+    EXPECT_EQ(doc.verdict_name(), "error");
+    const auto j = nlohmann::json::parse(render("json", doc));
+    EXPECT_EQ(j.at("verdict"), "error");
+    EXPECT_EQ(j.at("error"), "bad.h5: found X, expected Y");
+    EXPECT_TRUE(j.at("checks").empty());
+    EXPECT_EQ(j.at("provenance").at("settings").at("thresholds").size(), threshold_names().size());
+    EXPECT_FALSE(j.contains("solution"));
+    EXPECT_NE(render("text", doc).find("Verdict: ERROR"), std::string::npos);
+}
+
+TEST(reports, formats_are_looked_up_by_name)
+{
+    EXPECT_EQ(find_renderer("json").format, "json");
+    EXPECT_EQ(find_renderer("text").format, "text");
+    try {
+        (void)find_renderer("html");
+        FAIL() << "no html renderer yet";
+    } catch (const input_error& e) {
+        EXPECT_NE(std::string(e.what()).find("json"), std::string::npos) << "names the known formats: " << e.what();
+    }
+}
+
+} // namespace
+} // namespace ocpaudit
