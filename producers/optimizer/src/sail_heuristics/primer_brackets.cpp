@@ -33,7 +33,7 @@ approach closest_approach(const Eigen::VectorXd& value, const Eigen::VectorXd& s
 /// costate averaged over the knot's two nodes, its slope from the costate equation
 /// (averaged over the two sides' controls), on the components the steering law sees
 /// there (nonzero du*/dlambda at either node).
-/// @throws input_error for a model without optimal_control_jacobian.
+/// @throws input_error for a model without a registered steering-law derivative (control_jacobians.hpp).
 steering_line knot_line(const model& m, const ps_phase_result& left, const ps_phase_result& right, double t)
 {
     const int nx = m.nx(), nu = m.nu();
@@ -51,9 +51,9 @@ steering_line knot_line(const model& m, const ps_phase_result& left, const ps_ph
     std::vector<double> du_dx(static_cast<std::size_t>(nu * nx)), du_dl(du_dx.size());
     std::vector<bool> seen(static_cast<std::size_t>(nx), false);
     for (const auto* lambda : {&ll, &lr}) {
-        if (!m.optimal_control_jacobian(span(xl), span(*lambda), du_dx, du_dl))
+        if (!optimal_control_jacobian(m, span(xl), span(*lambda), du_dx, du_dl))
             throw_input_error(fmt::format("model '{}'", m.id()), "no derivative of the steering law at a switch knot",
-                              "a model with an analytic optimal_control_jacobian for primer brackets");
+                              "a model with a steering-law derivative (control_jacobians.hpp) for primer brackets");
         for (int c = 0; c < nu; ++c)
             for (int j = 0; j < nx; ++j)
                 if (du_dl[static_cast<std::size_t>(c * nx + j)] != 0.0) seen[static_cast<std::size_t>(j)] = true;
