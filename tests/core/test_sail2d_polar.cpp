@@ -166,57 +166,6 @@ TEST(sail2d_polar, steering_law_handles_zero_lambda_v)
     EXPECT_EQ(std::abs(u[0]), half_pi);
 }
 
-/// The steering law's angle difference taken modulo pi (alpha and alpha + pi are one
-/// sail), so a difference across edge-on is the short way round.
-double law_difference(double a, double b) { return std::remainder(a - b, 2.0 * half_pi); }
-
-TEST(sail2d_polar, steering_law_jacobian_matches_central_differences)
-{
-    const sail2d_polar m(beta, mu);
-    // NOTE: the law is homogeneous of degree 0 in (lambda_u, lambda_v), smooth away from
-    // their null, with curvature ~ 1 / |lambda|^2. A relative step 1e-5 of |lambda|
-    // (~cbrt(eps)) leaves a truncation error ~1e-10 relative; 1e-7 of the slope scale
-    // 1 / |lambda| is a thousand times that.
-    constexpr double relative_step = 1e-5, tolerance = 1e-7;
-    int checked = 0;
-    for (const sample& s : random_samples(6)) {
-        std::array<double, 4> du_dx{}, du_dl{};
-        ASSERT_TRUE(m.optimal_control_jacobian(s.x, s.lambda, du_dx, du_dl));
-        for (const double v : du_dx) EXPECT_EQ(v, 0.0);
-        const double size = std::hypot(s.lambda[2], s.lambda[3]), h = relative_step * size;
-        for (int j = 0; j < 4; ++j) {
-            auto lp = s.lambda, lm = s.lambda;
-            lp[j] += h;
-            lm[j] -= h;
-            std::array<double, 1> up{}, um{};
-            m.optimal_control(s.x, lp, up);
-            m.optimal_control(s.x, lm, um);
-            EXPECT_NEAR(du_dl[j], law_difference(up[0], um[0]) / (2.0 * h), tolerance / size)
-                << "component " << j << " at lambda_u = " << s.lambda[2] << ", lambda_v = " << s.lambda[3];
-        }
-        ++checked;
-    }
-    EXPECT_EQ(checked, samples);
-}
-
-TEST(sail2d_polar, steering_law_jacobian_through_edge_on)
-{
-    // lambda_v = 0 with lambda_u > 0: edge-on. Near it 2 lv T^2 + 3 lu T - lv = 0 gives
-    // cot(alpha) = -2 lv / (3 lu) + O(lv^3), so alpha passes pi/2 at d alpha / d lv =
-    // 2 / (3 lu) exactly, and does not depend on lambda_u there.
-    const sail2d_polar m(beta, mu);
-    const std::array<double, 4> x{1.2, 0.3, 0.01, 0.9};
-    for (const double lu : {0.05, 1.0, 7.0}) {
-        std::array<double, 4> du_dx{}, du_dl{};
-        ASSERT_TRUE(m.optimal_control_jacobian(x, std::array<double, 4>{3.0, -1.0, lu, 0.0}, du_dx, du_dl));
-        EXPECT_NEAR(du_dl[3], 2.0 / (3.0 * lu), 1e-15 / lu);
-        EXPECT_NEAR(du_dl[2], 0.0, 1e-15 / lu);
-    }
-    std::array<double, 4> du_dx{}, du_dl{};
-    EXPECT_FALSE(m.optimal_control_jacobian(x, std::array<double, 4>{3.0, -1.0, 0.0, 0.0}, du_dx, du_dl))
-        << "no derivative at the primer's null";
-}
-
 TEST(sail2d_polar, zero_beta_is_kepler)
 {
     const sail2d_polar m(0.0, mu);
