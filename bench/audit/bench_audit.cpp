@@ -5,8 +5,10 @@
 
 #include "ocpaudit/testing/extremal.hpp"
 
+#include "ocpaudit/audit/audit.hpp"
 #include "ocpaudit/checks/audit.hpp"
 #include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/reports/renderers.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -42,8 +44,27 @@ void reference_integrator_only(benchmark::State& state)
     run(state, s);
 }
 
+/// The pipeline as `ocpaudit check FILE --json OUT` runs it, minus the file read
+/// and the writes: audit() (run_audit, no mission audit for one phase, no case)
+/// and both renderers of its document.
+void pipeline_and_reports(benchmark::State& state)
+{
+    const solution sol = testing::flyby_extremal(static_cast<int>(state.range(0)));
+    const auto m = make_model(sol.model, sol.parameters);
+    const audit_settings settings = default_audit_settings();
+    std::size_t bytes = 0;
+    for (auto _ : state) {
+        const audit_document doc = audit(sol, *m, nullptr, settings);
+        const std::string text = render("text", doc), json = render("json", doc);
+        benchmark::DoNotOptimize(doc.verdict);
+        bytes = text.size() + json.size();
+    }
+    state.counters["report_bytes"] = static_cast<double>(bytes);
+}
+
 BENCHMARK(whole_audit)->Arg(16)->Arg(40)->Unit(benchmark::kMicrosecond);
 BENCHMARK(reference_integrator_only)->Arg(16)->Arg(40)->Unit(benchmark::kMicrosecond);
+BENCHMARK(pipeline_and_reports)->Arg(16)->Arg(40)->Unit(benchmark::kMicrosecond);
 
 } // namespace
 
