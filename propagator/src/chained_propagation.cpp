@@ -21,27 +21,17 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 
+/// The contract of the chain's callers (validate_solution holds the file's own
+/// rules: phases, knots = phases - 1, N >= 2, shapes, delta_v of nx).
 void check_solution(const model& m, const solution& sol, std::size_t n_controls)
 {
-    if (sol.phases.empty()) throw_input_error(sol.source + ": phases", "none", "at least one phase");
-    if (sol.knots.size() + 1 != sol.phases.size())
-        throw_input_error(sol.source + ": knots", fmt::format("{}", sol.knots.size()),
-                          fmt::format("{} (phases - 1)", sol.phases.size() - 1));
-    if (n_controls != sol.phases.size())
-        throw_input_error(sol.source + ": control interpolants", fmt::format("{}", n_controls),
-                          fmt::format("{} (one per phase)", sol.phases.size()));
-    for (std::size_t k = 0; k < sol.phases.size(); ++k) {
-        const phase& ph = sol.phases[k];
-        if (ph.nodes() < 2 || ph.states.rows() != ph.nodes() || ph.states.cols() != m.nx())
-            throw_input_error(fmt::format("{}: /phases/{}/states", sol.source, k),
-                              fmt::format("{} x {} with {} times", ph.states.rows(), ph.states.cols(), ph.nodes()),
-                              fmt::format("N x {} with N >= 2 times", m.nx()));
-    }
-    for (std::size_t k = 0; k < sol.knots.size(); ++k)
-        if (sol.knots[k].delta_v && sol.knots[k].delta_v->size() != m.nx())
-            throw_input_error(fmt::format("{}: /knots/{}/delta_v", sol.source, k),
-                              fmt::format("{} entries", sol.knots[k].delta_v->size()),
-                              fmt::format("{} (nx)", m.nx()));
+    bool fits = !sol.phases.empty() && sol.knots.size() + 1 == sol.phases.size() && n_controls == sol.phases.size();
+    for (const phase& ph : sol.phases) fits = fits && ph.nodes() >= 2 && ph.states.cols() == m.nx();
+    if (!fits)
+        throw std::logic_error(fmt::format("propagate_chained: {} phases, {} knots and {} control interpolants for "
+                                           "model '{}'; expected a validated solution (validate_solution) and one "
+                                           "interpolant per phase",
+                                           sol.phases.size(), sol.knots.size(), n_controls, m.id()));
 }
 
 knot_crossing cross_knot(const model& m, const solution& sol, std::size_t k, const Eigen::VectorXd& before,

@@ -136,8 +136,9 @@ struct phase_interpolants {
 /// controls[1], and so on. A phase that fails ends the chain (later phases
 /// hold NaN and say why); failure is a value, never thrown.
 /// @p controls: one per phase, e.g. make_control_interpolant(kind, sol.phases[k], m).
-/// @throws input_error when the phase/knot counts or shapes do not fit;
-///         std::logic_error when a rule returns a jump of the wrong size.
+/// @p sol must be valid (validate_solution, core/validate_solution.hpp).
+/// @throws std::logic_error when it is not, when the interpolants are not one
+///         per phase, or when a rule returns a jump of the wrong size.
 [[nodiscard]] chained_result propagate_chained(const model& m, const solution& sol,
                                                std::span<const control_interpolant* const> controls,
                                                const integrator_settings& settings, const chain_settings& chain);
