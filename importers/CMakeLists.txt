@@ -2,6 +2,7 @@ add_library(ocpaudit_importers
   src/hdf5_handle.cpp
   src/sandbox.cpp
   src/solution_codec.cpp
+  src/reader_registry.cpp
   src/solution_reader.cpp
   src/solution_writer.cpp)
 add_library(ocpaudit::importers ALIAS ocpaudit_importers)

@@ -1,5 +1,7 @@
 #include "ocpaudit/importers/solution_reader.hpp"
 
+#include "raw_readers.hpp"
+
 #include "hdf5_handle.hpp"
 #include "sandbox.hpp"
 #include "solution_codec.hpp"
@@ -14,6 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -510,9 +513,33 @@ constexpr std::size_t max_message_bytes = 4096;
 
 } // namespace
 
+namespace detail {
+
+bool recognises_hdf5(const std::string& path)
+{
+    // NOTE: the HDF5 signature, at byte 0 or (a user block before it) at 512,
+    // 1024, 2048, ... (the HDF5 specification, "Format Signature"). Read with
+    // plain POSIX calls: HDF5 itself is what may crash on a hostile file.
+    static constexpr unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return false;
+    bool found = false;
+    unsigned char bytes[8];
+    for (off_t at = 0; !found && at < (off_t{1} << 30); at = at == 0 ? 512 : 2 * at) {
+        if (::pread(fd, bytes, sizeof bytes, at) != static_cast<ssize_t>(sizeof bytes)) break;
+        found = std::equal(bytes, bytes + sizeof bytes, signature);
+    }
+    ::close(fd);
+    return found;
+}
+
+solution read_hdf5(const std::string& path, const read_limits& limits) { return file_reader(path, limits).read(); }
+
+} // namespace detail
+
 solution read_solution_in_process(const std::string& path, const read_limits& limits)
 {
-    solution sol = file_reader(path, limits).read();
+    solution sol = detail::reader_for(path).read(path, limits);
     validate_solution(sol);
     return sol;
 }
@@ -524,8 +551,8 @@ solution read_solution(const std::string& path, const read_limits& limits)
     // NOTE: the child only reads (HDF5 is what may crash or hang); the parent
     // validates what it decoded, so the rules are applied by the process that
     // returns the solution, to the very numbers it returns.
-    auto result = detail::run_sandboxed(
-        [&] { return detail::encode_solution(file_reader(path, limits).read()); }, sandbox);
+    const detail::raw_reader& reader = detail::reader_for(path);
+    auto result = detail::run_sandboxed([&] { return detail::encode_solution(reader.read(path, limits)); }, sandbox);
     switch (result.status) {
     case detail::child_result::kind::ok: {
         solution sol;

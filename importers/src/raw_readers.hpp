@@ -1,0 +1,33 @@
+#pragma once
+// Internal: the raw readers, one per file format, chosen by reader_registry.cpp.
+// A raw reader turns a file into a core `solution` holding what the file holds,
+// checked only as far as reading it safely needs (types, ranks, read_limits); it
+// never judges the data's meaning: read_solution calls validate_solution on
+// whatever it returns. It may run in the sandboxed child (read_solution).
+
+#include "ocpaudit/core/solution.hpp"
+#include "ocpaudit/importers/solution_reader.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ocpaudit::detail {
+
+struct raw_reader {
+    std::string format;      ///< e.g. "hdf5"
+    std::string description; ///< one line, for messages and --help
+    /// Whether the file at the path is of this format (its signature), read
+    /// without the format's library, so the parent can choose safely.
+    bool (*recognises)(const std::string& path) = nullptr;
+    solution (*read)(const std::string& path, const read_limits& limits) = nullptr;
+};
+
+/// Every reader, in registration order; the first is the default for a file no
+/// reader recognises (its own message then says what the file lacks).
+[[nodiscard]] const std::vector<raw_reader>& registered_readers();
+
+/// The reader for the file at @p path: the first that recognises it, else the default.
+[[nodiscard]] const raw_reader& reader_for(const std::string& path);
+
+} // namespace ocpaudit::detail
