@@ -13,7 +13,7 @@ namespace ocpaudit::testing {
 
 /// The minimum-time Earth-Mars flyby extremal, beta = 0.17 (thesis III.D.1.a),
 /// sampled at n = 16 or 40 LGL nodes: the committed reference file
-/// cases/earth_mars_flyby/flyby_<n>.h5 that cases/generator reproduces (states,
+/// cases/earth_mars_flyby/flyby_<n>.h5 that producers/generator reproduces (states,
 /// steering-law controls, costates with H = 1 + lambda.f = 0 to 1e-13).
 inline solution flyby_extremal(int n)
 {
