@@ -200,7 +200,13 @@ TEST_F(cli, phases_beyond_the_node_limit_are_refused_before_the_audit)
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("at most 5000 nodes"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("big.h5"), std::string::npos) << r.err;
-    EXPECT_EQ(run("check '" + file.string() + "' --max-nodes 5001 --integrators odeint-rkf78 --compare linear").status, 1)
+    // NOTE: linear controls: the read and one 5001-node propagation, without
+    // 5001-node Lagrange evaluations too (with them 34-58 s on a loaded machine,
+    // which exceeded the 120 s timeout under ctest -j2; linear: 18-30 s).
+    EXPECT_EQ(run("check '" + file.string() +
+                  "' --max-nodes 5001 --integrators odeint-rkf78 --interpolant linear --compare linear")
+                  .status,
+              1)
         << "read when allowed; the constant states are not a trajectory, so feasibility fails";
 }
 
