@@ -17,6 +17,8 @@
 #include <ostream>
 #include <set>
 #include <string>
+#include <tuple>
+#include <vector>
 
 namespace ocpaudit {
 namespace {
@@ -74,16 +76,39 @@ TEST_P(audit_case, verdict_and_failing_set_are_the_case_files)
     }
 }
 
-// NOTE: a single-phase pass, a single-phase fail with an inconclusive
-// feasibility, a multi-phase fail whose propagated events are judged on the
-// chained final state, a multi-phase pass.
-INSTANTIATE_TEST_SUITE_P(reference_files, audit_case,
-                         ::testing::Values(case_run{"earth_mars_flyby", "flyby_40.h5"},
-                                           case_run{"earth_mars_flyby", "ps_flyby_16.h5"},
-                                           case_run{"earth_mars_earth_rendezvous", "ps_double_rendezvous_60.h5"},
-                                           case_run{"earth_mars_earth_rendezvous_segmented",
-                                                    "ps_double_rendezvous_5x20_refined.h5"}),
-                         name_of);
+/// Every solution of every case file under cases/ (the ones ctest's `case` label
+/// runs through the command line), read from the case files themselves.
+std::vector<case_run> every_case_solution()
+{
+    std::vector<case_run> runs;
+    const std::filesystem::path root = std::filesystem::path(OCPAUDIT_SOURCE_DIR) / "cases";
+    for (const auto& entry : std::filesystem::directory_iterator(root)) {
+        const auto file = entry.path() / "case.json";
+        if (!std::filesystem::exists(file)) continue;
+        for (const auto& s : load_case(file).solutions)
+            runs.push_back({entry.path().filename().string(), s.file.filename().string()});
+    }
+    std::sort(runs.begin(), runs.end(), [](const case_run& a, const case_run& b) {
+        return std::tie(a.case_dir, a.file) < std::tie(b.case_dir, b.file);
+    });
+    return runs;
+}
+
+// NOTE: among them single-phase passes and failures (one with an inconclusive
+// feasibility), multi-phase failures whose propagated events are judged on the
+// chained final state, multi-phase passes, stays and a cycler.
+INSTANTIATE_TEST_SUITE_P(reference_files, audit_case, ::testing::ValuesIn(every_case_solution()), name_of);
+
+TEST(audit, the_case_files_list_the_reference_files_this_test_needs)
+{
+    const auto runs = every_case_solution();
+    for (const case_run& want : {case_run{"earth_mars_flyby", "flyby_40.h5"},
+                                case_run{"earth_mars_earth_rendezvous", "ps_double_rendezvous_60.h5"}})
+        EXPECT_TRUE(std::any_of(runs.begin(), runs.end(), [&](const case_run& r) {
+            return r.case_dir == want.case_dir && r.file == want.file;
+        })) << want.case_dir << "/" << want.file;
+    EXPECT_GE(runs.size(), 20u);
+}
 
 TEST(audit, without_a_case_is_the_node_checks_and_one_verdict)
 {
