@@ -35,7 +35,7 @@ std::string cycler_case(const std::string& mission = "")
   "model": {"id": "sail2d-polar", "parameters": {"beta": 0.0, "mu": 1.0}},
   "cost": "minimum-time",
   "phases": 2,
-  "bodies": [{"name": "earth", "a": 1.0}, {"name": "mars", "a": 1.524}],)json" +
+  "bodies": [{"name": "earth"}, {"name": "mars"}],)json" +
            mission + R"json(
   "events": {"tolerance": 1e-6, "constraints": [
     {"name": "cyclic", "expression": "cos(theta_f - theta_0)", "lower": 1, "upper": 1, "on": "solution"},

@@ -3,6 +3,7 @@
 // found and what was expected.
 
 #include "ocpaudit/cases/load_case.hpp"
+#include "ocpaudit/core/body.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "test_support.hpp"
 
@@ -57,6 +58,24 @@ TEST(load_case, a_valid_case_is_read_completely)
     EXPECT_EQ(c.solutions[0].expected.verdict, "pass");
     ASSERT_NE(c.program, nullptr);
     EXPECT_EQ(c.program->constraints().size(), 2u);
+}
+
+TEST(load_case, a_built_in_body_takes_its_figures_from_the_body_table_unless_the_case_overrides_them)
+{
+    const auto table_mars = builtin_body_named("mars");
+    const auto c = parse_case(replaced(case_json(one_constraint), R"({"name": "mars", "a": 1.5})",
+                                       R"({"name": "mars", "radius_km": 3400.0})"),
+                              "hand.json", "/cases/hand");
+    ASSERT_EQ(c.bodies.size(), 2u);
+    EXPECT_EQ(c.bodies[1].a, table_mars.a) << "a from core/body.hpp";
+    const body& mars = c.mission.bodies.at("mars");
+    EXPECT_EQ(mars.a, table_mars.a);
+    EXPECT_EQ(mars.e, table_mars.e) << "the elements come with the name";
+    EXPECT_EQ(mars.mu_km3_s2, table_mars.mu_km3_s2);
+    EXPECT_EQ(mars.radius_km, 3400.0) << "the case's override";
+    EXPECT_EQ(c.events[0].lower, table_mars.a) << "a_mars is the table's";
+    // earth is given a = 1.0 by the case: an override equal to the table's.
+    EXPECT_EQ(c.mission.bodies.at("earth").a, 1.0);
 }
 
 TEST(load_case, a_missing_bound_is_infinite_and_propagated_tolerance_defaults)
@@ -135,6 +154,8 @@ std::vector<malformed> malformed_cases()
          {"/bodies/1/name: found the name 'a_mars', already a variable"}},
         {"non_positive_radius", replaced(good, R"("a": 1.5)", R"("a": -1.5)"),
          {"/bodies/1/a: found -1.5, expected a number > 0"}},
+        {"unknown_body_without_a", replaced(good, R"({"name": "earth", "a": 1.0})", R"({"name": "venus"})"),
+         {"/bodies/0/a: found no such member", "'venus', which is not a built-in body"}},
         {"unknown_model", replaced(good, R"("id": "sail2d-polar")", R"("id": "sail3d")"),
          {"/model: found a model make_model refuses", "sail3d"}},
         {"missing_parameter", replaced(good, R"(, "mu": 1.0)", ""), {"/model: found", "@mu"}},
