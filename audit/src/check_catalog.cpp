@@ -62,6 +62,8 @@ const std::vector<check_definition>& mission_check_definitions()
         produced_elsewhere("impulse:<k>:time", "TU", time, "|t_0(k+1) - t_f(k)|"),
         produced_elsewhere("impulse:<k>:delta_v", "canonical", state,
                            "max |delta_v - (x(k+1, first) - x(k, last))|; skipped without delta_v"),
+        produced_elsewhere("<kind>:<k>:delta_v", "canonical", state,
+                           "a swingby, continuous or stay knot that records a delta_v: the same, per component"),
         produced_elsewhere("stay:<k>:arrival", "DU", position, "|r - a_body| at the last node of phase k"),
         produced_elsewhere("stay:<k>:departure", "DU", position, "|r - a_body| at the first node of phase k + 1"),
         produced_elsewhere("stay:<k>:time", "TU", time, "how far phase k + 1 starts before phase k ends (a gap is allowed)"),

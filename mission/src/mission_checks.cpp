@@ -176,13 +176,15 @@ std::vector<check_result> continuous_checks(std::size_t k, const knot_sides& s, 
             time_check(prefix, s, settings)};
 }
 
-std::vector<check_result> impulse_checks(const model& m, const knot& kn, std::size_t k, const knot_sides& s,
-                                         const mission_settings& settings)
+/// `<prefix>:delta_v`: the knot's recorded jump against the jump of its nodes,
+/// x(k+1, first) - x(k, last) (docs/solution-format.md defines delta_v so). NOTE:
+/// per component, each in its own unit (the model's state units), against the
+/// knot state tolerance; the value is the worst component, named in the detail.
+check_result delta_v_check(const model& m, const knot& kn, const std::string& prefix, const knot_sides& s,
+                           const mission_settings& settings)
 {
-    const auto prefix = fmt::format("impulse:{}", k);
-    std::vector<check_result> out{position_check(m, prefix, s, settings), time_check(prefix, s, settings)};
-    const auto& dv = kn.delta_v;
     const std::string name = prefix + ":delta_v";
+    const auto& dv = kn.delta_v;
     if (!dv) {
         check_result r;
         r.name = name;
@@ -192,22 +194,36 @@ std::vector<check_result> impulse_checks(const model& m, const knot& kn, std::si
         r.unit = "canonical";
         r.where = s.where;
         r.detail = "the knot has no delta_v";
-        out.push_back(std::move(r));
-        return out;
+        return r;
     }
     const Eigen::VectorXd jump = s.plus - s.minus;
     if (dv->size() != jump.size()) {
         check_result r = inconclusive(name, settings.state_tolerance, "canonical", s.where, "");
         r.status = check_status::fail;
         r.detail = fmt::format("delta_v has {} components, the state {}", dv->size(), jump.size());
-        out.push_back(std::move(r));
-        return out;
+        return r;
     }
     const Eigen::VectorXd diff = *dv - jump;
-    out.push_back(make(name, diff.cwiseAbs().maxCoeff(), settings.state_tolerance, "canonical", s.where,
-                       fmt::format("file delta_v [{:.6g}], x(k+1, first) - x(k, last) [{:.6g}]", fmt::join(*dv, ", "),
-                                   fmt::join(jump, ", "))));
-    return out;
+    Eigen::Index worst = 0;
+    const double value = diff.size() == 0 ? 0.0 : diff.cwiseAbs().maxCoeff(&worst);
+    const auto& names = m.state_names();
+    const auto& units = m.capabilities().state_units;
+    const auto index = static_cast<std::size_t>(worst);
+    const std::string component =
+        value == 0.0 ? std::string("every component equal")
+                     : fmt::format("worst component {} ({})", index < names.size() ? names[index] : std::to_string(worst),
+                                   index < units.size() ? units[index] : "canonical");
+    return make(name, value, settings.state_tolerance, "canonical", s.where,
+                fmt::format("{}: file delta_v [{:.6g}], x(k+1, first) - x(k, last) [{:.6g}]", component,
+                            fmt::join(*dv, ", "), fmt::join(jump, ", ")));
+}
+
+std::vector<check_result> impulse_checks(const model& m, const knot& kn, std::size_t k, const knot_sides& s,
+                                         const mission_settings& settings)
+{
+    const auto prefix = fmt::format("impulse:{}", k);
+    return {position_check(m, prefix, s, settings), time_check(prefix, s, settings),
+            delta_v_check(m, kn, prefix, s, settings)};
 }
 
 std::vector<check_result> stay_checks(const model& m, const knot& kn, std::size_t k, const knot_sides& s,
@@ -269,6 +285,11 @@ std::vector<check_result> checks_of(const model& m, const knot& kn, std::size_t 
     case knot_kind::impulse: out = impulse_checks(m, kn, k, s, settings); break;
     case knot_kind::stay: out = stay_checks(m, kn, k, s, settings); break;
     }
+    // NOTE: a knot of any other kind that records a delta_v must record the
+    // jump of its own nodes: a contradicting one would mislead every reader of
+    // the file (and the chained propagation, which applies it).
+    if (kn.kind != knot_kind::impulse && kn.delta_v)
+        out.push_back(delta_v_check(m, kn, fmt::format("{}:{}", to_string(kn.kind), k), s, settings));
     for (auto& r : out) r.name += name_suffix;
     return out;
 }

@@ -121,6 +121,33 @@ TEST(mission_checks, encounter_time_spans_the_segments_of_a_leg)
     EXPECT_NEAR(table[0].vinf_km_s, 2.53, 1e-12);
 }
 
+TEST(mission_checks, a_recorded_delta_v_must_be_the_jump_of_the_knot_nodes)
+{
+    // docs/solution-format.md: delta_v = x(k+1, first) - x(k, last). An exact
+    // swingby recording its own velocity jump passes swingby:0:delta_v; one that
+    // records another jump (0.014 VU off in v, the size of the example)
+    // fails it and nothing else, since the nodes themselves are a valid swingby.
+    auto sol = two_arc_swingby(vinf_minus, rotated(vinf_minus, turn_for(1.27)));
+    const Eigen::VectorXd jump =
+        (sol.phases[1].states.row(0) - sol.phases[0].states.row(sol.phases[0].nodes() - 1)).transpose();
+    sol.knots[0].delta_v = jump;
+    auto results = check_mission(sol, planar_sail(), default_mission_settings());
+    EXPECT_EQ(find(results, "swingby:0:delta_v").status, check_status::pass);
+    EXPECT_EQ(find(results, "swingby:0:delta_v").value, 0.0);
+    Eigen::VectorXd wrong = jump;
+    wrong(3) += 1.4e-2;
+    sol.knots[0].delta_v = wrong;
+    results = check_mission(sol, planar_sail(), default_mission_settings());
+    EXPECT_EQ(with_status(results, check_status::fail), (std::set<std::string>{"swingby:0:delta_v"}));
+    const auto& r = find(results, "swingby:0:delta_v");
+    EXPECT_NEAR(r.value, 1.4e-2, 1e-15);
+    EXPECT_NE(r.detail.find("worst component v (VU)"), std::string::npos) << r.detail;
+    // Without a delta_v there is nothing to contradict: no such check.
+    sol.knots[0].delta_v.reset();
+    for (const auto& c : check_mission(sol, planar_sail(), default_mission_settings()))
+        EXPECT_NE(c.name, "swingby:0:delta_v");
+}
+
 TEST(mission_checks, unequal_vinf_fails_vinf_only)
 {
     // |V_inf+| = 1.001 |V_inf-|: a powered swingby of 2.5 m/s (8.5e-5 VU).
