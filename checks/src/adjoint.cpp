@@ -1,4 +1,5 @@
 #include "check_helpers.hpp"
+#include "ocpaudit/checks/check_registry.hpp"
 #include "ocpaudit/checks/checks.hpp"
 #include "ocpaudit/propagator/propagate.hpp"
 
@@ -39,6 +40,18 @@ check_result check_adjoint(const solution& sol, const model& m, interpolant_kind
                         m.costate_names().at(static_cast<std::size_t>(worst_component))),
             fmt::format("lambda' = -dH/dx from the first node's costates, {}/{}", to_string(integ.settings().kind),
                         to_string(kind))};
+}
+
+/// The registry entry (check_registry.cpp: CHECK(adjoint)).
+check_definition adjoint_check()
+{
+    return node_check("adjoint", "relative to max |lambda_file|",
+                      "costates propagated from the first node versus the file's, reference integrator",
+                      member_threshold("adjoint", &audit_thresholds::adjoint, "relative",
+                                       "the reference extremals give 1e-12 to 1e-9"),
+                      [](const node_check_context& c) {
+                          return check_adjoint(c.sol, c.m, c.interpolant, c.reference, c.settings.thresholds.adjoint);
+                      });
 }
 
 } // namespace ocpaudit

@@ -1,6 +1,7 @@
 #pragma once
 // Small pieces shared by the node checks (internal to ocpaudit_checks).
 
+#include "ocpaudit/checks/check_registry.hpp"
 #include "ocpaudit/checks/check_result.hpp"
 #include "ocpaudit/core/model.hpp"
 #include "ocpaudit/core/solution.hpp"
@@ -12,6 +13,8 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ocpaudit::detail {
 
@@ -74,5 +77,28 @@ inline check_status judge_at_least(double value, double threshold)
 {
     return value >= threshold ? check_status::pass : check_status::fail;
 }
+
+// The pieces of a check's registry definition (check_registry.hpp): each check's
+// file defines its `<name>_check()` with these.
+inline constexpr const char* canonical = "canonical (DU, rad, DU/TU)";
+inline constexpr const char* h_scale = "relative to max(|F|, max |lambda.f|)";
+
+/// A threshold kept in audit_thresholds: its default is the member's initialiser
+/// (audit_settings.hpp holds the measurements behind each).
+inline threshold_definition member_threshold(std::string name, double audit_thresholds::*member, std::string unit,
+                                      std::string reason)
+{
+    return {std::move(name), audit_thresholds{}.*member, std::move(unit), std::move(reason), member};
+}
+
+/// A node check whose own threshold is @p own; @p more are further thresholds it reads.
+inline check_definition node_check(std::string name, std::string unit, std::string reason, threshold_definition own,
+                            node_check_function run, std::vector<threshold_definition> more = {})
+{
+    check_definition d{std::move(name), std::move(unit), std::move(reason), own.default_value, {std::move(own)}, run};
+    for (auto& t : more) d.thresholds.push_back(std::move(t));
+    return d;
+}
+
 
 } // namespace ocpaudit::detail

@@ -1,4 +1,5 @@
 #include "check_helpers.hpp"
+#include "ocpaudit/checks/check_registry.hpp"
 #include "ocpaudit/checks/checks.hpp"
 #include "ocpaudit/propagator/interpolant.hpp"
 
@@ -60,6 +61,20 @@ check_result check_control_bounds(const solution& sol, const model& m, interpola
     const double value = std::max(worst, 0.0);
     return {name, judge_at_most(value, threshold), value, threshold, unit, where,
             fmt::format("at every node and {} points inside each node interval", samples)};
+}
+
+/// The registry entry (check_registry.cpp: CHECK(control_bounds)).
+check_definition control_bounds_check()
+{
+    return node_check(
+        "control_bounds", "rad beyond bound",
+        "largest excess over the model's control bounds at the nodes and at --samples points per interval",
+        member_threshold("control_bounds", &audit_thresholds::control_bounds, "rad",
+                         "NLP solvers meet bounds to their constraint tolerance (~1e-8)"),
+        [](const node_check_context& c) {
+            return check_control_bounds(c.sol, c.m, c.interpolant, c.settings.samples_per_interval,
+                                        c.settings.thresholds.control_bounds);
+        });
 }
 
 } // namespace ocpaudit

@@ -1,3 +1,5 @@
+#include "check_helpers.hpp"
+#include "ocpaudit/checks/check_registry.hpp"
 #include "ocpaudit/checks/checks.hpp"
 #include "ocpaudit/propagator/chained_propagation.hpp"
 #include "ocpaudit/propagator/propagate.hpp"
@@ -133,6 +135,22 @@ check_result check_feasibility(const std::vector<propagation_record>& records,
         have = true;
     }
     return total;
+}
+
+/// The registry entry (check_registry.cpp: CHECK(feasibility)).
+check_definition feasibility_check()
+{
+    using namespace detail;
+    return node_check(
+        "feasibility", canonical,
+        "largest |propagated - node| state error, reference integrator, verdict's interpolant; inconclusive when "
+        "the integrators spread by more than integrator_agreement",
+        member_threshold("feasibility", &audit_thresholds::feasibility, "DU, rad, DU/TU",
+                         "the exact rendezvous extremal at 40 LGL nodes misses by 1.5e-6; a 1e-3 DU error must fail"),
+        [](const node_check_context& c) { return check_feasibility(c.primary, c.state_names, c.settings.thresholds); },
+        {member_threshold("integrator_agreement", &audit_thresholds::integrator_agreement, "DU, rad, DU/TU",
+                          "100x below feasibility, so the integrators' own spread (1.1e-8 to 1.3e-8) cannot decide "
+                          "a pass")});
 }
 
 } // namespace ocpaudit

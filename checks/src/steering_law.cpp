@@ -1,4 +1,5 @@
 #include "check_helpers.hpp"
+#include "ocpaudit/checks/check_registry.hpp"
 #include "ocpaudit/checks/checks.hpp"
 #include "ocpaudit/core/units.hpp"
 
@@ -47,6 +48,19 @@ check_result check_steering_law(const solution& sol, const model& m, double thre
             fmt::format("phase {}, node {}", worst.phase, worst.node),
             fmt::format("RMS {:.4g} deg over {} interior nodes ({})", std::sqrt(sum_sq / count), count,
                         m.capabilities().control_metric)};
+}
+
+/// The registry entry (check_registry.cpp: CHECK(steering_law)).
+check_definition steering_law_check()
+{
+    return node_check("steering_law", "deg",
+                      "largest angle between the file's controls and the steering law at interior nodes",
+                      member_threshold("steering_law", &audit_thresholds::steering_law_deg, "deg",
+                                       "a direct method misses the law by its discretisation error; a few degrees "
+                                       "must fail"),
+                      [](const node_check_context& c) {
+                          return check_steering_law(c.sol, c.m, c.settings.thresholds.steering_law_deg);
+                      });
 }
 
 } // namespace ocpaudit
