@@ -30,13 +30,11 @@ constexpr int closest_approach_samples = 64;
 constexpr int brent_bits = std::numeric_limits<double>::digits / 2;
 constexpr std::uintmax_t brent_max_iterations = 200;
 
-/// The Cartesian position of one state row (or vector) of @p m.
+/// The Cartesian position of one state row of @p m.
 template <class Row>
 Eigen::Vector3d position_of(const model& m, const Row& row)
 {
-    std::array<double, max_model_states> x{};
-    for (Eigen::Index j = 0; j < m.nx(); ++j) x[static_cast<std::size_t>(j)] = row(j);
-    return m.to_cartesian(std::span<const double>(x.data(), static_cast<std::size_t>(m.nx()))).position;
+    return cartesian_of(m, Eigen::VectorXd(row.transpose())).position;
 }
 
 } // namespace
@@ -81,7 +79,7 @@ std::vector<encounter_miss> encounter_misses(const model& m, const solution& sol
             continue;
         }
         const Eigen::VectorXd& arrived = chained.knots[k].state_before;
-        miss.distance_du = (position_of(m, arrived) - target).norm();
+        miss.distance_du = (cartesian_of(m, arrived).position - target).norm();
         miss.distance_km = miss.distance_du * units::du_km;
         miss.distance_body_radii = in_radii(miss.distance_km);
 

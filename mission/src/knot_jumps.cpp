@@ -58,14 +58,13 @@ public:
             out.state_after = turned(before, a, turn);
             out.jump_error = turned(sol_last, a, turn) - sol_next;
             out.jacobian = differentiate([&](const Eigen::VectorXd& x) { return turned(x, a, turn); }, before);
-            out.turn_angle = turn.angle();
-            const cartesian_state c = m_model.to_cartesian(view(before));
-            out.v_inf = (c.velocity - circular_velocity(c.position, a)).norm();
+            out.turn_angle = std::copysign(turn.angle(), turn.axis().z());
+            out.v_inf = local_vinf(before, a).norm();
             return out;
         }
         const double gap = m_sol.phases[k + 1].t0() - m_sol.phases[k].tf();
         const double angle = std::sqrt(m_settings.mu_sun / (a * a * a)) * gap;
-        const Eigen::Vector3d start = m_model.to_cartesian(view(sol_last)).position;
+        const Eigen::Vector3d start = cartesian_of(m_model, sol_last).position;
         out.rule = "ride with body";
         out.state_after = ride(before, start, a, angle);
         out.jump_error = ride(sol_last, start, a, angle) - sol_next;
@@ -84,20 +83,18 @@ private:
     double orbit_radius(const knot& kn, const Eigen::VectorXd& knot_state) const
     {
         if (const body* b = find_body(m_settings, kn.body)) return b->a;
-        return m_model.to_cartesian(view(knot_state)).position.norm();
+        return cartesian_of(m_model, knot_state).position.norm();
     }
 
     Eigen::Vector3d circular_velocity(const Eigen::Vector3d& position, double a) const
     {
-        body circular;
-        circular.a = a;
-        return body_velocity_at(circular, position, m_settings.mu_sun);
+        return circular_velocity_at(a, position, m_settings.mu_sun);
     }
 
     /// V_inf of @p x in the local frame of its own position.
     Eigen::Vector3d local_vinf(const Eigen::VectorXd& x, double a) const
     {
-        const cartesian_state c = m_model.to_cartesian(view(x));
+        const cartesian_state c = cartesian_of(m_model, x);
         return local_frame(c.position).transpose() * (c.velocity - circular_velocity(c.position, a));
     }
 
@@ -116,7 +113,7 @@ private:
     /// @p x with its V_inf turned by @p turn (local frame), position unchanged.
     Eigen::VectorXd turned(const Eigen::VectorXd& x, double a, const Eigen::AngleAxisd& turn) const
     {
-        cartesian_state c = m_model.to_cartesian(view(x));
+        cartesian_state c = cartesian_of(m_model, x);
         const Eigen::Matrix3d frame = local_frame(c.position);
         const Eigen::Vector3d v_body = circular_velocity(c.position, a);
         c.velocity = v_body + frame * (turn * (frame.transpose() * (c.velocity - v_body)));

@@ -37,16 +37,13 @@ std::vector<cyclic_row> cyclic_table(const solution& sol, const model& m, const 
     const double n_body = body ? body_mean_motion(*body, settings.mu_sun) : std::numeric_limits<double>::quiet_NaN();
     const phase& first = sol.phases.front();
     const phase& last = sol.phases.back();
-    const auto cartesian = [&](const Eigen::VectorXd& x) {
-        return m.to_cartesian(std::span<const double>(x.data(), static_cast<std::size_t>(x.size())));
-    };
-    const cartesian_state x0 = cartesian(first.states.row(0).transpose());
-    const cartesian_state xf = cartesian(last.states.row(last.nodes() - 1).transpose());
+    const cartesian_state x0 = cartesian_of(m, first.states.row(0).transpose());
+    const cartesian_state xf = cartesian_of(m, last.states.row(last.nodes() - 1).transpose());
     const double t0 = first.t0(), tf = last.tf();
     const double angle0 = std::atan2(x0.position.y(), x0.position.x());
     const auto a = cycle_quantities(x0, t0, angle0, t0, n_body);
     const auto b = cycle_quantities(xf, tf, angle0, t0, n_body);
-    const auto c = cycle_quantities(cartesian(propagated_final), tf, angle0, t0, n_body);
+    const auto c = cycle_quantities(cartesian_of(m, propagated_final), tf, angle0, t0, n_body);
     const std::array<const char*, 4> names{"r", "z", "V", "y"}, unit{"DU", "deg", "km/s", "deg"};
     std::vector<cyclic_row> rows;
     for (std::size_t i = 0; i < 4; ++i) {

@@ -71,11 +71,6 @@ check_result inconclusive(std::string name, double threshold, std::string unit, 
     return r;
 }
 
-cartesian_state cartesian_of(const model& m, const Eigen::VectorXd& x)
-{
-    return m.to_cartesian(std::span<const double>(x.data(), static_cast<std::size_t>(x.size())));
-}
-
 std::string vector_text(const Eigen::Vector3d& v) { return fmt::format("({:.17g}, {:.17g}, {:.17g})", v(0), v(1), v(2)); }
 
 check_result position_check(const model& m, const std::string& prefix, const knot_sides& s,

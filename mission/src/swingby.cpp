@@ -20,12 +20,17 @@ double scaled_speed(double vinf_km_s, const body& b) { return vinf_km_s / surfac
 
 } // namespace
 
-Eigen::Vector3d body_velocity_at(const body& b, const Eigen::Vector3d& position, double mu_sun)
+Eigen::Vector3d circular_velocity_at(double a, const Eigen::Vector3d& position, double mu_sun)
 {
     const Eigen::Vector3d along = Eigen::Vector3d::UnitZ().cross(position);
     const double norm = along.norm();
     if (!(norm > 0.0)) return Eigen::Vector3d::Constant(nan);
-    return body_orbital_speed(b, mu_sun) / norm * along;
+    return std::sqrt(mu_sun / a) / norm * along;
+}
+
+Eigen::Vector3d body_velocity_at(const body& b, const Eigen::Vector3d& position, double mu_sun)
+{
+    return circular_velocity_at(b.a, position, mu_sun);
 }
 
 Eigen::Vector3d excess_velocity(const cartesian_state& spacecraft, const body& b, double mu_sun)

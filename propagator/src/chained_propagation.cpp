@@ -20,7 +20,6 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-
 /// The contract of the chain's callers (validate_solution holds the file's own
 /// rules: phases, knots = phases - 1, N >= 2, shapes, delta_v of nx).
 void check_solution(const model& m, const solution& sol, std::size_t n_controls)

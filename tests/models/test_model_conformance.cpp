@@ -103,7 +103,9 @@ TEST_P(conformance, capabilities_have_the_model_sizes)
     for (int k = 0; k < m->nu(); ++k) {
         EXPECT_LT(lo[k], hi[k]) << m->control_names()[k];
         // A periodic control's bounds span exactly one period.
-        if (caps.control_periods[k] > 0.0) EXPECT_NEAR(hi[k] - lo[k], caps.control_periods[k], 1e-15);
+        if (caps.control_periods[k] > 0.0) {
+            EXPECT_NEAR(hi[k] - lo[k], caps.control_periods[k], 1e-15);
+        }
     }
 }
 

@@ -121,4 +121,10 @@ public:
     virtual void typical_states(std::span<double> lower, std::span<double> upper) const = 0;
 };
 
+/// m.to_cartesian(x) for a state held as an Eigen vector (nx entries).
+[[nodiscard]] inline cartesian_state cartesian_of(const model& m, const Eigen::VectorXd& x)
+{
+    return m.to_cartesian(std::span<const double>(x.data(), static_cast<std::size_t>(x.size())));
+}
+
 } // namespace ocpaudit

@@ -12,12 +12,17 @@
 
 namespace ocpaudit {
 
+/// The velocity of the circular orbit of radius @p a at @p position: speed
+/// sqrt(mu_sun / a) along z x position (prograde, parallel to the ecliptic).
+/// NaN for a position on the z axis.
+[[nodiscard]] Eigen::Vector3d circular_velocity_at(double a, const Eigen::Vector3d& position, double mu_sun = 1.0);
+
 /// The body's heliocentric velocity where the spacecraft meets it, at @p position:
 /// its circular speed sqrt(mu_sun / a) along z x position (prograde, parallel to
 /// the ecliptic). NOTE: the circular orbit of radius a of thesis chapter III: the
 /// spacecraft is at the body at a swingby, so the body moves at the spacecraft's
 /// position (in the planar model: (u, v) = (0, sqrt(mu_sun / a)) in the local
-/// polar frame). NaN for a position on the z axis.
+/// polar frame). circular_velocity_at(b.a, position, mu_sun).
 [[nodiscard]] Eigen::Vector3d body_velocity_at(const body& b, const Eigen::Vector3d& position, double mu_sun = 1.0);
 
 /// Hyperbolic excess velocity V_inf = V_spacecraft - V_body (eq. 16), canonical.

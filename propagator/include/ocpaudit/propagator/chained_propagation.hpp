@@ -36,7 +36,10 @@ struct knot_jump {
     /// The same rule applied to the solution's own x(k, last), minus the
     /// solution's x(k + 1, first): what the jump itself gets wrong.
     Eigen::VectorXd jump_error;
-    double turn_angle = 0.0;     ///< rad, when the rule turns a velocity (else 0)
+    /// rad, when the rule turns a velocity (else 0): the angle of the turn,
+    /// signed by its sense about z (the ecliptic normal), so a planar turn's sign
+    /// says clockwise or counter-clockwise.
+    double turn_angle = 0.0;
     double v_inf = 0.0;          ///< when the rule works with an excess speed (else 0)
 };
 
