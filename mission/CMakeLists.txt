@@ -6,6 +6,7 @@ add_library(ocpaudit_mission
   src/mission_checks.cpp
   src/knot_jumps.cpp
   src/encounter_misses.cpp
+  src/chained_drift.cpp
   src/mission_audit.cpp)
 add_library(ocpaudit::mission ALIAS ocpaudit_mission)
 target_include_directories(ocpaudit_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -96,7 +96,8 @@ audit_document audit(const solution& sol, const model& m, const case_definition*
     std::optional<mission_audit> mission;
     if (sol.phases.size() > 1 || (the_case && the_case->has_mission_section)) {
         mission = run_mission_audit(sol, m, settings.integrators.front(), report.interpolant,
-                                    the_case ? the_case->mission : default_mission_settings());
+                                    the_case ? the_case->mission : default_mission_settings(),
+                                    settings.thresholds.feasibility);
         checks.insert(checks.end(), mission->checks.begin(), mission->checks.end());
     }
     if (the_case) {

@@ -71,6 +71,9 @@ const std::vector<check_definition>& mission_check_definitions()
                            "inconclusive: a knot the model cannot judge (no geometry, states of another size)"),
         produced_elsewhere("launch_delta_v", "km/s", std::nullopt,
                            "|V_0 - V_launch_body| at phase 0 node 0 (eq. 20), when the case sets a limit"),
+        produced_elsewhere("chained:final_drift", "canonical", std::nullopt,
+                           "the chained propagation's drift at the last node against the phases' and knots' "
+                           "tolerances carried through the STMs; inconclusive when not explained to first order"),
     };
     return checks;
 }

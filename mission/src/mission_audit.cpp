@@ -1,6 +1,7 @@
 #include "ocpaudit/mission/mission_audit.hpp"
 
 #include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/mission/chained_drift.hpp"
 #include "ocpaudit/core/units.hpp"
 #include "ocpaudit/mission/swingby.hpp"
 
@@ -57,7 +58,7 @@ std::vector<cyclic_row> cyclic_table(const solution& sol, const model& m, const 
 } // namespace
 
 mission_audit run_mission_audit(const solution& sol, const model& m, const integrator_settings& integrator,
-                                interpolant_kind kind, const mission_settings& settings)
+                                interpolant_kind kind, const mission_settings& settings, double phase_tolerance)
 {
     mission_audit out;
     out.checks = check_mission(sol, m, settings);
@@ -106,6 +107,8 @@ mission_audit run_mission_audit(const solution& sol, const model& m, const integ
         }
         out.chained.push_back(std::move(rec));
     }
+    out.checks.push_back(check_chained_drift(m, sol, out.attribution ? &*out.attribution : nullptr, integrator,
+                                             {phase_tolerance, settings.state_tolerance}, out.chained.front().message));
     return out;
 }
 

@@ -142,13 +142,17 @@ miss_attribution attribute_final_miss(const model& m, const solution& sol,
     }
     out.phase_contributions.assign(n_phases, Eigen::VectorXd::Zero(nx));
     out.knot_contributions.assign(n_phases - 1, Eigen::VectorXd::Zero(nx));
+    out.phase_gain.assign(n_phases, Eigen::MatrixXd());
+    out.knot_gain.assign(n_phases - 1, Eigen::MatrixXd());
     Eigen::MatrixXd g = Eigen::MatrixXd::Identity(nx, nx);
     for (std::size_t k = n_phases; k-- > 0;) {
         out.phase_contributions[k] = g * out.phase_errors[k];
+        out.phase_gain[k] = g;
         if (k == 0) break;
         const knot_crossing& kc = chained.knots[k - 1];
         const Eigen::MatrixXd g_phi = g * out.phase_stm[k];
         out.knot_contributions[k - 1] = g_phi * kc.jump_error;
+        out.knot_gain[k - 1] = g_phi;
         g = g_phi * kc.jump_jacobian;
     }
     out.predicted = Eigen::VectorXd::Zero(nx);

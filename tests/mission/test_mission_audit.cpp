@@ -33,7 +33,8 @@ mission_audit audit_of(const solution& sol, bool cyclic)
     const auto m = make_model(sol.model, sol.parameters);
     mission_settings settings = default_mission_settings();
     settings.cyclic = cyclic;
-    return run_mission_audit(sol, *m, integrator_settings{}, interpolant_kind::lagrange, settings);
+    return run_mission_audit(sol, *m, integrator_settings{}, interpolant_kind::lagrange, settings,
+                             audit_thresholds{}.feasibility);
 }
 
 const cyclic_row& row(const mission_audit& a, const std::string& name)

@@ -60,8 +60,11 @@ struct mission_audit {
 };
 
 /// Runs the knot and mission checks and, for two or more phases, both chained
-/// propagations with @p integrator and @p kind controls.
+/// propagations with @p integrator and @p kind controls and the check of the
+/// file_delta_v chain's final drift (chained_drift.hpp), whose allowance carries
+/// @p phase_tolerance (canonical: the feasibility threshold) from every phase.
 [[nodiscard]] mission_audit run_mission_audit(const solution& sol, const model& m, const integrator_settings& integrator,
-                                              interpolant_kind kind, const mission_settings& settings);
+                                              interpolant_kind kind, const mission_settings& settings,
+                                              double phase_tolerance);
 
 } // namespace ocpaudit

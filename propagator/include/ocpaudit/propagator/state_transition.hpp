@@ -63,6 +63,8 @@ struct miss_attribution {
     std::vector<Eigen::VectorXd> phase_contributions; ///< G_k e_k, P entries
     std::vector<Eigen::VectorXd> knot_contributions;  ///< G_(k+1) Phi_(k+1) j_k, P - 1 entries
     std::vector<Eigen::MatrixXd> phase_stm;           ///< Phi_k(t_f, t_0), P entries
+    std::vector<Eigen::MatrixXd> phase_gain;          ///< G_k = d(final state) / d(end of phase k), P entries
+    std::vector<Eigen::MatrixXd> knot_gain;           ///< G_(k+1) Phi_(k+1) = d(final state) / d(j_k), P - 1 entries
     integration_stats stats;                          ///< of the STM propagations
 };
 
