@@ -5,6 +5,7 @@
 #include "ocpaudit/core/input_error.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -53,9 +54,31 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
         }
     }
 
-    const node_check_context context{sol, m, settings, report.interpolant, primary, report.state_names,
-                                     *integrators.front()};
+    // The feasibility witnesses' further records, added to the report after the checks.
+    std::vector<propagation_record> witnesses;
+    const std::function<std::vector<propagation_record>(int, interpolant_kind)> every_integrator =
+        [&](int p, interpolant_kind kind) {
+            const phase& ph = sol.phases[static_cast<std::size_t>(p)];
+            const auto controls = make_control_interpolant(kind, ph, m);
+            std::vector<propagation_record> out;
+            for (const auto& integ : integrators) {
+                const auto made = std::find_if(report.propagations.begin(), report.propagations.end(), [&](const auto& r) {
+                    return r.phase == p && r.interpolant == kind && r.integrator.kind == integ->settings().kind;
+                });
+                if (made != report.propagations.end()) {
+                    out.push_back(*made);
+                    continue;
+                }
+                const std::vector<double> bounds = restart_step_bounds(sol, static_cast<std::size_t>(p), integ->settings());
+                out.push_back(propagate_record(m, ph, p, *controls, *integ, bounds));
+                witnesses.push_back(out.back());
+            }
+            return out;
+        };
+    const node_check_context context{sol,     m, settings, report.interpolant, primary, report.propagations,
+                                     every_integrator, report.state_names, *integrators.front()};
     for (const auto& check : node_checks()) report.checks.push_back(check.run(context));
+    for (auto& r : witnesses) report.propagations.push_back(std::move(r));
     report.verdict = overall_verdict(report.checks);
     return report;
 }

@@ -8,7 +8,9 @@
 
 #include <cmath>
 #include <limits>
-#include <map>
+#include <algorithm>
+#include <optional>
+#include <set>
 
 namespace ocpaudit {
 
@@ -113,21 +115,123 @@ check_result phase_feasibility(const std::vector<const propagation_record*>& rec
     return res;
 }
 
+/// The reference integrator's record of phase @p p with @p kind, or nullptr.
+const propagation_record* reference_record(const std::vector<propagation_record>& records, int p,
+                                           interpolant_kind kind, integrator_kind reference)
+{
+    for (const auto& r : records)
+        if (r.phase == p && r.interpolant == kind && r.integrator.kind == reference) return &r;
+    return nullptr;
+}
+
+/// Why @p kind cannot be a witness, or empty when it can.
+std::string not_a_witness(const feasibility_inputs& in, interpolant_kind kind)
+{
+    if (in.verdict_chosen && kind != in.verdict) return "not the chosen interpolant";
+    // NOTE: the node-value interpolants pass through the file's node controls by
+    // construction; the steering one rebuilds the control from the costates and
+    // honours the node controls only where the steering law agrees with them.
+    if (kind == interpolant_kind::steering && !in.verdict_chosen && !in.steering_agrees)
+        return "steering_law fails: the costates rebuild another control";
+    return {};
+}
+
+std::string figure(const propagation_record& r)
+{
+    if (!r.success) return "failed";
+    Eigen::Index s = 0;
+    return fmt::format("{:.3g}", worst(r, s));
+}
+
+/// The feasibility of phase @p p judged by its witnesses (check_feasibility).
+check_result witnessed_phase(const feasibility_inputs& in, int p, const std::vector<std::string>& names,
+                             const audit_thresholds& thr)
+{
+    std::vector<interpolant_kind> kinds{in.verdict};
+    for (const auto& r : in.records)
+        if (r.phase == p && std::find(kinds.begin(), kinds.end(), r.interpolant) == kinds.end())
+            kinds.push_back(r.interpolant);
+    const auto all_of = [&](interpolant_kind kind) {
+        if (kind != in.verdict) return in.every_integrator(p, kind);
+        std::vector<propagation_record> out;
+        for (const auto& r : in.records)
+            if (r.phase == p && r.interpolant == kind) out.push_back(r);
+        return out;
+    };
+    const auto judge = [&](interpolant_kind kind) {
+        const std::vector<propagation_record> recs = all_of(kind);
+        std::vector<const propagation_record*> view;
+        for (const auto& r : recs) view.push_back(&r);
+        return phase_feasibility(view, names, thr);
+    };
+
+    // Witnesses in order (the verdict interpolant first): the first that flies
+    // within the threshold under the reference integrator and passes under all.
+    std::optional<check_result> judged, first_inconclusive;
+    std::optional<interpolant_kind> judged_by, inconclusive_by;
+    interpolant_kind best_kind = in.verdict;
+    double best = std::numeric_limits<double>::infinity();
+    bool any_witness = false;
+    for (auto kind : kinds) {
+        if (!not_a_witness(in, kind).empty()) continue;
+        const propagation_record* ref = reference_record(in.records, p, kind, in.reference);
+        if (!ref) continue;
+        any_witness = true;
+        Eigen::Index s = 0;
+        const double err = ref->success ? worst(*ref, s) : std::numeric_limits<double>::infinity();
+        if (err < best) best = err, best_kind = kind;
+        if (!(err <= thr.feasibility)) continue;
+        check_result r = judge(kind);
+        if (r.status == check_status::pass) {
+            judged = std::move(r), judged_by = kind;
+            break;
+        }
+        if (!first_inconclusive && r.status == check_status::inconclusive)
+            first_inconclusive = std::move(r), inconclusive_by = kind;
+    }
+    if (!judged && first_inconclusive) judged = std::move(first_inconclusive), judged_by = inconclusive_by;
+    if (!judged && any_witness) judged = judge(best_kind), judged_by = best_kind;
+    if (!judged) {
+        check_result r;
+        r.name = "feasibility";
+        r.status = check_status::inconclusive;
+        r.value = std::numeric_limits<double>::quiet_NaN();
+        r.threshold = thr.feasibility;
+        r.unit = "canonical (DU, rad, DU/TU)";
+        r.where = fmt::format("phase {}", p);
+        r.detail = "no reconstruction consistent with the file's node controls was propagated";
+        judged = std::move(r);
+    }
+
+    // What the others gave, under the reference integrator.
+    std::string others;
+    for (auto kind : kinds) {
+        if (judged_by && kind == *judged_by) continue;
+        const propagation_record* ref = reference_record(in.records, p, kind, in.reference);
+        if (!ref) continue;
+        const std::string why = not_a_witness(in, kind);
+        others += fmt::format("{}{} {}{}", others.empty() ? "" : ", ", to_string(kind), figure(*ref),
+                              why.empty() ? "" : " (not a witness: " + why + ")");
+    }
+    if (!others.empty()) judged->detail += "; the others (reference integrator): " + others;
+    return *judged;
+}
+
 } // namespace
 
-check_result check_feasibility(const std::vector<propagation_record>& records,
-                               const std::vector<std::string>& state_names, const audit_thresholds& thresholds)
+check_result check_feasibility(const feasibility_inputs& inputs, const std::vector<std::string>& state_names,
+                               const audit_thresholds& thresholds)
 {
-    std::map<int, std::vector<const propagation_record*>> by_phase;
-    for (const auto& r : records) by_phase[r.phase].push_back(&r);
+    std::set<int> phases;
+    for (const auto& r : inputs.records) phases.insert(r.phase);
     check_result total;
     total.name = "feasibility";
     total.threshold = thresholds.feasibility;
     total.value = std::numeric_limits<double>::quiet_NaN();
     total.detail = "no propagation ran";
     bool have = false;
-    for (const auto& [index, recs] : by_phase) {
-        check_result r = phase_feasibility(recs, state_names, thresholds);
+    for (int index : phases) {
+        check_result r = witnessed_phase(inputs, index, state_names, thresholds);
         // The phase with the worst status, among equals the largest error, is reported.
         if (!have || severity(r.status) > severity(total.status)
             || (r.status == total.status && r.value > total.value))
@@ -143,11 +247,20 @@ check_definition feasibility_check()
     using namespace detail;
     return node_check(
         "feasibility", canonical,
-        "largest |propagated - node| state error, reference integrator, verdict's interpolant; inconclusive when "
-        "the integrators spread by more than integrator_agreement",
+        "largest |propagated - node| state error, judged per phase by the first witness (a reconstruction honouring "
+        "the node controls: the node-value interpolants, steering where steering_law passes) that flies within it; "
+        "inconclusive when the integrators spread by more than integrator_agreement",
         member_threshold("feasibility", &audit_thresholds::feasibility, "DU, rad, DU/TU",
                          "the exact rendezvous extremal at 40 LGL nodes misses by 1.5e-6; a 1e-3 DU error must fail"),
-        [](const node_check_context& c) { return check_feasibility(c.primary, c.state_names, c.settings.thresholds); },
+        [](const node_check_context& c) {
+            const bool costates = detail::phase_without_costates(c.sol) < 0;
+            const feasibility_inputs inputs{
+                c.propagations, c.interpolant, c.settings.interpolant.has_value(),
+                costates && check_steering_law(c.sol, c.m, c.settings.thresholds.steering_law_deg).status
+                                == check_status::pass,
+                c.reference.settings().kind, c.propagate_every_integrator};
+            return check_feasibility(inputs, c.state_names, c.settings.thresholds);
+        },
         {member_threshold("integrator_agreement", &audit_thresholds::integrator_agreement, "DU, rad, DU/TU",
                           "100x below feasibility, so the integrators' own spread (1.1e-8 to 1.3e-8) cannot decide "
                           "a pass")});

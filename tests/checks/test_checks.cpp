@@ -91,13 +91,21 @@ TEST(corrupted, control_node_off_by_5_degrees_fails_the_steering_law)
     EXPECT_NEAR(s.value, 5.0, 1e-6);
     EXPECT_NE(s.where.find("node 4"), std::string::npos) << s.where;
     EXPECT_EQ(find(r, "hamiltonian_spread").status, check_status::fail) << "H is off its constant at that node";
-    EXPECT_EQ(find(r, "feasibility").status, check_status::pass)
-        << "the steering interpolant does not use the file's controls";
+    // The steering interpolant ignores the file's controls and still flies the
+    // states, but it disagrees with the node controls, so it witnesses nothing;
+    // every reconstruction through the corrupted node moves the trajectory.
+    const auto& f = find(r, "feasibility");
+    EXPECT_EQ(f.status, check_status::fail) << f.detail;
+    EXPECT_NE(f.detail.find("(not a witness: steering_law fails"), std::string::npos) << f.detail;
+    EXPECT_GT(f.value, 1e-3) << "the best reconstruction through the node misses by 6e-3 (measured)";
+    for (const auto& p : r.propagations)
+        if (p.interpolant == interpolant_kind::steering && p.integrator.kind == integrator_kind::odeint_rkf78)
+            EXPECT_LT(p.max_error.maxCoeff(), 1e-8) << "the steering rebuild flies the states";
 
-    audit_settings lagrange = default_audit_settings();
-    lagrange.interpolant = interpolant_kind::lagrange;
-    EXPECT_EQ(find(audit(sol, lagrange), "feasibility").status, check_status::fail)
-        << "interpolating the corrupted controls moves the trajectory";
+    audit_settings steering = default_audit_settings();
+    steering.interpolant = interpolant_kind::steering;
+    EXPECT_EQ(find(audit(sol, steering), "feasibility").status, check_status::pass)
+        << "chosen by the user, the steering interpolant alone judges";
 }
 
 TEST(corrupted, flipped_costates_fail_hamiltonian_and_second_order)
@@ -283,6 +291,70 @@ TEST(feasibility, disagreeing_integrators_make_it_inconclusive_not_pass)
     EXPECT_EQ(f.status, check_status::inconclusive) << f.detail;
     EXPECT_LT(f.value, settings.thresholds.feasibility) << "the reference alone would pass";
     EXPECT_EQ(r.verdict, check_status::inconclusive);
+}
+
+// ---- feasibility witnesses (issue 17, item 3) ---------------------------------
+// Feasibility asks whether the node states follow from a control consistent with
+// the file. The node-value interpolants pass through the node controls by
+// construction; the steering one rebuilds the control from the costates and is a
+// control of the file only where the steering law agrees with the node controls.
+
+const propagation_record& reference_record(const audit_report& r, interpolant_kind kind)
+{
+    for (const auto& p : r.propagations)
+        if (p.phase == 0 && p.interpolant == kind && p.integrator.kind == integrator_kind::odeint_rkf78) return p;
+    throw std::runtime_error("no record");
+}
+
+TEST(feasibility, costates_that_rebuild_another_control_do_not_fail_what_the_node_controls_fly)
+{
+    // A direct method's poor covector: lambda_u x 1.5 turns the steering law's
+    // sail (tan alpha depends on lambda_u / lambda_v) by degrees, so the steering
+    // rebuild flies another trajectory; the node controls, the law's own, are
+    // untouched and fly the states under Lagrange interpolation. The costates
+    // are the defect, and the H, adjoint and steering checks say so.
+    solution sol = flyby_extremal(40);
+    sol.phases[0].costates->col(2) *= 1.5;
+    const audit_report r = audit(sol);
+    const auto& f = find(r, "feasibility");
+    EXPECT_EQ(f.status, check_status::pass) << f.detail;
+    EXPECT_LT(f.value, 1e-9) << "Lagrange through the extremal's own controls (measured 4.4e-15 unperturbed)";
+    EXPECT_NE(f.where.find("/lagrange"), std::string::npos) << "the witness that judged is named: " << f.where;
+    EXPECT_NE(f.detail.find("(not a witness: steering_law fails"), std::string::npos) << f.detail;
+    EXPECT_GT(reference_record(r, interpolant_kind::steering).max_error.maxCoeff(), 1e-4)
+        << "judged by the steering rebuild, as before, it would fail";
+    EXPECT_EQ(find(r, "steering_law").status, check_status::fail);
+    EXPECT_EQ(find(r, "adjoint").status, check_status::fail);
+    EXPECT_EQ(find(r, "hamiltonian_zero").status, check_status::fail);
+    EXPECT_EQ(r.verdict, check_status::fail);
+    // The judging witness ran with every integrator (the spread is judged), and its
+    // records are in the report.
+    int lagrange_records = 0;
+    for (const auto& p : r.propagations) lagrange_records += p.interpolant == interpolant_kind::lagrange;
+    EXPECT_EQ(lagrange_records, static_cast<int>(default_audit_settings().integrators.size()));
+}
+
+TEST(feasibility, the_steering_witness_counts_where_the_steering_law_agrees)
+{
+    // The exact flyby at 40 nodes: the steering law passes, so the verdict's
+    // interpolant (steering) judges first and passes; no further record runs.
+    const audit_report r = audit(flyby_extremal(40));
+    const auto& f = find(r, "feasibility");
+    EXPECT_EQ(f.status, check_status::pass) << f.detail;
+    EXPECT_NE(f.where.find("/steering"), std::string::npos) << f.where;
+    int lagrange_records = 0;
+    for (const auto& p : r.propagations) lagrange_records += p.interpolant == interpolant_kind::lagrange;
+    EXPECT_EQ(lagrange_records, 1) << "only the compared run with the reference integrator";
+}
+
+TEST(feasibility, a_state_no_witness_flies_fails_with_the_best_of_them)
+{
+    // r at node 5 + 1e-3: no control reaches it, whichever reconstruction.
+    solution sol = flyby_extremal(40);
+    sol.phases[0].states(5, 0) += 1e-3;
+    const auto& f = find(audit(sol), "feasibility");
+    EXPECT_EQ(f.status, check_status::fail);
+    EXPECT_NEAR(f.value, 1e-3, 1e-6);
 }
 
 TEST(hamiltonian_file, producer_values_are_compared_in_either_convention)

@@ -6,6 +6,10 @@
 #include "ocpaudit/checks/audit.hpp"
 #include "ocpaudit/propagator/integrator.hpp"
 
+#include <functional>
+#include <string>
+#include <vector>
+
 namespace ocpaudit {
 
 /// Re-propagates phase @p index with @p controls and measures the errors.
@@ -20,10 +24,30 @@ namespace ocpaudit {
 [[nodiscard]] std::vector<double> restart_step_bounds(const solution& sol, std::size_t index,
                                                       const integrator_settings& settings);
 
-/// "feasibility": propagated versus node states, over the records made with the
-/// primary interpolant (one per integrator and phase). Inconclusive when the
-/// integrators disagree by more than thresholds.integrator_agreement or some failed.
-[[nodiscard]] check_result check_feasibility(const std::vector<propagation_record>& records,
+/// What "feasibility" judges by: every propagation run_audit made and a way
+/// to propagate a further interpolant with every integrator.
+struct feasibility_inputs {
+    const std::vector<propagation_record>& records; ///< all phases, interpolants and integrators run
+    interpolant_kind verdict;                        ///< the verdict's interpolant
+    bool verdict_chosen = false;                     ///< the user chose it (--interpolant): it alone judges
+    bool steering_agrees = false;                    ///< the steering_law check passes
+    integrator_kind reference = integrator_kind::odeint_rkf78;
+    /// Phase p propagated with @p kind by every integrator (the records that
+    /// exist reused, the others run and kept in the report).
+    const std::function<std::vector<propagation_record>(int, interpolant_kind)>& every_integrator;
+};
+
+/// "feasibility": do the node states follow from a control consistent with the
+/// file? Per phase, the witnesses are the reconstructions that honour the file's
+/// node controls: the node-value interpolants (lagrange, linear, pchip,
+/// cubic-spline) always, the steering one only where the steering_law check
+/// passes; only the chosen one when the user chose (verdict_chosen). In order,
+/// the verdict interpolant first, the first witness that flies within the
+/// threshold under the reference integrator is propagated with every integrator
+/// and judges (pass, or inconclusive when the integrators spread by more than
+/// integrator_agreement or some failed). When none flies, the best witness judges
+/// (fail when every integrator misses). The detail names what the others gave.
+[[nodiscard]] check_result check_feasibility(const feasibility_inputs& inputs,
                                              const std::vector<std::string>& state_names,
                                              const audit_thresholds& thresholds);
 
