@@ -31,4 +31,23 @@ std::optional<knot_kind> knot_kind_from_string(const std::string& text)
     return std::nullopt;
 }
 
+const char* to_string(mesh_points points)
+{
+    switch (points) {
+    case mesh_points::lgl: return "lgl";
+    case mesh_points::lgr: return "lgr";
+    case mesh_points::lg: return "lg";
+    case mesh_points::cgl: return "cgl";
+    case mesh_points::other: return "other";
+    }
+    return "?";
+}
+
+std::optional<mesh_points> mesh_points_from_string(const std::string& text)
+{
+    for (auto p : {mesh_points::lgl, mesh_points::lgr, mesh_points::lg, mesh_points::cgl, mesh_points::other})
+        if (text == to_string(p)) return p;
+    return std::nullopt;
+}
+
 } // namespace ocpaudit

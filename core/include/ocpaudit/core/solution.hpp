@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ocpaudit {
@@ -24,6 +25,28 @@ struct declared_names {
     std::optional<std::vector<std::string>> control_multipliers;
 };
 
+/// The points each interval of an hp mesh is made of (docs/solution-format.md,
+/// `/phases/k/mesh/@points`): Legendre-Gauss-Lobatto (both ends), Legendre-Gauss-
+/// Radau (the start and the interior points; the next interval's start closes it,
+/// as GPOPS-II lists them), Legendre-Gauss (interior points, closed by the
+/// boundaries), Chebyshev-Gauss-Lobatto, or another set.
+enum class mesh_points { lgl, lgr, lg, cgl, other };
+
+/// An hp mesh of one phase: interval j spans nodes interval_start_nodes[j] to
+/// interval_start_nodes[j + 1] inclusive (the last to node N - 1); the boundary
+/// node is listed once and shared by the two intervals it joins.
+struct phase_mesh {
+    std::vector<Eigen::Index> interval_start_nodes; ///< K entries, strictly increasing, the first 0, each < N - 1
+    mesh_points points = mesh_points::other;
+
+    [[nodiscard]] std::size_t intervals() const { return interval_start_nodes.size(); }
+    /// First and last node of interval @p j (inclusive), for @p n nodes in the phase.
+    [[nodiscard]] std::pair<Eigen::Index, Eigen::Index> interval(std::size_t j, Eigen::Index n) const
+    {
+        return {interval_start_nodes[j], j + 1 < interval_start_nodes.size() ? interval_start_nodes[j + 1] : n - 1};
+    }
+};
+
 /// Node data of one phase. Rows are nodes, columns are components. The shapes
 /// and the other rules of docs/solution-format.md hold once validate_solution
 /// (validate_solution.hpp) has accepted the solution; a reader's raw result
@@ -37,6 +60,9 @@ struct phase {
     std::optional<Eigen::VectorXd> hamiltonian;     ///< N, the producer's own H
     std::optional<Eigen::MatrixXd> control_multipliers; ///< N x nu
     declared_names names;                           ///< as read from the file
+    /// The phase's hp mesh (optional `/phases/k/mesh`); std::nullopt: one
+    /// interval, or none declared.
+    std::optional<phase_mesh> mesh;
 
     [[nodiscard]] Eigen::Index nodes() const { return time.size(); }
     [[nodiscard]] double t0() const { return time(0); }
@@ -76,5 +102,7 @@ struct solution {
 /// @return std::nullopt when @p text names no cost kind.
 [[nodiscard]] std::optional<cost_kind> cost_kind_from_string(const std::string& text);
 [[nodiscard]] std::optional<knot_kind> knot_kind_from_string(const std::string& text);
+[[nodiscard]] const char* to_string(mesh_points points);
+[[nodiscard]] std::optional<mesh_points> mesh_points_from_string(const std::string& text);
 
 } // namespace ocpaudit
