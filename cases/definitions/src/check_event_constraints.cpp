@@ -155,6 +155,24 @@ check_result check_case_parameters(const case_definition& c, const solution& sol
     return r;
 }
 
+std::map<std::size_t, std::vector<std::string>> knots_named_by_events(const case_definition& c,
+                                                                      const solution& sol)
+{
+    std::map<std::size_t, std::vector<std::string>> out;
+    if (!c.program) return out;
+    const auto& constraints = c.program->constraints();
+    for (std::size_t i = 0; i < constraints.size(); ++i) {
+        for (const std::size_t v : c.program->used_variables(i)) {
+            const auto k = c.program->variables().knot_of(v, sol);
+            if (!k) continue;
+            auto& names = out[*k];
+            if (std::find(names.begin(), names.end(), constraints[i].name) == names.end())
+                names.push_back(constraints[i].name);
+        }
+    }
+    return out;
+}
+
 std::vector<check_result> check_case(const case_definition& c, const solution& sol,
                                      const std::optional<Eigen::VectorXd>& propagated_final_state)
 {

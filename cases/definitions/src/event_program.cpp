@@ -20,6 +20,7 @@ struct event_program::impl {
     std::unique_ptr<double[]> slots;
     std::vector<std::unique_ptr<mu::Parser>> parsers;
     bool uses_time = false;
+    std::vector<std::vector<std::size_t>> used; ///< per constraint, indices into variables
     std::mutex mutex;
 };
 
@@ -69,9 +70,14 @@ event_program::event_program(event_variables variables, std::vector<event_constr
                                   expected);
             throw_input_error(where, fmt::format("'{}' (muparser: {})", c.expression, e.GetMsg()), expected);
         }
-        for (const auto& used : parser->GetUsedVar())
-            for (const auto& v : p.variables.variables())
-                if (v.name == used.first && std::holds_alternative<time_source>(v.source)) p.uses_time = true;
+        const auto& all = p.variables.variables();
+        std::vector<std::size_t> used;
+        for (std::size_t k = 0; k < all.size(); ++k) {
+            if (!parser->GetUsedVar().contains(all[k].name)) continue;
+            used.push_back(k);
+            if (std::holds_alternative<time_source>(all[k].source)) p.uses_time = true;
+        }
+        p.used.push_back(std::move(used));
         p.parsers.push_back(std::move(parser));
     }
 }
@@ -83,6 +89,10 @@ event_program& event_program::operator=(event_program&&) noexcept = default;
 const event_variables& event_program::variables() const { return m_impl->variables; }
 const std::vector<event_constraint>& event_program::constraints() const { return m_impl->constraints; }
 bool event_program::depends_on_time() const { return m_impl->uses_time; }
+const std::vector<std::size_t>& event_program::used_variables(std::size_t index) const
+{
+    return m_impl->used.at(index);
+}
 
 std::vector<double> event_program::evaluate(std::span<const double> values) const
 {

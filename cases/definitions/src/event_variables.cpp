@@ -21,6 +21,21 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 const char* suffix(endpoint end) { return end == endpoint::initial ? "_0" : "_f"; }
 
+/// The phase of @p sol a leg's @p end is read from: its first phase for the initial
+/// end, its last for the final one; std::nullopt when no phase is named after it.
+std::optional<int> leg_phase(const solution& sol, endpoint end, const std::string& leg)
+{
+    std::optional<int> found;
+    for (std::size_t k = 0; k < sol.phases.size(); ++k) {
+        const auto& name = sol.phases[k].name;
+        if (name != leg && !(name.size() > leg.size() && name.compare(0, leg.size(), leg) == 0 && name[leg.size()] == '.'))
+            continue;
+        found = static_cast<int>(k);
+        if (end == endpoint::initial) break;
+    }
+    return found;
+}
+
 } // namespace
 
 event_variables event_variables::endpoints(const std::vector<std::string>& state_names)
@@ -86,22 +101,9 @@ std::vector<double> event_variables::bind(const solution& sol,
 {
     if (sol.phases.empty()) throw_input_error(sol.source + ": /phases", "no phase", "at least one phase");
     const auto last = sol.phases.size() - 1;
-    // The phase a leg's end is read from: its first phase for the initial end, its last
-    // for the final one; std::nullopt when no phase is named after it.
-    const auto leg_phase = [&](endpoint end, const std::string& leg) -> std::optional<int> {
-        std::optional<int> found;
-        for (std::size_t k = 0; k < sol.phases.size(); ++k) {
-            const auto& name = sol.phases[k].name;
-            if (name != leg && !(name.size() > leg.size() && name.compare(0, leg.size(), leg) == 0 && name[leg.size()] == '.'))
-                continue;
-            found = static_cast<int>(k);
-            if (end == endpoint::initial) break;
-        }
-        return found;
-    };
     // A leg source with its phase resolved (none when no phase is named after the leg).
     const auto on_phase = [&](auto source) {
-        if (source.leg) source.phase = leg_phase(source.end, *source.leg);
+        if (source.leg) source.phase = leg_phase(sol, source.end, *source.leg);
         return source;
     };
     const auto index_of = [&](endpoint end, const std::optional<int>& p) -> std::size_t {
@@ -153,6 +155,26 @@ std::vector<double> event_variables::bind(const solution& sol,
             var.source));
     }
     return values;
+}
+
+std::optional<std::size_t> event_variables::knot_of(std::size_t index, const solution& sol) const
+{
+    const auto side = [&](const auto& source) -> std::optional<std::size_t> {
+        std::optional<int> p = source.phase;
+        if (source.leg) p = leg_phase(sol, source.end, *source.leg);
+        // NOTE: a whole-solution endpoint (no phase, no leg) is the first phase's
+        // start or the last one's end, never a knot's side.
+        if (!p || *p < 0 || static_cast<std::size_t>(*p) >= sol.phases.size()) return std::nullopt;
+        const auto k = static_cast<std::size_t>(*p);
+        if (source.end == endpoint::final) return k + 1 < sol.phases.size() ? std::optional(k) : std::nullopt;
+        return k > 0 ? std::optional(k - 1) : std::nullopt;
+    };
+    return std::visit(overloaded{
+                          [&](const state_source& s) { return side(s); },
+                          [&](const time_source& s) { return side(s); },
+                          [](const fixed_source&) -> std::optional<std::size_t> { return std::nullopt; },
+                      },
+                      m_variables.at(index).source);
 }
 
 } // namespace ocpaudit

@@ -8,7 +8,9 @@
 
 #include <Eigen/Core>
 
+#include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace ocpaudit {
@@ -48,6 +50,16 @@ inline constexpr int propagated_gradient_step_bits = 20;
 /// NOTE: parameters are declared, not computed: the file and the case write the
 /// same decimal, so anything past a few float64 roundings is another problem.
 inline constexpr double case_parameter_tolerance = 1e-12;
+
+/// The knots of @p sol the case's events name, each with the names of the
+/// constraints that name it (case order): a constraint names knot k when its
+/// expression uses a variable read at one of k's sides (event_variables::knot_of:
+/// a per-phase variable of phase k's end or phase k + 1's start, or a leg variable
+/// whose leg ends or starts there). NOTE: such a constraint is an interior-point
+/// condition, under which the costates (and H, where it involves a time) may
+/// legitimately jump at the knot; the corner-condition checks skip those knots.
+[[nodiscard]] std::map<std::size_t, std::vector<std::string>> knots_named_by_events(const case_definition& c,
+                                                                                    const solution& sol);
 
 /// check_case_parameters followed by check_event_constraints.
 [[nodiscard]] std::vector<check_result> check_case(const case_definition& c, const solution& sol,

@@ -33,6 +33,12 @@ public:
     /// t_0_p<k>, ...): a moving target or a time bound, under which H(tf) = 0 no
     /// longer follows from a free tf. From the variables muparser found at parse time.
     [[nodiscard]] bool depends_on_time() const;
+    /// The variables constraint @p index (constraints() order) uses, as indices
+    /// into variables().variables(), in definition order; from the variables
+    /// muparser found at parse time (a name the expression does not mention is
+    /// not used, whatever its value). @throws std::out_of_range for an index
+    /// with no constraint.
+    [[nodiscard]] const std::vector<std::size_t>& used_variables(std::size_t index) const;
 
     /// Value of each constraint expression, in constraints() order, with the
     /// variables set to @p values (variables() order, e.g. from event_variables::bind).

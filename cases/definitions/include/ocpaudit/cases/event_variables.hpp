@@ -90,6 +90,15 @@ public:
     [[nodiscard]] std::vector<double> bind(const solution& sol,
                                            const std::optional<Eigen::VectorXd>& propagated_final = {}) const;
 
+    /// The knot of @p sol whose side variable @p index (variables() order) reads:
+    /// knot k for the end of phase k (k < P - 1) or the start of phase k + 1, the
+    /// phase a per-phase source names or a leg's phase as bind() resolves it.
+    /// std::nullopt for a whole-solution endpoint (<state>_0, t_f, ...), a fixed
+    /// value, the first phase's start, the last phase's end, and a phase or leg
+    /// the solution does not have. @throws std::out_of_range for an index with no
+    /// variable.
+    [[nodiscard]] std::optional<std::size_t> knot_of(std::size_t index, const solution& sol) const;
+
 private:
     std::vector<event_variable> m_variables;
 };
