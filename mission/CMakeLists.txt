@@ -4,6 +4,7 @@ add_library(ocpaudit_mission
   src/swingby.cpp
   src/mission_settings.cpp
   src/mission_checks.cpp
+  src/corner_conditions.cpp
   src/knot_jumps.cpp
   src/encounter_misses.cpp
   src/mission_audit.cpp)

@@ -95,8 +95,9 @@ audit_document audit(const solution& sol, const model& m, const case_definition*
     // solution, and for a case that declares mission limits (e.g. launch).
     std::optional<mission_audit> mission;
     if (sol.phases.size() > 1 || (the_case && the_case->has_mission_section)) {
-        mission = run_mission_audit(sol, m, settings.integrators.front(), report.interpolant,
-                                    the_case ? the_case->mission : default_mission_settings());
+        mission_settings mission_of_case = the_case ? the_case->mission : default_mission_settings();
+        if (the_case) mission_of_case.event_knots = knots_named_by_events(*the_case, sol);
+        mission = run_mission_audit(sol, m, settings.integrators.front(), report.interpolant, mission_of_case);
         checks.insert(checks.end(), mission->checks.begin(), mission->checks.end());
     }
     if (the_case) {

@@ -1,6 +1,7 @@
 #include "ocpaudit/audit/check_catalog.hpp"
 
 #include "ocpaudit/cases/check_event_constraints.hpp"
+#include "ocpaudit/mission/corner_conditions.hpp"
 #include "ocpaudit/mission/mission_settings.hpp"
 
 #include <cctype>
@@ -58,6 +59,12 @@ const std::vector<check_definition>& mission_check_definitions()
         produced_elsewhere("continuous:<k>:state", "canonical", state,
                            "max |x(k+1, first) - x(k, last)| over the components"),
         produced_elsewhere("continuous:<k>:time", "TU", time, "|t_0(k+1) - t_f(k)|"),
+        produced_elsewhere("continuous:<k>:costate", "relative", default_corner_costate_tolerance,
+                           "corner condition at a free continuous knot: max |lambda+ - lambda-| / max |lambda| there; "
+                           "skipped where the case's events name the knot, inconclusive over it without a case"),
+        produced_elsewhere("continuous:<k>:hamiltonian", "relative", default_corner_hamiltonian_tolerance,
+                           "corner condition: |H+ - H-| / the hamiltonian_spread scale of both phases, H from the "
+                           "model; skipped and inconclusive as the costate one"),
         produced_elsewhere("impulse:<k>:position", "DU", position, "Cartesian distance between the two sides' positions"),
         produced_elsewhere("impulse:<k>:time", "TU", time, "|t_0(k+1) - t_f(k)|"),
         produced_elsewhere("impulse:<k>:delta_v", "canonical", state,

@@ -1,6 +1,7 @@
 #include "ocpaudit/mission/mission_checks.hpp"
 
 #include "ocpaudit/core/units.hpp"
+#include "ocpaudit/mission/corner_conditions.hpp"
 #include "ocpaudit/mission/swingby.hpp"
 
 #include <fmt/format.h>
@@ -69,6 +70,11 @@ check_result inconclusive(std::string name, double threshold, std::string unit, 
     r.where = std::move(where);
     r.detail = std::move(why);
     return r;
+}
+
+void append(std::vector<check_result>& to, std::vector<check_result> more)
+{
+    to.insert(to.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
 }
 
 std::string vector_text(const Eigen::Vector3d& v) { return fmt::format("({:.17g}, {:.17g}, {:.17g})", v(0), v(1), v(2)); }
@@ -361,6 +367,7 @@ std::vector<check_result> check_mission(const solution& sol, const model& m, con
     std::vector<check_result> out;
     for (std::size_t k = 0; k < sol.knots.size() && k + 1 < sol.phases.size(); ++k) {
         auto r = check_knot(sol, m, k, settings);
+        if (sol.knots[k].kind == knot_kind::continuous) append(r, check_corner_conditions(sol, m, k, settings));
         out.insert(out.end(), std::make_move_iterator(r.begin()), std::make_move_iterator(r.end()));
     }
     if (settings.launch_delta_v_max_km_s) out.push_back(check_launch_delta_v(sol, m, settings));

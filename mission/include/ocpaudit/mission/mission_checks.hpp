@@ -15,7 +15,9 @@
 ///   `swingby:<k>:vinf` (||V_inf-| - |V_inf+||, VU), `swingby:<k>:periapsis`
 ///   (r_p in body radii against the body's periapsis_limits);
 /// - continuous: `continuous:<k>:state` (max |x(k+1, first) - x(k, last)| over
-///   the components), `continuous:<k>:time`;
+///   the components), `continuous:<k>:time`; from check_mission also the corner
+///   conditions `continuous:<k>:costate` and `continuous:<k>:hamiltonian`
+///   (corner_conditions.hpp);
 /// - impulse: `impulse:<k>:position`, `impulse:<k>:time`, `impulse:<k>:delta_v`
 ///   (max |delta_v - (x(k+1, first) - x(k, last))|; skipped without delta_v);
 /// - stay: `stay:<k>:arrival` and `stay:<k>:departure` (|r - a_body| at the

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ocpaudit {
 
@@ -55,6 +56,13 @@ struct mission_settings {
     /// propagation in the form of thesis Table 6 (mission_audit::cyclic).
     bool cyclic = false;
     std::string note; ///< the reason for the limits (a case file's /mission/note)
+    /// The knots a case's event constraints name (knot index -> the constraints'
+    /// names), where an interior-point condition may make the costates and H jump;
+    /// audit() fills it from the case and the solution (knots_named_by_events).
+    /// NOTE: std::nullopt means no case says which knots are constrained (no
+    /// --case), so a corner-condition jump is inconclusive rather than a failure;
+    /// an empty map is a case that names no knot.
+    std::optional<std::map<std::size_t, std::vector<std::string>>> event_knots;
 };
 
 /// The built-in bodies (core/body.hpp), default limits and tolerances, no launch limit.
