@@ -4,6 +4,7 @@ add_library(ocpaudit_core
   src/validate_solution.cpp
   src/input_error.cpp
   src/lgl.cpp
+  src/node_sets.cpp
   src/model.cpp
   src/model_registry.cpp
   src/sail2d_polar.cpp

@@ -38,9 +38,10 @@ check_result check_control_bounds(const solution& sol, const model& m, interpola
             }
         }
         // Between nodes: the reconstruction the propagation uses; the steering
-        // law needs a state there, taken from the Lagrange interpolant of the node states.
+        // law needs a state there, taken from the polynomials of the node states
+        // (per mesh interval where the phase has one).
         const auto controls = make_control_interpolant(kind, ph, m);
-        const barycentric_lagrange states(ph.time, ph.states);
+        const phase_polynomial states(ph, ph.states);
         const Eigen::Index n = ph.nodes();
         Eigen::VectorXd t(samples * (n - 1));
         for (Eigen::Index i = 0; i + 1 < n; ++i)

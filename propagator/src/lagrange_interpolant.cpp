@@ -6,7 +6,7 @@ namespace {
 
 class lagrange_interpolant final : public control_interpolant {
 public:
-    explicit lagrange_interpolant(const phase& ph) : m_lagrange(ph.time, ph.controls), m_t0(ph.t0()), m_tf(ph.tf()) {}
+    explicit lagrange_interpolant(const phase& ph) : m_lagrange(ph, ph.controls), m_t0(ph.t0()), m_tf(ph.tf()) {}
     [[nodiscard]] interpolant_kind kind() const override { return interpolant_kind::lagrange; }
     void evaluate(double t, std::span<const double> /*x*/, std::span<double> u) const override
     {
@@ -14,7 +14,7 @@ public:
     }
 
 private:
-    barycentric_lagrange m_lagrange;
+    phase_polynomial m_lagrange; ///< per interval of the phase's representation
     double m_t0;
     double m_tf;
 };

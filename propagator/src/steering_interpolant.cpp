@@ -20,11 +20,11 @@ constexpr int edge_bisections = 60;
 class steering_interpolant final : public control_interpolant {
 public:
     steering_interpolant(const phase& ph, const model& m)
-        : m_costates(ph.time, *ph.costates), m_model(&m), m_t0(ph.t0()), m_tf(ph.tf()),
+        : m_costates(ph, *ph.costates), m_model(&m), m_t0(ph.t0()), m_tf(ph.tf()),
           m_nx(static_cast<std::size_t>(m.nx())), m_nu(static_cast<std::size_t>(m.nu())), m_hold_start(m_t0),
           m_hold_end(m_tf)
     {
-        const barycentric_lagrange states(ph.time, ph.states);
+        const phase_polynomial states(ph, ph.states);
         const Eigen::Index n = ph.nodes();
         Eigen::VectorXd c(n);
         for (Eigen::Index i = 0; i < n; ++i) c(i) = curvature_at(states, ph.time(i));
@@ -48,7 +48,7 @@ public:
 
 private:
     /// |d2H/du2| (Frobenius) of the law's control at time t, states from @p states.
-    double curvature_at(const barycentric_lagrange& states, double t) const
+    double curvature_at(const phase_polynomial& states, double t) const
     {
         std::array<double, max_stack_components> x{}, l{}, u{}, h{};
         const std::span<double> xs(x.data(), m_nx), ls(l.data(), m_nx), us(u.data(), m_nu), hs(h.data(), m_nu * m_nu);
@@ -61,7 +61,7 @@ private:
         return std::sqrt(sum);
     }
     /// The time between a flat node and a non-flat one where the curvature crosses @p flat.
-    double edge(const barycentric_lagrange& states, double flat_time, double steep_time, double flat) const
+    double edge(const phase_polynomial& states, double flat_time, double steep_time, double flat) const
     {
         double a = flat_time, b = steep_time;
         for (int i = 0; i < edge_bisections; ++i) {
@@ -71,7 +71,7 @@ private:
         return b;
     }
 
-    barycentric_lagrange m_costates;
+    phase_polynomial m_costates; ///< per interval of the phase's representation
     const model* m_model;
     double m_t0;
     double m_tf;

@@ -4,6 +4,7 @@
 /// interpolant_kind and built by make_control_interpolant.
 
 #include "ocpaudit/core/model.hpp"
+#include "ocpaudit/core/node_sets.hpp"
 #include "ocpaudit/core/solution.hpp"
 
 #include <Eigen/Core>
@@ -60,6 +61,28 @@ private:
     Eigen::VectorXd m_nodes;
     Eigen::MatrixXd m_values;
     Eigen::VectorXd m_weights;
+};
+
+/// Node values of one phase through the polynomials its representation names
+/// (core/node_sets.hpp): one barycentric polynomial over the phase, one per
+/// interval of its declared or detected hp mesh (an interval's boundary nodes
+/// belong to it, so it is exact at every node and continuous at the
+/// boundaries), or, for nodes that are no known set, a cubic through the four
+/// nearest nodes on each node interval. Outside [t0, tf] the end pieces extend.
+class phase_polynomial {
+public:
+    phase_polynomial(const Eigen::VectorXd& time, const Eigen::MatrixXd& values, const phase_representation& r);
+    /// With represent(@p ph).
+    phase_polynomial(const phase& ph, const Eigen::MatrixXd& values);
+    /// Hot path: no allocation.
+    void evaluate(double t, std::span<double> out) const;
+    [[nodiscard]] Eigen::MatrixXd evaluate_many(const Eigen::VectorXd& times) const;
+    [[nodiscard]] std::size_t pieces() const { return m_pieces.size(); }
+
+private:
+    [[nodiscard]] std::size_t piece_at(double t) const;
+    std::vector<double> m_ends;                ///< the last time of each piece
+    std::vector<barycentric_lagrange> m_pieces;
 };
 
 } // namespace ocpaudit
