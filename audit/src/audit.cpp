@@ -2,6 +2,7 @@
 
 #include "ocpaudit/cases/check_event_constraints.hpp"
 #include "ocpaudit/checks/audit.hpp"
+#include "ocpaudit/core/node_sets.hpp"
 #include "ocpaudit/mission/mission_audit.hpp"
 
 #include <Eigen/Core>
@@ -20,7 +21,7 @@ solution_summary summarize(const solution& sol)
     solution_summary out{sol.model, to_string(sol.cost), sol.producer, sol.parameters, {}};
     for (const auto& ph : sol.phases)
         out.phases.push_back({ph.name, static_cast<long>(ph.nodes()), ph.t0(), ph.tf(), ph.costates.has_value(),
-                              ph.hamiltonian.has_value()});
+                              ph.hamiltonian.has_value(), represent(ph).describe()});
     return out;
 }
 

@@ -54,7 +54,8 @@ json solution_json(const solution_summary& sol)
     json phases = json::array();
     for (const auto& ph : sol.phases)
         phases.push_back({{"name", ph.name}, {"nodes", ph.nodes}, {"t0", ph.t0}, {"tf", ph.tf},
-                          {"costates", ph.costates}, {"hamiltonian", ph.hamiltonian}});
+                          {"costates", ph.costates}, {"hamiltonian", ph.hamiltonian},
+                          {"representation", ph.representation}});
     return {{"model", sol.model}, {"cost", sol.cost}, {"producer", sol.producer},
             {"parameters", sol.parameters}, {"phases", phases}};
 }

@@ -50,6 +50,7 @@ void write_header(buffer out, const audit_document& doc)
                        p, ph.name.empty() ? "" : " (" + ph.name + ")", ph.nodes, ph.t0, ph.tf,
                        units::tu_to_years(ph.tf - ph.t0), (ph.tf - ph.t0) * units::tu_days(),
                        ph.costates ? "yes" : "no");
+        if (!ph.representation.empty()) fmt::format_to(out, "  interpolated as {}\n", ph.representation);
     }
 }
 

@@ -53,6 +53,10 @@ struct phase_entry {
     double tf = 0.0;
     bool costates = false;
     bool hamiltonian = false;
+    /// Which polynomials the audit builds through the nodes (core/node_sets.hpp
+    /// phase_representation::describe()): one over the phase, one per interval of
+    /// a declared or detected mesh, or local cubics for nodes that are no known set.
+    std::string representation;
 };
 
 struct solution_summary {
