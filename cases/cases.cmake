@@ -28,6 +28,10 @@ set(ocpaudit_corrupted_variants
   "earth_mars_rendezvous|rendezvous_40.h5|time-stretch-1pct|1|feasibility,adjoint,event:r_f:propagated,event:v_f:propagated|"
   "earth_mars_rendezvous|rendezvous_40.h5|costate-flip|1|feasibility,hamiltonian_zero,hamiltonian_file,second_order,steering_law,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
   "earth_mars_rendezvous|rendezvous_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
+  "earth_mars_rendezvous|rendezvous_hp_10x8_lgl.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
+  "earth_mars_rendezvous|rendezvous_hp_10x8_lgl.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
+  "earth_mars_rendezvous|rendezvous_hp_10x8_lgr.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
+  "earth_mars_rendezvous|rendezvous_hp_10x8_lgr.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
   "mars_earth_rendezvous|rendezvous_40.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
   "mars_earth_rendezvous|rendezvous_40.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
   "mars_earth_rendezvous|rendezvous_40.h5|wrong-beta|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,adjoint,case_parameters,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
@@ -159,14 +163,24 @@ foreach(row IN LISTS ocpaudit_corrupted_variants)
   list(GET fields 3 exit)
   list(GET fields 4 failed)
   list(GET fields 5 inconclusive)
-  set(variant ${CMAKE_CURRENT_BINARY_DIR}/corrupted/${name}/${corruption}.h5)
-  set(fixture corrupted.${name}.${corruption}.file)
+  # NOTE: a case's first file in the table names its variants by the corruption
+  # alone (corrupted.<case>.<corruption>); another file of the case adds its stem.
+  if(NOT DEFINED ocpaudit_first_corrupted_${name})
+    set(ocpaudit_first_corrupted_${name} ${file})
+  endif()
+  set(tag ${corruption})
+  if(NOT file STREQUAL ocpaudit_first_corrupted_${name})
+    get_filename_component(stem ${file} NAME_WE)
+    set(tag ${stem}.${corruption})
+  endif()
+  set(variant ${CMAKE_CURRENT_BINARY_DIR}/corrupted/${name}/${tag}.h5)
+  set(fixture corrupted.${name}.${tag}.file)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corrupted/${name})
-  add_test(NAME corrupt.${name}.${corruption}
+  add_test(NAME corrupt.${name}.${tag}
     COMMAND $<TARGET_FILE:ocpaudit_corrupt> ${CMAKE_CURRENT_SOURCE_DIR}/${name}/${file} ${corruption} ${variant})
-  set_tests_properties(corrupt.${name}.${corruption} PROPERTIES
+  set_tests_properties(corrupt.${name}.${tag} PROPERTIES
     FIXTURES_SETUP ${fixture} LABELS corrupted TIMEOUT ${ocpaudit_case_timeout})
-  ocpaudit_add_case_run(corrupted.${name}.${corruption} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/case.json ${variant}
+  ocpaudit_add_case_run(corrupted.${name}.${tag} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/case.json ${variant}
     ${exit} "${failed}" "${inconclusive}")
-  set_tests_properties(corrupted.${name}.${corruption} PROPERTIES FIXTURES_REQUIRED ${fixture} LABELS corrupted)
+  set_tests_properties(corrupted.${name}.${tag} PROPERTIES FIXTURES_REQUIRED ${fixture} LABELS corrupted)
 endforeach()

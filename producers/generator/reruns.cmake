@@ -11,12 +11,18 @@
 # node values by at most 1.3e-10 (costates of the rendezvous, |lambda| ~ 46).
 # 1e-9 is above both, and far below every defect ocpaudit_corrupt introduces.
 set(ocpaudit_reproduction_tolerance 1e-9)
-# problem | nodes | committed file (under cases/)
+# problem | nodes | committed file (under cases/) | further arguments (optional)
+# NOTE: the hp files are the rendezvous extremal on meshes of equal intervals
+# (--mesh K: K intervals of --nodes listed nodes each), as hp producers lay a
+# phase out; --nodes counts an interval's nodes there.
 set(ocpaudit_references
   "earth-mars-flyby|16|earth_mars_flyby/flyby_16.h5"
   "earth-mars-flyby|40|earth_mars_flyby/flyby_40.h5"
   "earth-mars-rendezvous|40|earth_mars_rendezvous/rendezvous_40.h5"
   "earth-mars-rendezvous|60|earth_mars_rendezvous/rendezvous_60.h5"
+  "earth-mars-rendezvous|8|earth_mars_rendezvous/rendezvous_hp_10x8_lgl.h5|--mesh 10 --points lgl"
+  "earth-mars-rendezvous|8|earth_mars_rendezvous/rendezvous_hp_10x8_lgr.h5|--mesh 10 --points lgr"
+  "earth-mars-rendezvous|10|earth_mars_rendezvous/rendezvous_hp_15x10_lgl.h5|--mesh 15 --points lgl"
   "mars-earth-rendezvous|40|mars_earth_rendezvous/rendezvous_40.h5")
 
 # The test tag of a committed file: earth_mars_flyby/flyby_16.h5 -> earth_mars_flyby.flyby_16.

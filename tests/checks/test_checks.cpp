@@ -7,6 +7,7 @@
 #include "ocpaudit/checks/audit.hpp"
 #include "ocpaudit/checks/checks.hpp"
 #include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/core/node_sets.hpp"
 #include "ocpaudit/core/units.hpp"
 
 #include <gtest/gtest.h>
@@ -352,9 +353,60 @@ TEST(feasibility, a_state_no_witness_flies_fails_with_the_best_of_them)
     // r at node 5 + 1e-3: no control reaches it, whichever reconstruction.
     solution sol = flyby_extremal(40);
     sol.phases[0].states(5, 0) += 1e-3;
-    const auto& f = find(audit(sol), "feasibility");
+    const audit_report report = audit(sol);
+    const auto& f = find(report, "feasibility");
     EXPECT_EQ(f.status, check_status::fail);
     EXPECT_NEAR(f.value, 1e-3, 1e-6);
+}
+
+// ---- hp meshes (issue 18, items 1 and 2) ----------------------------------------
+// The exact Earth-Mars rendezvous extremal sampled as hp producers lay a phase
+// out (producers/generator --mesh): 10 intervals of 8 LGL or LGR nodes, 71 nodes
+// that are no single set, and 15 intervals of 10 LGL nodes. One polynomial
+// through them is Runge's phenomenon (0.49 rad under the steering interpolant
+// before issue 18); a polynomial per interval is the representation the producer
+// used, and the audit must pass as on the single-polynomial files.
+
+solution rendezvous_hp(const std::string& stem)
+{
+    return read_solution_in_process(std::string(OCPAUDIT_SOURCE_DIR) + "/cases/earth_mars_rendezvous/" + stem + ".h5");
+}
+
+TEST(hp_mesh, the_exact_extremal_on_hp_meshes_passes_per_interval)
+{
+    // NOTE: the steering reconstruction's error is the costates' interpolation
+    // error per interval: 7.5e-8 (LGL) and 1.5e-7 (LGR) at 10 x 8 (as the 60-node
+    // single polynomial, 1.7e-7), 8.4e-10 at 15 x 10 (measured).
+    for (const auto& [stem, bound] : std::vector<std::pair<std::string, double>>{
+             {"rendezvous_hp_10x8_lgl", 2e-7}, {"rendezvous_hp_10x8_lgr", 3e-7}, {"rendezvous_hp_15x10_lgl", 1e-8}}) {
+        solution sol = rendezvous_hp(stem);
+        const phase_representation rep = represent(sol.phases[0]);
+        EXPECT_NE(rep.from, phase_representation::source::single_set) << stem;
+        EXPECT_NE(rep.from, phase_representation::source::none) << stem;
+        EXPECT_EQ(rep.mesh.intervals(), stem.find("15x10") != std::string::npos ? 15u : 10u) << stem;
+        const audit_report r = audit(sol);
+        for (const auto& c : r.checks) EXPECT_NE(c.status, check_status::fail) << stem << " " << c.name << " " << c.detail;
+        EXPECT_EQ(r.verdict, check_status::pass) << stem;
+        EXPECT_LT(find(r, "feasibility").value, bound) << stem;
+        // Without the file's mesh the nodes themselves reveal it: the same figures.
+        sol.phases[0].mesh.reset();
+        EXPECT_EQ(represent(sol.phases[0]).from, phase_representation::source::detected_mesh) << stem;
+        EXPECT_EQ(find(audit(sol), "feasibility").value, find(r, "feasibility").value) << stem;
+    }
+}
+
+TEST(hp_mesh, a_corrupted_state_node_on_an_hp_mesh_fails_feasibility_there)
+{
+    solution sol = rendezvous_hp("rendezvous_hp_10x8_lgl");
+    sol.phases[0].states(30, 0) += 1e-3;
+    const audit_report report = audit(sol);
+    const auto& f = find(report, "feasibility");
+    EXPECT_EQ(f.status, check_status::fail);
+    // NOTE: no witness flies it, so the one that misses least reports: its own
+    // path is 9e-5 off the extremal at node 30 (measured 9.1e-4 in all), 90x the threshold.
+    EXPECT_GT(f.value, 5e-4);
+    EXPECT_LT(f.value, 1.1e-3);
+    EXPECT_NE(f.where.find("node 30, state r"), std::string::npos) << f.where;
 }
 
 TEST(hamiltonian_file, producer_values_are_compared_in_either_convention)

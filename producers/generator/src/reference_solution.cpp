@@ -45,9 +45,16 @@ reference_extremal solve_reference(const transfer_problem& problem, const refere
 sampled_solution sample_reference(const transfer_problem& problem, const shooting_unknowns& z, int nodes,
                                   const std::string& producer, const integration_settings& settings)
 {
+    return sample_reference_at(problem, z, lgl_times(nodes, 0.0, z[3]), std::nullopt, producer, settings);
+}
+
+sampled_solution sample_reference_at(const transfer_problem& problem, const shooting_unknowns& z,
+                                     const Eigen::VectorXd& t, std::optional<phase_mesh> mesh,
+                                     const std::string& producer, const integration_settings& settings)
+{
     sampled_solution out;
     const sail2d_polar model(problem.beta, 1.0);
-    const Eigen::VectorXd t = lgl_times(nodes, 0.0, z[3]);
+    const int nodes = static_cast<int>(t.size());
     const auto p = propagate_extremal(model, initial_extremal_state(problem, z),
                                       std::span<const double>(t.data(), static_cast<std::size_t>(t.size())),
                                       settings);
@@ -75,6 +82,7 @@ sampled_solution sample_reference(const transfer_problem& problem, const shootin
     out.sol.cost = cost_kind::minimum_time;
     out.sol.producer = producer;
     out.sol.parameters = {{"beta", problem.beta}, {"mu", 1.0}};
+    ph.mesh = std::move(mesh);
     out.sol.phases.push_back(std::move(ph));
     out.ok = true;
     return out;

@@ -4,6 +4,7 @@
 
 #include "ocpaudit/core/command_line.hpp"
 #include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/node_sets.hpp"
 #include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/core/units.hpp"
 #include "ocpaudit/generator/reference_solution.hpp"
@@ -28,6 +29,14 @@ int main(int argc, char** argv)
     app.add_option("problem", problem_id, "Transfer to solve")->required()->check(CLI::IsMember(ids));
     app.add_option("--nodes", nodes, "LGL nodes of the written solution")->check(CLI::Range(2, 100000));
     app.add_option("--output", output, "Solution file to write (omit to solve only)");
+    int intervals = 0;
+    std::string points = "lgl";
+    app.add_option("--mesh", intervals,
+                   "Sample on an hp mesh of this many equal intervals, each at --nodes listed nodes of --points "
+                   "(shared boundaries once), as hp producers lay out a phase (0: one LGL set)")
+        ->check(CLI::Range(0, 10000));
+    app.add_option("--points", points, "The node set of each --mesh interval")
+        ->check(CLI::IsMember({"lgl", "lgr", "lg", "cgl"}));
     double integration_tolerance = gen::integration_settings{}.abs_tol;
     app.add_option("--integration-tolerance", integration_tolerance,
                    "Absolute and relative tolerance of the RKF78 steps (for sensitivity studies)")
@@ -74,16 +83,27 @@ int main(int argc, char** argv)
             const std::string producer = fmt::format(
                 "ocpaudit_generate {} (indirect shooting: Boost.Odeint runge_kutta_fehlberg78 controlled, "
                 "abs_tol = {:g}, rel_tol = {:g}; SUNDIALS KINSOL line-search Newton, central-difference "
-                "Jacobian, {} iterations, max|residual| = {:.2e}; guess: {}), {} LGL nodes sampled by "
-                "integration",
-                problem.id, integ.abs_tol, integ.rel_tol, s.iterations, s.residual_norm, ext.how_guessed, nodes);
-            const auto sampled = gen::sample_reference(problem, s.z, nodes, producer, integ);
+                "Jacobian, {} iterations, max|residual| = {:.2e}; guess: {}), {} sampled by integration",
+                problem.id, integ.abs_tol, integ.rel_tol, s.iterations, s.residual_norm, ext.how_guessed,
+                intervals > 0 ? fmt::format("an hp mesh of {} intervals of {} {} nodes", intervals, nodes, points)
+                              : fmt::format("{} LGL nodes", nodes));
+            std::string layout = fmt::format("{} LGL nodes", nodes);
+            gen::sampled_solution sampled;
+            if (intervals > 0) {
+                const auto mesh = ocpaudit::mesh_times(*ocpaudit::mesh_points_from_string(points), intervals, nodes,
+                                                       0.0, tf);
+                layout = fmt::format("an hp mesh of {} intervals of {} {} nodes ({} nodes)", intervals, nodes, points,
+                                     mesh.time.size());
+                sampled = gen::sample_reference_at(problem, s.z, mesh.time, mesh.mesh, producer, integ);
+            } else {
+                sampled = gen::sample_reference(problem, s.z, nodes, producer, integ);
+            }
             if (!sampled.ok) {
-                fmt::print(stderr, "sampling at the LGL nodes failed: {}\n", sampled.failure);
+                fmt::print(stderr, "sampling at {} failed: {}\n", layout, sampled.failure);
                 return 1;
             }
             ocpaudit::write_solution(output, sampled.sol);
-            fmt::print("wrote {} ({} nodes)\n", output, nodes);
+            fmt::print("wrote {} ({})\n", output, layout);
         }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         fmt::print("runtime: {:.2f} s\n", seconds);

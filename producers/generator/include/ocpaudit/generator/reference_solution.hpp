@@ -7,6 +7,7 @@
 #include "ocpaudit/generator/direction_scan.hpp"
 #include "ocpaudit/generator/shooting.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,5 +43,11 @@ struct sampled_solution {
 [[nodiscard]] sampled_solution sample_reference(const transfer_problem& problem, const shooting_unknowns& z,
                                                 int nodes, const std::string& producer,
                                                 const integration_settings& settings = {});
+/// The same at the times @p t (strictly increasing, from 0 to tf = z[3]), e.g.
+/// the nodes of an hp mesh (node_sets.hpp mesh_times), with @p mesh as the phase's.
+[[nodiscard]] sampled_solution sample_reference_at(const transfer_problem& problem, const shooting_unknowns& z,
+                                                   const Eigen::VectorXd& t, std::optional<phase_mesh> mesh,
+                                                   const std::string& producer,
+                                                   const integration_settings& settings = {});
 
 } // namespace ocpaudit::generator
