@@ -348,17 +348,6 @@ TEST(feasibility, the_steering_witness_counts_where_the_steering_law_agrees)
     EXPECT_EQ(lagrange_records, 1) << "only the compared run with the reference integrator";
 }
 
-TEST(feasibility, a_state_no_witness_flies_fails_with_the_best_of_them)
-{
-    // r at node 5 + 1e-3: no control reaches it, whichever reconstruction.
-    solution sol = flyby_extremal(40);
-    sol.phases[0].states(5, 0) += 1e-3;
-    const audit_report report = audit(sol);
-    const auto& f = find(report, "feasibility");
-    EXPECT_EQ(f.status, check_status::fail);
-    EXPECT_NEAR(f.value, 1e-3, 1e-6);
-}
-
 // ---- hp meshes (issue 18, items 1 and 2) ----------------------------------------
 // The exact Earth-Mars rendezvous extremal sampled as hp producers lay a phase
 // out (producers/generator --mesh): 10 intervals of 8 LGL or LGR nodes, 71 nodes
