@@ -85,6 +85,7 @@ audit_settings make_settings(const check_options& o, audit_settings base)
             s.compared_interpolants.push_back(interpolant("--compare", name));
     }
     s.full_matrix = o.full_matrix;
+    s.reconstruct_costates = o.reconstruct_costates;
     s.samples_per_interval = o.samples_per_interval;
     for (const auto& item : o.thresholds) {
         const auto eq = item.find('=');
@@ -167,6 +168,12 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
                   "Comma-separated interpolants tabulated with the reference integrator (default: all).")
         ->delimiter(',');
     c->add_flag("--full-matrix", o.full_matrix, "Propagate every interpolant with every integrator.");
+    c->add_flag("--reconstruct-costates", o.reconstruct_costates,
+                "For phases without costates: fit the costates of the nearest extremal (lambda' = -dH/dx along the "
+                "file's trajectory, dH/du = 0 at the nodes with the controls off their bounds, H = 0 for minimum "
+                "time; a Mayer cost: |lambda(t0)| = 1, the sign under which the controls minimise H), report the "
+                "fit as costate_reconstruction and run the optimality checks on them. The verdict's interpolant "
+                "stays lagrange unless --interpolant says otherwise.");
     c->add_option("--rtol", o.rel_tol, "Relative tolerance of every integrator.")->capture_default_str()->check(CLI::PositiveNumber);
     c->add_option("--atol", o.abs_tol, "Absolute tolerance of every integrator.")->capture_default_str()->check(CLI::PositiveNumber);
     c->add_option("--max-step", o.max_step, "Largest step, TU (0: no limit).")->capture_default_str()->check(CLI::NonNegativeNumber);

@@ -24,6 +24,7 @@ struct check_options {
     double max_step = 0.0;
     bool step_over_nodes = false;
     bool full_matrix = false;
+    bool reconstruct_costates = false;
     int samples_per_interval = 16;
     double read_timeout = 20.0;
     /// NOTE: a phase's global Lagrange interpolant costs O(N) per evaluation and

@@ -15,12 +15,19 @@ namespace {
 
 std::vector<double> values(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
-solution_summary summarize(const solution& sol)
+solution_summary summarize(const solution& sol, const std::vector<costate_source>& sources)
 {
-    solution_summary out{sol.model, to_string(sol.cost), sol.producer, sol.parameters, {}};
-    for (const auto& ph : sol.phases)
+    solution_summary out{sol.model, to_string(sol.cost), sol.producer, sol.parameters, {}, "file"};
+    for (std::size_t p = 0; p < sol.phases.size(); ++p) {
+        const auto& ph = sol.phases[p];
+        const costate_source source = p < sources.size() ? sources[p]
+                                      : ph.costates             ? costate_source::file
+                                                                : costate_source::none;
         out.phases.push_back({ph.name, static_cast<long>(ph.nodes()), ph.t0(), ph.tf(), ph.costates.has_value(),
-                              ph.hamiltonian.has_value()});
+                              ph.hamiltonian.has_value(), to_string(source)});
+        if (source == costate_source::reconstructed) out.costates = to_string(source);
+        else if (source == costate_source::none && out.costates == "file") out.costates = to_string(source);
+    }
     return out;
 }
 
@@ -90,12 +97,15 @@ audit_document audit(const solution& sol, const model& m, const case_definition*
 {
     audit_report report = run_audit(sol, m, settings);
     std::vector<check_result> checks = std::move(report.checks);
+    // NOTE: the mission audit reconstructs controls with the verdict's interpolant,
+    // which reads the costates when it steers: the reconstructed ones, if any.
+    const solution& checked = report.with_reconstructed_costates ? *report.with_reconstructed_costates : sol;
 
     // Knots, swingbys and the chained propagation: for every multi-phase
     // solution, and for a case that declares mission limits (e.g. launch).
     std::optional<mission_audit> mission;
     if (sol.phases.size() > 1 || (the_case && the_case->has_mission_section)) {
-        mission = run_mission_audit(sol, m, settings.integrators.front(), report.interpolant,
+        mission = run_mission_audit(checked, m, settings.integrators.front(), report.interpolant,
                                     the_case ? the_case->mission : default_mission_settings());
         checks.insert(checks.end(), mission->checks.begin(), mission->checks.end());
     }
@@ -113,7 +123,7 @@ audit_document audit(const solution& sol, const model& m, const case_definition*
 
     audit_document doc;
     doc.settings = summarize(settings);
-    doc.solution = summarize(sol);
+    doc.solution = summarize(sol, report.costates);
     doc.interpolant = to_string(report.interpolant);
     doc.state_names = report.state_names;
     doc.propagations.reserve(report.propagations.size());

@@ -45,13 +45,13 @@ check_result check_adjoint(const solution& sol, const model& m, interpolant_kind
 /// The registry entry (check_registry.cpp: CHECK(adjoint)).
 check_definition adjoint_check()
 {
-    return node_check("adjoint", "relative to max |lambda_file|",
+    return reading_costates(node_check("adjoint", "relative to max |lambda_file|",
                       "costates propagated from the first node versus the file's, reference integrator",
                       member_threshold("adjoint", &audit_thresholds::adjoint, "relative",
                                        "the reference extremals give 1e-12 to 1e-9"),
                       [](const node_check_context& c) {
                           return check_adjoint(c.sol, c.m, c.interpolant, c.reference, c.settings.thresholds.adjoint);
-                      });
+                      }));
 }
 
 } // namespace ocpaudit

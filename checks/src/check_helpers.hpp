@@ -100,5 +100,12 @@ inline check_definition node_check(std::string name, std::string unit, std::stri
     return d;
 }
 
+/// @p d marked as reading the costates (check_definition::reads_costates).
+inline check_definition reading_costates(check_definition d)
+{
+    d.reads_costates = true;
+    return d;
+}
+
 
 } // namespace ocpaudit::detail

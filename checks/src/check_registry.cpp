@@ -12,6 +12,7 @@ namespace ocpaudit {
 #define OCPAUDIT_NODE_CHECKS(CHECK)                                                                                    \
     CHECK(feasibility)                                                                                                 \
     CHECK(control_bounds)                                                                                              \
+    CHECK(costate_reconstruction)                                                                                      \
     CHECK(hamiltonian_spread)                                                                                          \
     CHECK(hamiltonian_zero)                                                                                            \
     CHECK(hamiltonian_file)                                                                                            \

@@ -137,37 +137,37 @@ check_result check_hamiltonian_file(const solution& sol, const model& m, double 
 /// The registry entry (check_registry.cpp: CHECK(hamiltonian_spread)).
 check_definition hamiltonian_spread_check()
 {
-    return node_check("hamiltonian_spread", h_scale,
+    return reading_costates(node_check("hamiltonian_spread", h_scale,
                       "(max H - min H) / scale at the nodes, per phase, from the file's costates",
                       member_threshold("hamiltonian_spread", &audit_thresholds::hamiltonian_spread, "relative",
                                        "relative (a Mayer problem's costates have any scale); the reference "
                                        "extremals give 1e-12"),
                       [](const node_check_context& c) {
                           return check_hamiltonian_spread(c.sol, c.m, c.settings.thresholds.hamiltonian_spread);
-                      });
+                      }));
 }
 
 /// The registry entry (check_registry.cpp: CHECK(hamiltonian_zero)).
 check_definition hamiltonian_zero_check()
 {
-    return node_check("hamiltonian_zero", h_scale, "max |H| / scale; minimum time only (free final time, F = 1)",
+    return reading_costates(node_check("hamiltonian_zero", h_scale, "max |H| / scale; minimum time only (free final time, F = 1)",
                       member_threshold("hamiltonian_zero", &audit_thresholds::hamiltonian_zero, "relative",
                                        "H = 0 along a free-final-time extremal"),
                       [](const node_check_context& c) {
                           return check_hamiltonian_zero(c.sol, c.m, c.settings.thresholds.hamiltonian_zero,
                                                         c.settings.time_dependent_events);
-                      });
+                      }));
 }
 
 /// The registry entry (check_registry.cpp: CHECK(hamiltonian_file)).
 check_definition hamiltonian_file_check()
 {
-    return node_check("hamiltonian_file", h_scale, "max |H_file - H| / scale, where the file has hamiltonian",
+    return reading_costates(node_check("hamiltonian_file", h_scale, "max |H_file - H| / scale, where the file has hamiltonian",
                       member_threshold("hamiltonian_file", &audit_thresholds::hamiltonian_file, "relative",
                                        "the file's own H should be ours to rounding"),
                       [](const node_check_context& c) {
                           return check_hamiltonian_file(c.sol, c.m, c.settings.thresholds.hamiltonian_file);
-                      });
+                      }));
 }
 
 } // namespace ocpaudit

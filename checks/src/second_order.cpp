@@ -95,13 +95,13 @@ check_result check_second_order(const solution& sol, const model& m, double thre
 /// The registry entry (check_registry.cpp: CHECK(second_order)).
 check_definition second_order_check()
 {
-    return node_check("second_order", "d2H/du2 relative to max |d2H/du2|",
+    return reading_costates(node_check("second_order", "d2H/du2 relative to max |d2H/du2|",
                       "smallest d2H/du2 eigenvalue at nodes with the controls off their bounds (Legendre-Clebsch)",
                       member_threshold("second_order", &audit_thresholds::second_order, "relative",
                                        "Legendre-Clebsch requires >= 0; -1e-8 absorbs rounding where H is flat"),
                       [](const node_check_context& c) {
                           return check_second_order(c.sol, c.m, c.settings.thresholds.second_order);
-                      });
+                      }));
 }
 
 } // namespace ocpaudit

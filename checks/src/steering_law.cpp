@@ -53,14 +53,14 @@ check_result check_steering_law(const solution& sol, const model& m, double thre
 /// The registry entry (check_registry.cpp: CHECK(steering_law)).
 check_definition steering_law_check()
 {
-    return node_check("steering_law", "deg",
+    return reading_costates(node_check("steering_law", "deg",
                       "largest angle between the file's controls and the steering law at interior nodes",
                       member_threshold("steering_law", &audit_thresholds::steering_law_deg, "deg",
                                        "a direct method misses the law by its discretisation error; a few degrees "
                                        "must fail"),
                       [](const node_check_context& c) {
                           return check_steering_law(c.sol, c.m, c.settings.thresholds.steering_law_deg);
-                      });
+                      }));
 }
 
 } // namespace ocpaudit

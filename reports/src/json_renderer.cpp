@@ -54,9 +54,10 @@ json solution_json(const solution_summary& sol)
     json phases = json::array();
     for (const auto& ph : sol.phases)
         phases.push_back({{"name", ph.name}, {"nodes", ph.nodes}, {"t0", ph.t0}, {"tf", ph.tf},
-                          {"costates", ph.costates}, {"hamiltonian", ph.hamiltonian}});
+                          {"costates", ph.costates}, {"costates_source", ph.costates_source},
+                          {"hamiltonian", ph.hamiltonian}});
     return {{"model", sol.model}, {"cost", sol.cost}, {"producer", sol.producer},
-            {"parameters", sol.parameters}, {"phases", phases}};
+            {"parameters", sol.parameters}, {"costates", sol.costates}, {"phases", phases}};
 }
 
 json mission_json(const mission_section& mission)

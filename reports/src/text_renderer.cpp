@@ -49,7 +49,9 @@ void write_header(buffer out, const audit_document& doc)
         fmt::format_to(out, "phase {}{}: {} nodes, t = {:.6g} .. {:.6g} TU ({:.4f} years, {:.2f} days), costates: {}\n",
                        p, ph.name.empty() ? "" : " (" + ph.name + ")", ph.nodes, ph.t0, ph.tf,
                        units::tu_to_years(ph.tf - ph.t0), (ph.tf - ph.t0) * units::tu_days(),
-                       ph.costates ? "yes" : "no");
+                       ph.costates_source == "reconstructed" ? "reconstructed (--reconstruct-costates)"
+                       : ph.costates                         ? "yes"
+                                                             : "no");
     }
 }
 

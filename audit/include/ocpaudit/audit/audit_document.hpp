@@ -51,8 +51,9 @@ struct phase_entry {
     long nodes = 0;
     double t0 = 0.0;
     double tf = 0.0;
-    bool costates = false;
+    bool costates = false; ///< the file has costates
     bool hamiltonian = false;
+    std::string costates_source = "none"; ///< what the checks read: "file", "reconstructed" or "none"
 };
 
 struct solution_summary {
@@ -61,6 +62,9 @@ struct solution_summary {
     std::string producer;
     std::map<std::string, double> parameters;
     std::vector<phase_entry> phases;
+    /// "file" (every phase's from the file), "reconstructed" (some phase's by
+    /// --reconstruct-costates), "none" (some phase has none).
+    std::string costates = "none";
 };
 
 /// One re-propagation of one phase (run_audit's propagation_record, less the states).

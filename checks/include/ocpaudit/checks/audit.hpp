@@ -5,11 +5,14 @@
 
 #include "ocpaudit/checks/audit_settings.hpp"
 #include "ocpaudit/checks/check_result.hpp"
+#include "ocpaudit/checks/costate_reconstruction.hpp"
 #include "ocpaudit/core/model.hpp"
 #include "ocpaudit/core/solution.hpp"
 
 #include <Eigen/Core>
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,9 +32,25 @@ struct propagation_record {
     integration_stats stats;
 };
 
+/// Where a phase's costates, as the checks read them, come from.
+enum class costate_source {
+    file,          ///< the file's own
+    reconstructed, ///< reconstruct_phase_costates (audit_settings::reconstruct_costates)
+    none           ///< neither: the checks that need them are skipped
+};
+
+[[nodiscard]] const char* to_string(costate_source source);
+
 struct audit_report {
     std::vector<std::string> state_names;
     interpolant_kind interpolant = interpolant_kind::lagrange; ///< the primary one used
+    std::vector<costate_source> costates; ///< per phase
+    /// Per phase: the reconstruction, where one was run (a phase without costates
+    /// under audit_settings::reconstruct_costates); std::nullopt elsewhere.
+    std::vector<std::optional<phase_costate_reconstruction>> reconstructions;
+    /// The solution the checks read: the file's with the reconstructed costates
+    /// in the phases that had none; nullptr when nothing was reconstructed.
+    std::shared_ptr<const solution> with_reconstructed_costates;
     std::vector<propagation_record> propagations;
     std::vector<check_result> checks;
     check_status verdict = check_status::pass;
@@ -44,6 +63,11 @@ struct audit_report {
 /// Propagates every phase (settings.integrators with the primary interpolant, the
 /// compared interpolants with the reference one) and runs the node checks of the
 /// registry (check_registry.hpp) in order; verdict = overall_verdict(checks).
+/// With settings.reconstruct_costates, the phases without costates get
+/// reconstructed ones first (costate_reconstruction.hpp): the checks that read
+/// costates then read those, and say so in their detail; the primary
+/// interpolant a std::nullopt settings.interpolant picks stays the one the
+/// file's own costates decide (lagrange for a primal-only file).
 /// The whole audit (knots, chained propagation, a case's events) is audit/audit.hpp's.
 [[nodiscard]] audit_report run_audit(const solution& sol, const model& m, const audit_settings& settings);
 

@@ -79,6 +79,9 @@ struct audit_settings {
     /// phasing with a planet, a bound on tf). Transversality then gives
     /// H(tf) = -nu . de/dtf rather than 0, and hamiltonian_zero is skipped.
     bool time_dependent_events = false;
+    /// Reconstruct the costates of the phases that have none (`--reconstruct-costates`,
+    /// costate_reconstruction.hpp) and run the optimality checks on them.
+    bool reconstruct_costates = false;
     audit_thresholds thresholds;
 };
 

@@ -47,6 +47,8 @@ struct node_check_context {
     const std::vector<propagation_record>& primary; ///< records with the primary interpolant, every integrator and phase
     const std::vector<std::string>& state_names;
     const integrator& reference;                    ///< the first of settings.integrators
+    /// Per phase, the costate reconstruction run_audit made (std::nullopt where none).
+    const std::vector<std::optional<phase_costate_reconstruction>>& reconstructions;
 
     /// The value of the threshold @p name in settings.thresholds (get_threshold).
     [[nodiscard]] double threshold(const std::string& name) const;
@@ -68,6 +70,10 @@ struct check_definition {
     std::vector<threshold_definition> thresholds;
     /// Runs the check (node checks); nullptr for a check produced elsewhere.
     node_check_function run = nullptr;
+    /// The check reads the costates: on reconstructed ones (audit_settings::
+    /// reconstruct_costates) its detail says so, and an ill-posed reconstruction
+    /// makes its pass inconclusive.
+    bool reads_costates = false;
 };
 
 /// The node checks, in the order run_audit runs them and the reports list them.

@@ -51,6 +51,15 @@ namespace ocpaudit {
 [[nodiscard]] check_result check_adjoint(const solution& sol, const model& m, interpolant_kind kind,
                                          const integrator& integ, double threshold);
 
+/// "costate_reconstruction": the worst phase's stationarity residual of the
+/// reconstructed costates (phase_costate_reconstruction::stationarity_residual).
+/// Skipped when not @p asked or when no phase was reconstructed; inconclusive
+/// when a phase is not well_posed() under @p uncertainty_threshold or its
+/// reconstruction failed, unless the residual fails.
+[[nodiscard]] check_result
+check_costate_reconstruction(const std::vector<std::optional<phase_costate_reconstruction>>& phases, bool asked,
+                             double threshold, double uncertainty_threshold);
+
 /// The Hamiltonian scale max(|F|, max_i |lambda_i . f_i|) of one phase.
 [[nodiscard]] double hamiltonian_scale(const phase& ph, const model& m, double running_cost);
 
