@@ -60,10 +60,12 @@ TEST_F(cli, help_explains_every_option_and_threshold)
     const auto r = run("check --help");
     EXPECT_EQ(r.status, 0);
     for (const char* opt : {"--json", "--case", "--interpolant", "--integrators", "--compare", "--full-matrix", "--rtol",
-                            "--atol", "--max-step", "--step-over-nodes", "--samples", "--threshold", "--read-timeout", "--max-nodes"})
+                            "--atol", "--max-step", "--step-over-nodes", "--samples", "--threshold", "--read-timeout", "--max-nodes",
+                            "--reconstruct-costates"})
         EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
     for (const char* name : {"feasibility=", "integrator_agreement=", "control_bounds=", "hamiltonian_spread=",
-                             "hamiltonian_zero=", "hamiltonian_file=", "second_order=", "steering_law=", "adjoint="})
+                             "hamiltonian_zero=", "hamiltonian_file=", "second_order=", "steering_law=", "adjoint=",
+                             "costate_reconstruction=", "costate_uncertainty="})
         EXPECT_NE(r.out.find(name), std::string::npos) << name;
 }
 
@@ -92,7 +94,7 @@ TEST_F(cli, bundled_reference_passes_with_a_complete_json_report)
     EXPECT_NE(r.out.find("Mean-square error"), std::string::npos);
     const auto j = nlohmann::json::parse(slurp(json_path));
     EXPECT_EQ(j.at("verdict"), "pass");
-    EXPECT_EQ(j.at("checks").size(), 8u);
+    EXPECT_EQ(j.at("checks").size(), 9u) << "the node checks, costate_reconstruction skipped";
     for (const auto& c : j.at("checks")) {
         for (const char* key : {"name", "status", "value", "threshold"}) EXPECT_TRUE(c.contains(key)) << key;
         EXPECT_NE(c.at("status"), "fail") << c.at("name");
@@ -223,6 +225,36 @@ TEST_F(cli, steering_without_costates_is_an_input_error)
     const auto ok = run("check '" + file.string() + "'");
     EXPECT_EQ(ok.status, 0) << "without costates the Lagrange interpolant is used and costate checks skip\n" << ok.out;
     EXPECT_NE(ok.out.find("skipped"), std::string::npos);
+}
+
+TEST_F(cli, reconstruct_costates_fits_them_for_a_primal_only_file_and_says_so)
+{
+    ocpaudit::solution sol = ocpaudit::read_solution_in_process(source(flyby16));
+    sol.phases[0].costates.reset();
+    sol.phases[0].hamiltonian.reset();
+    const auto file = m_dir / "primal_only.h5";
+    ocpaudit::write_solution(file.string(), sol);
+    const auto json_path = m_dir / "report.json";
+    const auto r = run("check '" + file.string() + "' --reconstruct-costates --json '" + json_path.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("costates: reconstructed"), std::string::npos) << r.out;
+    const auto j = nlohmann::json::parse(slurp(json_path));
+    EXPECT_EQ(j.at("interpolant"), "lagrange") << "the verdict's interpolant stays a primal-only file's";
+    EXPECT_EQ(j.at("solution").at("costates"), "reconstructed");
+    EXPECT_EQ(j.at("solution").at("phases").at(0).at("costates_source"), "reconstructed");
+    EXPECT_EQ(j.at("solution").at("phases").at(0).at("costates"), false) << "the file has none";
+    bool found = false;
+    for (const auto& c : j.at("checks")) {
+        if (c.at("name") == "costate_reconstruction") {
+            found = true;
+            EXPECT_EQ(c.at("status"), "pass") << c.dump();
+        }
+        if (c.at("name") == "steering_law") {
+            EXPECT_EQ(c.at("status"), "pass") << c.dump();
+            EXPECT_NE(c.at("detail").get<std::string>().find("costates reconstructed"), std::string::npos) << c.dump();
+        }
+    }
+    EXPECT_TRUE(found);
 }
 
 TEST_F(cli, case_adds_event_constraints_and_parameter_check)

@@ -188,7 +188,7 @@ TEST(check_registry, threshold_names_and_defaults_come_from_it)
     EXPECT_EQ(threshold_names(), names);
     // NOTE: the names case files and scripts already use, in the --help order.
     EXPECT_EQ(names, (std::vector<std::string>{"feasibility", "integrator_agreement", "control_bounds",
-                                               "hamiltonian_spread", "hamiltonian_zero", "hamiltonian_file",
+                                               "costate_reconstruction", "costate_uncertainty", "hamiltonian_spread", "hamiltonian_zero", "hamiltonian_file",
                                                "second_order", "steering_law", "adjoint"}));
     const audit_thresholds defaults;
     for (const auto& t : registered_thresholds()) {

@@ -36,7 +36,13 @@ TEST_P(extremal_audit, every_check_passes_on_an_exact_extremal)
 {
     const solution sol = flyby_extremal(GetParam());
     const audit_report r = audit(sol);
-    for (const auto& c : r.checks) EXPECT_EQ(c.status, check_status::pass) << c.name << " " << c.value << " " << c.detail;
+    for (const auto& c : r.checks) {
+        if (c.name == "costate_reconstruction") {
+            EXPECT_EQ(c.status, check_status::skipped) << "not asked (--reconstruct-costates), and the file has costates";
+            continue;
+        }
+        EXPECT_EQ(c.status, check_status::pass) << c.name << " " << c.value << " " << c.detail;
+    }
     EXPECT_EQ(r.verdict, check_status::pass);
     EXPECT_EQ(r.interpolant, interpolant_kind::steering) << "costates present: the steering law reconstructs the controls";
     // NOTE: the extremal is sampled from an integration at rtol 1e-13, and the
