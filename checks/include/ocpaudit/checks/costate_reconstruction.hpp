@@ -18,8 +18,9 @@
 ///   accumulates). The first pass takes u(t) from the node controls as
 ///   @c controls reconstructs them; each refinement pass then takes u(t) from
 ///   the steering law at lambda = Phi lambda0 of the pass before plus the
-///   Lagrange interpolant of the node controls' offsets from that law (so
-///   u(t_i) = u_i: the law shapes the control between the nodes, as the
+///   Lagrange interpolant of the node controls' offsets from that law (0 where
+///   |d2H/du2| is under 1e-6 of its largest node value, the law being undefined;
+///   elsewhere u(t_i) = u_i: the law shapes the control between the nodes, as the
 ///   extremal's own control would, and the file's node controls are kept),
 ///   until lambda0 settles. The equations below use the file's node controls.
 ///   The reconstruction refuses (success = false) a model whose costate
