@@ -166,6 +166,15 @@ check_definition hamiltonian_file_check()
                       member_threshold("hamiltonian_file", &audit_thresholds::hamiltonian_file, "relative",
                                        "the file's own H should be ours to rounding"),
                       [](const node_check_context& c) {
+                          // NOTE: the producer's H belongs to its own costates; reconstructed
+                          // ones have the scale of their rule (unit norm for a Mayer cost) and
+                          // at H = 0 were fitted to it, so there is nothing to compare.
+                          for (std::size_t p = 0; p < c.reconstructions.size(); ++p)
+                              if (c.reconstructions[p] && c.reconstructions[p]->success)
+                                  return skipped("hamiltonian_file", c.settings.thresholds.hamiltonian_file, h_scale,
+                                                 fmt::format("phase {}: the costates are reconstructed, not the "
+                                                             "producer's whose H the file holds",
+                                                             p));
                           return check_hamiltonian_file(c.sol, c.m, c.settings.thresholds.hamiltonian_file);
                       }));
 }

@@ -338,6 +338,23 @@ TEST(ill_posed, the_sail_off_gives_no_equation_and_the_optimality_checks_skip)
     EXPECT_EQ(doc.solution->costates, "none");
 }
 
+TEST(reconstructed_audit, the_files_own_hamiltonian_is_not_compared_with_reconstructed_costates)
+{
+    // The producer's H belongs to its costates; reconstructed ones carry their rule's
+    // scale (|lambda0| = 1 for a Mayer cost, the file's H times 1 / |lambda_file(t0)|).
+    solution sol = read("earth_mars_flyby/flyby_40.h5");
+    ASSERT_TRUE(sol.phases[0].hamiltonian);
+    sol.phases[0].costates.reset(); // the hamiltonian dataset stays
+    const auto m = make_model(sol.model, sol.parameters);
+    audit_settings settings = default_audit_settings();
+    settings.reconstruct_costates = true;
+    const audit_document doc = audit(sol, *m, nullptr, settings);
+    const auto& h = find(doc, "hamiltonian_file");
+    EXPECT_EQ(h.status, check_status::skipped);
+    EXPECT_NE(h.detail.find("reconstructed, not the producer's"), std::string::npos) << h.detail;
+    EXPECT_EQ(doc.verdict_name(), "pass");
+}
+
 TEST(reconstructed_audit, without_the_flag_or_with_file_costates_nothing_changes)
 {
     const solution sol = read("earth_mars_flyby/flyby_16.h5");
