@@ -375,7 +375,11 @@ phase_costate_reconstruction reconstruct_phase_costates(const model& m, const ph
         if (!interior[si]) continue;
         const Eigen::RowVectorXd l = lam.row(i);
         for (int k = 0; k < nu; ++k) {
-            stationarity = std::max(stationarity, std::abs(g[si].row(k).dot(l)));
+            const double r = std::abs(g[si].row(k).dot(l));
+            if (r > stationarity || out.stationarity_node < 0) {
+                stationarity = r;
+                out.stationarity_node = static_cast<int>(i);
+            }
             terms = std::max(terms, g[si].row(k).cwiseProduct(l).cwiseAbs().sum());
         }
     }
@@ -385,7 +389,10 @@ phase_costate_reconstruction reconstruct_phase_costates(const model& m, const ph
         double h_max = 0.0, lf = 0.0;
         for (Eigen::Index i = 0; i < n; ++i) {
             const double lfi = f[static_cast<std::size_t>(i)].dot(lam.row(i).transpose());
-            h_max = std::max(h_max, std::abs(F + lfi));
+            if (std::abs(F + lfi) > h_max || out.hamiltonian_node < 0) {
+                h_max = std::abs(F + lfi);
+                out.hamiltonian_node = static_cast<int>(i);
+            }
             lf = std::max(lf, std::abs(lfi));
         }
         out.hamiltonian_residual = h_max / std::max({std::abs(F), lf, std::numeric_limits<double>::min()});

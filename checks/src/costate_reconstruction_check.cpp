@@ -16,7 +16,7 @@ using namespace detail;
 
 namespace {
 constexpr const char* name = "costate_reconstruction";
-constexpr const char* unit = "max |dH/du| relative to its terms";
+constexpr const char* unit = "max |dH/du| relative to its terms, or |H| relative to max(|F|, |lambda.f|)";
 } // namespace
 
 check_result check_costate_reconstruction(const std::vector<std::optional<phase_costate_reconstruction>>& phases,
@@ -27,6 +27,7 @@ check_result check_costate_reconstruction(const std::vector<std::optional<phase_
     for (const auto& p : phases) any = any || p.has_value();
     if (!any) return skipped(name, threshold, unit, "every phase has the file's costates");
     extreme worst(true);
+    std::string worst_condition;
     std::vector<std::string> items, ill_posed, failed;
     for (std::size_t p = 0; p < phases.size(); ++p) {
         if (!phases[p]) continue;
@@ -35,8 +36,14 @@ check_result check_costate_reconstruction(const std::vector<std::optional<phase_
             failed.push_back(fmt::format("phase {}: {}", p, r.message));
             continue;
         }
-        // NOTE: a phase with every control on a bound has no stationarity to judge.
-        if (r.interior_nodes > 0) worst.take(r.stationarity_residual, static_cast<int>(p), 0);
+        // NOTE: the figure is the larger of the two fitted conditions' residuals,
+        // dH/du = 0 and (minimum time) H = 0: how far the file is from any extremal.
+        // A phase with every control on a bound has no stationarity to judge.
+        if (r.interior_nodes > 0 && worst.take(r.stationarity_residual, static_cast<int>(p), r.stationarity_node))
+            worst_condition = "dH/du";
+        if (r.scale_rule == costate_scale_rule::hamiltonian_zero
+            && worst.take(r.hamiltonian_residual, static_cast<int>(p), r.hamiltonian_node))
+            worst_condition = "H";
         std::string item = fmt::format("phase {}: {}; {} interior nodes, {} + {} equations; residual {:.3e}", p,
                                        to_string(r.scale_rule), r.interior_nodes, r.stationarity_rows,
                                        r.hamiltonian_rows, r.stationarity_residual);
@@ -66,7 +73,8 @@ check_result check_costate_reconstruction(const std::vector<std::optional<phase_
     if (!failed.empty()) detail += fmt::format("; not reconstructed: {}", fmt::join(failed, "; "));
     if (!worst.found())
         return {name, check_status::inconclusive, nan, threshold, unit, "", detail};
-    return {name, status, worst.value, threshold, unit, fmt::format("phase {}", worst.phase), detail};
+    return {name, status, worst.value, threshold, unit,
+            fmt::format("phase {}, node {} ({})", worst.phase, worst.node, worst_condition), detail};
 }
 
 /// The registry entry (check_registry.cpp: CHECK(costate_reconstruction)).
@@ -74,10 +82,11 @@ check_definition costate_reconstruction_check()
 {
     return node_check(
         name, unit,
-        "with --reconstruct-costates: stationarity dH/du = 0 left unmet by the costates fitted to a primal-only file",
+        "with --reconstruct-costates: dH/du = 0 (and H = 0 for minimum time) left unmet by the costates fitted to a "
+        "primal-only file",
         {name, 1e-2, "relative",
          "a control off the steering law by d rad leaves a residual ~ d: 1e-2 is the steering law's 0.5 deg; the "
-         "exact extremals give 4e-15 to 4e-12, a smooth 0.05 rad bump 3.8e-2 to 7.5e-2",
+         "exact extremals give 6e-15 to 4e-12, a smooth 0.05 rad bump 3.8e-2 to 7.5e-2",
          nullptr},
         [](const node_check_context& c) {
             return check_costate_reconstruction(c.reconstructions, c.settings.reconstruct_costates,

@@ -143,7 +143,7 @@ TEST(reconstructed_audit, a_primal_only_flyby_passes_with_the_lagrange_verdict)
         EXPECT_FALSE(doc.solution->phases.at(0).costates) << "the file itself has none";
         const auto& rec = find(doc, "costate_reconstruction");
         EXPECT_EQ(rec.status, check_status::pass) << rec.detail;
-        EXPECT_LT(rec.value, 1e-9) << "an exact extremal: dH/dalpha = 0 at every node to rounding";
+        EXPECT_LT(rec.value, 1e-9) << "an exact extremal: dH/dalpha = 0 and H = 0 at every node to rounding";
         for (const auto& name : optimality_checks) {
             const auto& c = find(doc, name);
             EXPECT_EQ(c.status, check_status::pass) << name << " " << c.value << " " << c.detail;
@@ -218,11 +218,11 @@ TEST(corrupted_control, the_case_tools_control_corruptions_are_caught_on_the_rec
     // cases/tools (ocpaudit_corrupt): control-5deg moves one interior node by 5 deg
     // (0.087 rad), steering-drift adds a drift growing linearly to 3 deg (0.052 rad)
     // at the final node. A refitted lambda0 absorbs part of either (a linear drift
-    // on the flyby almost all of its stationarity: 1.6e-3), so the reconstruction
-    // is not always the check that fails; what must hold is that no confident
-    // costates pass them: costate_reconstruction fails, or the fit is ill-posed
-    // (its H = 0 residual, 2.2e-2 on the drifted flyby, makes lambda0 uncertain)
-    // and an optimality check on the reconstructed costates fails.
+    // on the flyby almost all of its stationarity, 1.6e-3, though not H = 0, 2.2e-2;
+    // one node of the rendezvous moved by 5 deg leaves 7.5e-3 at an uncertainty of
+    // 0.2), so the reconstruction is not always the check that fails; what must hold
+    // is that no confident costates pass them: costate_reconstruction fails, or it is
+    // inconclusive and an optimality check on the reconstructed costates fails.
     for (const char* name : {"control-5deg", "steering-drift"}) {
         for (const auto& [case_dir, file] : {std::pair{"earth_mars_flyby", "flyby_40.h5"},
                                              std::pair{"earth_mars_rendezvous", "rendezvous_60.h5"}}) {

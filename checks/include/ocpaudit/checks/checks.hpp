@@ -51,8 +51,8 @@ namespace ocpaudit {
 [[nodiscard]] check_result check_adjoint(const solution& sol, const model& m, interpolant_kind kind,
                                          const integrator& integ, double threshold);
 
-/// "costate_reconstruction": the worst phase's stationarity residual of the
-/// reconstructed costates (phase_costate_reconstruction::stationarity_residual).
+/// "costate_reconstruction": the worst phase's residual of the reconstructed
+/// costates, the larger of stationarity_residual and (H = 0 rule) hamiltonian_residual.
 /// Skipped when not @p asked or when no phase was reconstructed; inconclusive
 /// when a phase is not well_posed() under @p uncertainty_threshold or its
 /// reconstruction failed, unless the residual fails.

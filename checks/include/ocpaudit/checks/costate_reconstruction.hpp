@@ -92,8 +92,10 @@ struct phase_costate_reconstruction {
     /// max |dH/du| / max sum_j |lambda_j dH/du(e_j)| over the interior nodes:
     /// the stationarity left unmet, relative to the size of its terms.
     double stationarity_residual = 0.0;
+    int stationarity_node = -1;     ///< where it is largest
     /// max |H| / max(|F|, max |lambda . f|) over the nodes (hamiltonian_zero rule; NaN otherwise).
     double hamiltonian_residual = 0.0;
+    int hamiltonian_node = -1;      ///< where it is largest
     double determinacy = 0.0;       ///< see the file comment; 0 when too few equations
     /// max(stationarity_residual, hamiltonian_residual, integrator rtol) / determinacy:
     /// about how well lambda0 is known, relative (infinite when determinacy is 0).
