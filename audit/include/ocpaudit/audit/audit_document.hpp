@@ -51,8 +51,9 @@ struct phase_entry {
     long nodes = 0;
     double t0 = 0.0;
     double tf = 0.0;
-    bool costates = false;
+    bool costates = false; ///< the file has costates
     bool hamiltonian = false;
+    std::string costates_source = "none"; ///< what the checks read: "file", "reconstructed" or "none"
     /// Which polynomials the audit builds through the nodes (core/node_sets.hpp
     /// phase_representation::describe()): one over the phase, one per interval of
     /// a declared or detected mesh, or local cubics for nodes that are no known set.
@@ -65,6 +66,9 @@ struct solution_summary {
     std::string producer;
     std::map<std::string, double> parameters;
     std::vector<phase_entry> phases;
+    /// "file" (every phase's from the file), "reconstructed" (some phase's by
+    /// --reconstruct-costates), "none" (some phase has none).
+    std::string costates = "none";
 };
 
 /// One re-propagation of one phase (run_audit's propagation_record, less the states).

@@ -75,6 +75,15 @@ struct feasibility_inputs {
 [[nodiscard]] check_result check_adjoint(const solution& sol, const model& m, interpolant_kind kind,
                                          const integrator& integ, double threshold);
 
+/// "costate_reconstruction": the worst phase's residual of the reconstructed
+/// costates, the larger of stationarity_residual and (H = 0 rule) hamiltonian_residual.
+/// Skipped when not @p asked or when no phase was reconstructed; inconclusive
+/// when a phase is not well_posed() under @p uncertainty_threshold or its
+/// reconstruction failed, unless the residual fails.
+[[nodiscard]] check_result
+check_costate_reconstruction(const std::vector<std::optional<phase_costate_reconstruction>>& phases, bool asked,
+                             double threshold, double uncertainty_threshold);
+
 /// The Hamiltonian scale max(|F|, max_i |lambda_i . f_i|) of one phase.
 [[nodiscard]] double hamiltonian_scale(const phase& ph, const model& m, double running_cost);
 
