@@ -74,6 +74,27 @@ void check_member(const Eigen::Ref<const Eigen::MatrixXd>& data, const piece& at
     check_finite(data, at, !cols);
 }
 
+/// The hp mesh rules (docs/solution-format.md, /phases/k/mesh): K >= 1 interval
+/// starts, the first 0, strictly increasing, each below N - 1 (every interval
+/// then holds at least two nodes, the last ending at node N - 1).
+void check_mesh(const phase_mesh& mesh, Eigen::Index n, const std::string& where)
+{
+    const auto starts = where + "/mesh/interval_start_nodes";
+    const auto& s = mesh.interval_start_nodes;
+    if (s.empty()) throw_input_error(starts, "(0)", "at least one interval start (K >= 1), the first 0");
+    if (s[0] != 0)
+        throw_input_error(starts + "[0]", fmt::format("{}", s[0]), "0: the first interval starts at the first node");
+    for (std::size_t j = 1; j < s.size(); ++j) {
+        if (s[j] <= s[j - 1])
+            throw_input_error(fmt::format("{}[{}]", starts, j), fmt::format("{} after {}", s[j], s[j - 1]),
+                              "strictly increasing node indices");
+        if (s[j] >= n - 1)
+            throw_input_error(fmt::format("{}[{}]", starts, j), fmt::format("{}", s[j]),
+                              fmt::format("below {} (N - 1 for {} nodes: the last interval ends at node N - 1)",
+                                          n - 1, n));
+    }
+}
+
 void check_phase(const phase& ph, const model& m, const std::string& where, bool with_names)
 {
     const piece time{where, "time"};
@@ -98,6 +119,7 @@ void check_phase(const phase& ph, const model& m, const std::string& where, bool
     if (ph.control_multipliers)
         check_member(*ph.control_multipliers, {where, "control_multipliers"}, n, m.nu(), "control", m.id(),
                      ph.names.control_multipliers, rule(m.control_names(), false));
+    if (ph.mesh) check_mesh(*ph.mesh, n, where);
 }
 
 } // namespace
@@ -121,6 +143,13 @@ knot_kind parse_knot_kind(const std::string& text, const std::string& where)
     const auto kind = knot_kind_from_string(text);
     if (!kind) throw_input_error(where, fmt::format("'{}'", text), "'continuous', 'swingby', 'impulse' or 'stay'");
     return *kind;
+}
+
+mesh_points parse_mesh_points(const std::string& text, const std::string& where)
+{
+    const auto points = mesh_points_from_string(text);
+    if (!points) throw_input_error(where, fmt::format("'{}'", text), "'lgl', 'lgr', 'lg', 'cgl' or 'other'");
+    return *points;
 }
 
 void validate_phase(const phase& ph, const model& m, const std::string& where)

@@ -90,6 +90,31 @@ std::optional<T> decode_optional(const json& j, F decode)
     return decode(j);
 }
 
+json encode_mesh(const phase_mesh& mesh)
+{
+    return {{"interval_start_nodes", mesh.interval_start_nodes}, {"points", to_string(mesh.points)}};
+}
+
+/// A mesh as the reader sent it: its count bounded, each entry an integer, its
+/// points word known; the indices' rules are validate_solution's, in the parent.
+phase_mesh decode_mesh(const json& j, long limit)
+{
+    const auto& starts = j.at("interval_start_nodes");
+    if (!starts.is_array()) malformed("the mesh's interval starts are not a list");
+    if (starts.size() > static_cast<std::size_t>(limit))
+        malformed(fmt::format("the mesh has {} intervals, more than the limit {}", starts.size(), limit));
+    phase_mesh mesh;
+    for (const auto& s : starts) {
+        if (!s.is_number_integer() || (s.is_number_unsigned() && s.get<std::uint64_t>() > std::uint64_t{INT64_MAX}))
+            malformed("a mesh interval start is not a 64-bit integer");
+        mesh.interval_start_nodes.push_back(s.get<Eigen::Index>());
+    }
+    const auto points = mesh_points_from_string(j.at("points").get<std::string>());
+    if (!points) malformed("unknown mesh points");
+    mesh.points = *points;
+    return mesh;
+}
+
 json encode_names(const std::optional<std::vector<std::string>>& names)
 {
     return names ? json(*names) : json(nullptr);
@@ -118,7 +143,8 @@ std::string encode_solution(const solution& sol)
                           {"state_names", encode_names(p.names.states)},
                           {"control_names", encode_names(p.names.controls)},
                           {"costate_names", encode_names(p.names.costates)},
-                          {"control_multiplier_names", encode_names(p.names.control_multipliers)}});
+                          {"control_multiplier_names", encode_names(p.names.control_multipliers)},
+                          {"mesh", encode_optional(p.mesh, encode_mesh)}});
     }
     json knots = json::array();
     for (const auto& k : sol.knots) {
@@ -166,6 +192,7 @@ solution decode_solution(const std::string& data, const read_limits& limits)
             p.names.controls = decode_names(jp.at("control_names"));
             p.names.costates = decode_names(jp.at("costate_names"));
             p.names.control_multipliers = decode_names(jp.at("control_multiplier_names"));
+            p.mesh = decode_optional<phase_mesh>(jp.at("mesh"), [&](const json& m) { return decode_mesh(m, limits.max_nodes); });
             sol.phases.push_back(std::move(p));
         }
 

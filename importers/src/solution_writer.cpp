@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 namespace ocpaudit {
 
@@ -61,6 +62,7 @@ public:
             if (p.costates) write_matrix(group.get(), "costates", *p.costates, &costate_names);
             if (p.hamiltonian) write_vector(group.get(), "hamiltonian", *p.hamiltonian);
             if (p.control_multipliers) write_matrix(group.get(), "control_multipliers", *p.control_multipliers, nullptr);
+            if (p.mesh) write_mesh(group.get(), *p.mesh);
         }
         if (sol.knots.empty()) return;
         const auto knots = create_group(root.get(), "knots");
@@ -166,6 +168,22 @@ private:
     {
         const hsize_t dims[1] = {static_cast<hsize_t>(v.size())};
         write_dataset(group, name, 1, dims, v.data(), nullptr);
+    }
+
+    /// `mesh/interval_start_nodes` as int64, `mesh/@points`.
+    void write_mesh(hid_t phase_group, const phase_mesh& mesh) const
+    {
+        const auto group = create_group(phase_group, "mesh");
+        write_string(group.get(), "points", to_string(mesh.points));
+        const std::vector<long long> starts(mesh.interval_start_nodes.begin(), mesh.interval_start_nodes.end());
+        const hsize_t dims[1] = {static_cast<hsize_t>(starts.size())};
+        const char* name = "interval_start_nodes";
+        const hdf5_handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+        check(space.get(), name);
+        const hdf5_handle dataset(
+            H5Dcreate2(group.get(), name, H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+        check(dataset.get(), name);
+        if (!starts.empty()) check(H5Dwrite(dataset.get(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, starts.data()), name);
     }
 
     /// Rows are nodes: the N x n matrix is stored row-major as (N, n).

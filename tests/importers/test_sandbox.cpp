@@ -6,9 +6,12 @@
 #include "test_files.hpp"
 
 #include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/core/validate_solution.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -204,6 +207,56 @@ TEST(solution_codec, carries_raw_data_as_the_reader_read_it)
     sol.phases.clear();
     sol.knots.clear();
     EXPECT_TRUE(decode_solution(encode_solution(sol), read_limits{}).phases.empty());
+}
+
+TEST(solution_codec, carries_a_mesh_and_the_parent_refuses_a_bad_one)
+{
+    // The codec carries the mesh as the reader read it; its rules are
+    // validate_solution's, applied in the parent to what it decoded.
+    auto sol = test::two_phase_solution();
+    sol.phases[0].mesh = phase_mesh{{0, 5, 10}, mesh_points::lgr};
+    auto back = decode_solution(encode_solution(sol), read_limits{});
+    ASSERT_TRUE(back.phases[0].mesh.has_value());
+    EXPECT_EQ(back.phases[0].mesh->interval_start_nodes, sol.phases[0].mesh->interval_start_nodes);
+    EXPECT_EQ(back.phases[0].mesh->points, mesh_points::lgr);
+    EXPECT_FALSE(back.phases[1].mesh.has_value());
+    const auto m = make_model(back.model, back.parameters);
+    EXPECT_NO_THROW(validate_phase(back.phases[0], *m, "sol.h5: /phases/0"));
+
+    sol.phases[0].mesh = phase_mesh{{0, 10, 5}, mesh_points::lgl};
+    back = decode_solution(encode_solution(sol), read_limits{});
+    EXPECT_EQ(back.phases[0].mesh->interval_start_nodes, sol.phases[0].mesh->interval_start_nodes);
+    const auto message = test::input_error_message([&] { validate_phase(back.phases[0], *m, "sol.h5: /phases/0"); });
+    EXPECT_NE(message.find("/phases/0/mesh/interval_start_nodes[2]: found 5 after 10"), std::string::npos) << message;
+}
+
+TEST(solution_codec, refuses_a_malformed_mesh_in_the_reply)
+{
+    auto sol = test::one_phase_solution();
+    sol.phases[0].mesh = phase_mesh{{0, 5}, mesh_points::lgl};
+    const auto bytes = encode_solution(sol);
+    const auto reply = nlohmann::json::from_cbor(bytes.begin(), bytes.end());
+    const auto with = [&](const char* key, const nlohmann::json& value) {
+        auto j = reply;
+        j["phases"][0]["mesh"][key] = value;
+        const auto raw = nlohmann::json::to_cbor(j);
+        return std::string(raw.begin(), raw.end());
+    };
+    EXPECT_THROW((void)decode_solution(with("points", "chebyshev"), read_limits{}), std::invalid_argument);
+    EXPECT_THROW((void)decode_solution(with("points", 3), read_limits{}), std::invalid_argument);
+    EXPECT_THROW((void)decode_solution(with("interval_start_nodes", {0, 2.5}), read_limits{}), std::invalid_argument);
+    EXPECT_THROW((void)decode_solution(with("interval_start_nodes", "0,5"), read_limits{}), std::invalid_argument);
+    EXPECT_THROW((void)decode_solution(with("interval_start_nodes", {0, std::uint64_t{1} << 63}), read_limits{}),
+                 std::invalid_argument);
+    read_limits limits;
+    limits.max_nodes = 16;
+    EXPECT_THROW((void)decode_solution(with("interval_start_nodes", std::vector<int>(17, 0)), limits),
+                 std::invalid_argument);
+    auto j = reply;
+    j["phases"][0].erase("mesh");
+    const auto raw = nlohmann::json::to_cbor(j);
+    EXPECT_THROW((void)decode_solution(std::string(raw.begin(), raw.end()), read_limits{}), std::invalid_argument)
+        << "every member of a phase must be in the reply";
 }
 
 TEST(solution_codec, refuses_every_truncation)

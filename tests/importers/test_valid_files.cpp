@@ -57,6 +57,11 @@ void expect_same(const solution& a, const solution& b)
         expect_same_optional(p.costates, q.costates, "costates");
         expect_same_optional(p.hamiltonian, q.hamiltonian, "hamiltonian");
         expect_same_optional(p.control_multipliers, q.control_multipliers, "control_multipliers");
+        ASSERT_EQ(p.mesh.has_value(), q.mesh.has_value()) << "mesh of phase " << k;
+        if (p.mesh) {
+            EXPECT_EQ(p.mesh->interval_start_nodes, q.mesh->interval_start_nodes);
+            EXPECT_EQ(p.mesh->points, q.mesh->points);
+        }
     }
     ASSERT_EQ(a.knots.size(), b.knots.size());
     for (std::size_t k = 0; k < a.knots.size(); ++k) {
@@ -75,6 +80,44 @@ TEST_P(valid_file, round_trip_of_two_phases_is_exact)
     const auto back = read(path);
     EXPECT_EQ(back.source, path);
     expect_same(written, back);
+}
+
+TEST_P(valid_file, round_trip_of_hp_meshes_is_exact)
+{
+    // Phase 0: 16 nodes in intervals starting at 0, 5, 10 (three intervals of
+    // LGR points, the shared boundary listed once); phase 1 keeps no mesh.
+    const temp_dir dir;
+    const auto path = dir.file("mesh.h5");
+    auto written = two_phase_solution();
+    written.phases[0].mesh = phase_mesh{{0, 5, 10}, mesh_points::lgr};
+    write_solution(path, written);
+    const auto back = read(path);
+    expect_same(written, back);
+    ASSERT_TRUE(back.phases[0].mesh.has_value());
+    EXPECT_EQ(back.phases[0].mesh->interval_start_nodes, (std::vector<Eigen::Index>{0, 5, 10}));
+    EXPECT_EQ(back.phases[0].mesh->points, mesh_points::lgr);
+    EXPECT_FALSE(back.phases[1].mesh.has_value()) << "a phase without /mesh reads as before";
+    for (const auto points : {mesh_points::lgl, mesh_points::lg, mesh_points::cgl, mesh_points::other}) {
+        written.phases[0].mesh = phase_mesh{{0}, points};
+        write_solution(path, written);
+        EXPECT_EQ(read(path).phases[0].mesh->points, points) << to_string(points);
+    }
+}
+
+TEST_P(valid_file, a_mesh_written_as_doubles_by_matlab_is_read)
+{
+    // MATLAB's h5create writes double unless told 'Datatype','int64'.
+    const temp_dir dir;
+    const auto path = dir.file("mesh_double.h5");
+    write_edited(path, one_phase_solution(), [](h5_edit& e) {
+        e.create_group("/phases/0/mesh");
+        e.put_dataset("/phases/0/mesh/interval_start_nodes", {2}, {0.0, 8.0});
+        e.put_fixed_string("/phases/0/mesh", "points", "lgl", 8, H5T_STR_SPACEPAD);
+    });
+    const auto sol = read(path);
+    ASSERT_TRUE(sol.phases[0].mesh.has_value());
+    EXPECT_EQ(sol.phases[0].mesh->interval_start_nodes, (std::vector<Eigen::Index>{0, 8}));
+    EXPECT_EQ(sol.phases[0].mesh->points, mesh_points::lgl);
 }
 
 TEST_P(valid_file, round_trip_without_optional_members_is_exact)

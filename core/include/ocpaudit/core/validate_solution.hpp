@@ -29,7 +29,9 @@ inline constexpr int supported_format_version = 1;
 /// entries; states (N, nx), controls (N, nu), optional costates (N, nx),
 /// hamiltonian (N), control_multipliers (N, nu), each finite; @names of
 /// states, controls and costates present and equal to the model's names (of
-/// control_multipliers equal to the control names when present); then P - 1
+/// control_multipliers equal to the control names when present); a mesh, when
+/// declared: K >= 1 interval_start_nodes, the first 0, strictly increasing,
+/// each below N - 1; then P - 1
 /// knots, each delta_v of nx finite entries.
 /// @throws input_error "<sol.source>: <piece>: found ..., expected ...".
 void validate_solution(const solution& sol);
@@ -55,5 +57,7 @@ void check_format_version(long long version, const std::string& where);
 /// @throws input_error "<where>: found 'warp', expected 'continuous', 'swingby', 'impulse' or 'stay'".
 [[nodiscard]] cost_kind parse_cost_kind(const std::string& text, const std::string& where);
 [[nodiscard]] knot_kind parse_knot_kind(const std::string& text, const std::string& where);
+/// The words of `/phases/k/mesh/@points`: `lgl`, `lgr`, `lg`, `cgl`, `other`.
+[[nodiscard]] mesh_points parse_mesh_points(const std::string& text, const std::string& where);
 
 } // namespace ocpaudit
