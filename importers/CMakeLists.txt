@@ -1,8 +1,15 @@
+# NOTE: matio (Debian libmatio-dev) reads MAT-files of versions 5 to 7.3; it
+# ships a pkg-config file, no CMake package.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(matio REQUIRED IMPORTED_TARGET GLOBAL matio)
+
 add_library(ocpaudit_importers
   src/hdf5_handle.cpp
   src/sandbox.cpp
   src/solution_codec.cpp
   src/reader_registry.cpp
+  src/mat_reader.cpp
+  src/csv_reader.cpp
   src/solution_reader.cpp
   src/solution_writer.cpp)
 add_library(ocpaudit::importers ALIAS ocpaudit_importers)
@@ -11,4 +18,4 @@ target_include_directories(ocpaudit_importers
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ocpaudit_importers
   PUBLIC ocpaudit::core
-  PRIVATE hdf5::hdf5 fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE hdf5::hdf5 PkgConfig::matio fmt::fmt nlohmann_json::nlohmann_json)

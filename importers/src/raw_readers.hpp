@@ -17,17 +17,26 @@ namespace ocpaudit::detail {
 struct raw_reader {
     std::string format;      ///< e.g. "hdf5"
     std::string description; ///< one line, for messages and --help
+    /// The file states its model, parameters and cost (format version 1);
+    /// otherwise read_solution takes them, and the knot kinds, from the
+    /// problem_statement, after checking in the parent that it has them.
+    bool states_problem = true;
     /// Whether the file at the path is of this format (its signature), read
     /// without the format's library, so the parent can choose safely.
     bool (*recognises)(const std::string& path) = nullptr;
-    solution (*read)(const std::string& path, const read_limits& limits) = nullptr;
+    /// @p problem: checked complete (a known model with its parameters, a cost)
+    /// for a reader that does not state its problem; empty for one that does.
+    solution (*read)(const std::string& path, const read_limits& limits, const problem_statement& problem) = nullptr;
 };
 
 /// Every reader, in registration order; the first is the default for a file no
 /// reader recognises (its own message then says what the file lacks).
 [[nodiscard]] const std::vector<raw_reader>& registered_readers();
 
-/// The reader for the file at @p path: the first that recognises it, else the default.
+/// The reader for the file at @p path: the first after the default that
+/// recognises it, else the default (whose own check then names the defect).
+/// NOTE: the default is asked last because its signature is the most general:
+/// a MAT-file version 7.3 is an HDF5 file behind a 512-byte user block.
 [[nodiscard]] const raw_reader& reader_for(const std::string& path);
 
 } // namespace ocpaudit::detail

@@ -2,22 +2,25 @@
 
 namespace ocpaudit::detail {
 
-// NOTE: the registration list, one line per format: READER(x, description)
-// calls `bool recognises_x(const std::string&)` and
-// `solution read_x(const std::string&, const read_limits&)`, defined in x_reader.cpp
-// (the HDF5 one in solution_reader.cpp). The first is the default.
+// NOTE: the registration list, one line per format: READER(x, states_problem,
+// description) calls `bool recognises_x(const std::string&)` and
+// `solution read_x(const std::string&, const read_limits&, const problem_statement&)`,
+// defined in x_reader.cpp (the HDF5 one in solution_reader.cpp). The first is the default.
 #define OCPAUDIT_READERS(READER)                                                                                       \
-    READER(hdf5, "HDF5, format version 1 (docs/solution-format.md)")
+    READER(hdf5, true, "HDF5, format version 1 (docs/solution-format.md)")                                            \
+    READER(mat, false, "MAT-file v5/v7/v7.3 of GPOPS-II (output.result.solution) or DIDO (primal, dual)")            \
+    READER(csv, false, "CSV: a header row naming time, states, controls, lambda_<state>, hamiltonian, phase")
 
-#define OCPAUDIT_DECLARE_READER(x, description)                                                                        \
+#define OCPAUDIT_DECLARE_READER(x, states_problem, description)                                                        \
     bool recognises_##x(const std::string& path);                                                                      \
-    solution read_##x(const std::string& path, const read_limits& limits);
+    solution read_##x(const std::string& path, const read_limits& limits, const problem_statement& problem);
 OCPAUDIT_READERS(OCPAUDIT_DECLARE_READER)
 #undef OCPAUDIT_DECLARE_READER
 
 const std::vector<raw_reader>& registered_readers()
 {
-#define OCPAUDIT_MAKE_READER(x, description) raw_reader{#x, description, &recognises_##x, &read_##x},
+#define OCPAUDIT_MAKE_READER(x, states_problem, description)                                                           \
+    raw_reader{#x, description, states_problem, &recognises_##x, &read_##x},
     static const std::vector<raw_reader> all{OCPAUDIT_READERS(OCPAUDIT_MAKE_READER)};
 #undef OCPAUDIT_MAKE_READER
     return all;
@@ -25,9 +28,10 @@ const std::vector<raw_reader>& registered_readers()
 
 const raw_reader& reader_for(const std::string& path)
 {
-    for (const auto& r : registered_readers())
-        if (r.recognises(path)) return r;
-    return registered_readers().front();
+    const auto& all = registered_readers();
+    for (std::size_t i = 1; i < all.size(); ++i)
+        if (all[i].recognises(path)) return all[i];
+    return all.front();
 }
 
 } // namespace ocpaudit::detail

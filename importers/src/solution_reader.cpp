@@ -7,6 +7,7 @@
 #include "solution_codec.hpp"
 
 #include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/core/model_registry.hpp"
 #include "ocpaudit/core/validate_solution.hpp"
 
 #include <fmt/format.h>
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <optional>
@@ -479,7 +481,62 @@ private:
             p.control_multipliers = std::move(multipliers.values);
             p.names.control_multipliers = std::move(multipliers.names);
         }
+        if (member("mesh")) p.mesh = read_mesh(g, path);
         return p;
+    }
+
+    /// `/phases/k/mesh` (a version 1 addition): `interval_start_nodes` (K)
+    /// and `@points`. The indices are read as they are; their rules (the first
+    /// 0, increasing, below N - 1) are validate_solution's.
+    phase_mesh read_mesh(hid_t phase_group, const std::string& phase_path) const
+    {
+        const auto path = join_path(phase_path, "mesh");
+        const auto group = open_object(phase_group, phase_path, "mesh", H5I_GROUP);
+        phase_mesh mesh;
+        const auto points = *read_string(group.get(), path, "points", true, "'lgl', 'lgr', 'lg', 'cgl' or 'other'");
+        mesh.points = parse_mesh_points(points, m_path + ": " + attribute_path(path, "points"));
+
+        const char* name = "interval_start_nodes";
+        const auto piece = join_path(path, name);
+        const char* expected = "rank 1 (K) integers";
+        const auto dataset = open_object(group.get(), path, name, H5I_DATASET);
+        check_storage(dataset.get(), piece);
+        const hdf5_handle type(H5Dget_type(dataset.get()), H5Tclose);
+        if (!type) fail(piece, unreadable("datatype"), expected);
+        const auto cls = H5Tget_class(type.get());
+        // NOTE: integers, as the format says; a float type is read too when
+        // every value is a whole number, because MATLAB's h5create writes
+        // double unless told otherwise.
+        if (cls != H5T_INTEGER && cls != H5T_FLOAT) fail(piece, describe_type(type.get()), expected);
+        const hdf5_handle space(H5Dget_space(dataset.get()), H5Sclose);
+        if (!space || H5Sget_simple_extent_type(space.get()) != H5S_SIMPLE)
+            fail(piece, "a scalar, empty or unreadable dataspace", expected);
+        const int rank = H5Sget_simple_extent_ndims(space.get());
+        std::array<hsize_t, H5S_MAX_RANK> dims{};
+        if (rank < 0 || rank > H5S_MAX_RANK || H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0)
+            fail(piece, unreadable("dataspace"), expected);
+        if (rank != 1) fail(piece, fmt::format("rank {} {}", rank, extents_text(rank, dims)), expected);
+        if (dims[0] > static_cast<hsize_t>(m_limits.max_nodes))
+            fail(piece, extents_text(rank, dims),
+                 fmt::format("at most {} entries (read_limits::max_nodes)", m_limits.max_nodes));
+        const auto k = static_cast<std::size_t>(dims[0]);
+        if (cls == H5T_INTEGER) {
+            std::vector<long long> values(k);
+            if (k > 0 && H5Dread(dataset.get(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+                fail(piece, unreadable("data"), "readable integers");
+            mesh.interval_start_nodes.assign(values.begin(), values.end());
+            return mesh;
+        }
+        std::vector<double> values(k);
+        if (k > 0 && H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+            fail(piece, unreadable("data"), "readable numbers");
+        for (std::size_t j = 0; j < k; ++j) {
+            // NOTE: 2^53 bounds the whole numbers a double holds exactly, far above max_nodes.
+            if (!(std::abs(values[j]) < 9.007199254740992e15) || values[j] != std::floor(values[j]))
+                fail(fmt::format("{}[{}]", piece, j), fmt::format("{}", values[j]), "a whole node index");
+            mesh.interval_start_nodes.push_back(static_cast<Eigen::Index>(values[j]));
+        }
+        return mesh;
     }
 
     /// Every knot group the file holds; that there are P - 1 is validate_solution's rule.
@@ -533,26 +590,101 @@ bool recognises_hdf5(const std::string& path)
     return found;
 }
 
-solution read_hdf5(const std::string& path, const read_limits& limits) { return file_reader(path, limits).read(); }
+solution read_hdf5(const std::string& path, const read_limits& limits, const problem_statement& /*problem*/)
+{
+    return file_reader(path, limits).read();
+}
 
 } // namespace detail
 
+namespace {
+
+constexpr const char* how_to_state_a_problem =
+    "--case CASE.json, or --model ID --parameter NAME=VALUE ... --cost minimum-time|mayer";
+
+/// In the parent, before any reading: a file that does not state its problem
+/// needs a complete one (a known model with its parameters, a cost); a file
+/// that states its own is not given one on the command line.
+void check_problem(const std::string& path, const detail::raw_reader& reader, const problem_statement& problem)
+{
+    if (reader.states_problem) {
+        if (problem.from_command_line && (!problem.model.empty() || problem.cost || !problem.parameters.empty()))
+            throw_input_error(fmt::format("{}: --model/--parameter/--cost", path),
+                              "them given for a file that states its own model, parameters and cost (format version 1)",
+                              "them only for a MAT or CSV file, which lacks them");
+        return;
+    }
+    if (problem.model.empty())
+        throw_input_error(fmt::format("{}: the model", path),
+                          fmt::format("a {} file ({}), which does not state its model, parameters or cost, and none given",
+                                      reader.format, reader.description),
+                          fmt::format("them from {}", how_to_state_a_problem));
+    if (!problem.cost)
+        throw_input_error(fmt::format("{}: the cost", path), fmt::format("none given ({})", problem.origin),
+                          "--cost minimum-time|mayer, or a case file's \"cost\"");
+    try {
+        (void)make_model(problem.model, problem.parameters);
+    } catch (const input_error& e) {
+        throw input_error(fmt::format("{}: {}: {}; expected them from {}", path, problem.origin, e.what(),
+                                      how_to_state_a_problem));
+    }
+}
+
+/// A file that does not state its problem gets @p problem's, and its knots
+/// (continuous where no kind is given).
+void complete(solution& sol, const detail::raw_reader& reader, const problem_statement& problem)
+{
+    if (reader.states_problem) return;
+    sol.model = problem.model;
+    sol.parameters = problem.parameters;
+    sol.cost = *problem.cost;
+    const std::size_t junctions = sol.phases.empty() ? 0 : sol.phases.size() - 1;
+    if (!problem.knots.empty() && problem.knots.size() != junctions)
+        throw_input_error(fmt::format("{}: {}: the knot kinds", sol.source, problem.origin),
+                          fmt::format("{} kind(s)", problem.knots.size()),
+                          fmt::format("{}, one per junction of the file's {} phase(s)", junctions, sol.phases.size()));
+    sol.knots.assign(junctions, knot{});
+    for (std::size_t k = 0; k < problem.knots.size(); ++k) sol.knots[k].kind = problem.knots[k];
+}
+
+} // namespace
+
+std::string solution_format(const std::string& path)
+{
+    return detail::reader_for(path).format;
+}
+
 solution read_solution_in_process(const std::string& path, const read_limits& limits)
 {
-    solution sol = detail::reader_for(path).read(path, limits);
+    return read_solution_in_process(path, limits, problem_statement{});
+}
+
+solution read_solution_in_process(const std::string& path, const read_limits& limits, const problem_statement& problem)
+{
+    const detail::raw_reader& reader = detail::reader_for(path);
+    check_problem(path, reader, problem);
+    solution sol = reader.read(path, limits, problem);
+    sol.source = path;
+    complete(sol, reader, problem);
     validate_solution(sol);
     return sol;
 }
 
 solution read_solution(const std::string& path, const read_limits& limits)
 {
+    return read_solution(path, limits, problem_statement{});
+}
+
+solution read_solution(const std::string& path, const read_limits& limits, const problem_statement& problem)
+{
     check_readable_file(path);
     const detail::sandbox_limits sandbox{limits.timeout_seconds, limits.memory_bytes, limits.memory_bytes};
-    // NOTE: the child only reads (HDF5 is what may crash or hang); the parent
-    // validates what it decoded, so the rules are applied by the process that
-    // returns the solution, to the very numbers it returns.
+    // NOTE: the child only reads (HDF5 or matio is what may crash or hang); the
+    // parent validates what it decoded, so the rules are applied by the process
+    // that returns the solution, to the very numbers it returns.
     const detail::raw_reader& reader = detail::reader_for(path);
-    auto result = detail::run_sandboxed([&] { return detail::encode_solution(reader.read(path, limits)); }, sandbox);
+    check_problem(path, reader, problem);
+    auto result = detail::run_sandboxed([&] { return detail::encode_solution(reader.read(path, limits, problem)); }, sandbox);
     switch (result.status) {
     case detail::child_result::kind::ok: {
         solution sol;
@@ -562,6 +694,7 @@ solution read_solution(const std::string& path, const read_limits& limits)
             throw input_error(fmt::format("{}: the reader process sent a malformed result ({})", path, e.what()));
         }
         sol.source = path;
+        complete(sol, reader, problem);
         validate_solution(sol);
         return sol;
     }
@@ -572,8 +705,10 @@ solution read_solution(const std::string& path, const read_limits& limits)
         break;
     }
     if (result.payload.size() > max_message_bytes) result.payload.resize(max_message_bytes);
-    throw input_error(fmt::format("{}: HDF5 {} while reading the file; expected a well-formed solution file", path,
-                                  result.payload));
+    // NOTE: named by the library that reads the format, as the HDF5 message always was.
+    const char* library = reader.format == "hdf5" ? "HDF5" : reader.format == "mat" ? "matio" : "the CSV reader";
+    throw input_error(fmt::format("{}: {} {} while reading the file; expected a well-formed solution file", path,
+                                  library, result.payload));
 }
 
 } // namespace ocpaudit

@@ -1,3 +1,12 @@
+add_library(ocpaudit_test_mat_files STATIC mat_files.cpp)
+target_include_directories(ocpaudit_test_mat_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ocpaudit_test_mat_files PUBLIC ocpaudit::core PkgConfig::matio)
+
+# The numbers of a reference solution in the other producers' layouts
+# (fixtures/make_fixtures.sh makes the committed fixtures with it).
+add_executable(ocpaudit_fixture_export fixture_export.cpp)
+target_link_libraries(ocpaudit_fixture_export PRIVATE ocpaudit_test_mat_files ocpaudit::importers fmt::fmt)
+
 add_executable(test_importers
   test_files.cpp
   test_valid_files.cpp
@@ -9,8 +18,9 @@ add_executable(test_importers
 # malformed files), the sandbox and the codec, which have no public header.
 target_include_directories(test_importers PRIVATE ${PROJECT_SOURCE_DIR}/importers/src)
 target_link_libraries(test_importers PRIVATE
-  ocpaudit::importers hdf5::hdf5 fmt::fmt GTest::gmock GTest::gtest_main)
-target_compile_definitions(test_importers PRIVATE OCPAUDIT_SHARED_DIR="${OCPAUDIT_SHARED_DIR}")
+  ocpaudit::importers ocpaudit_test_mat_files hdf5::hdf5 fmt::fmt nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
+target_compile_definitions(test_importers PRIVATE OCPAUDIT_SHARED_DIR="${OCPAUDIT_SHARED_DIR}"
+  OCPAUDIT_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 gtest_discover_tests(test_importers
   TEST_FILTER "-hostile_files.*"
   PROPERTIES TIMEOUT 120 LABELS importers)

@@ -58,6 +58,16 @@ void put_huge_dataset(h5_edit& e, const std::string& path, const std::vector<hsi
     check(dataset.get());
 }
 
+/// An hp mesh on phase 0 (16 nodes): `interval_start_nodes` stored as @p type, `@points` unless empty.
+void put_mesh(h5_edit& e, const std::vector<double>& starts, const std::string& points, hid_t type = H5T_STD_I64LE)
+{
+    e.create_group(p0 + "/mesh");
+    e.put_dataset(p0 + "/mesh/interval_start_nodes", {starts.size()}, starts, type);
+    if (!points.empty()) e.put_string(p0 + "/mesh", "points", points);
+}
+
+const std::string mesh_starts = p0 + "/mesh/interval_start_nodes";
+
 std::vector<malformed_case> malformed_cases()
 {
     using e_t = h5_edit&;
@@ -164,6 +174,35 @@ std::vector<malformed_case> malformed_cases()
          {p0 + "/costates/@names", "'lambda_r,lambda_theta,lambda_u,lambda_v'"}},
         {"multipliers_names_wrong", false, [](e_t e) { e.put_string(p0 + "/control_multipliers", "names", "mu"); },
          {p0 + "/control_multipliers/@names", "found 'mu'"}},
+        // hp mesh (a version 1 addition, /phases/k/mesh).
+        {"mesh_is_dataset", false, [](e_t e) { e.put_dataset(p0 + "/mesh", {2}, {0.0, 8.0}); }, {p0 + "/mesh", "found a dataset, expected a group"}},
+        {"mesh_points_missing", false, [](e_t e) { put_mesh(e, {0, 8}, ""); }, {p0 + "/mesh/@points", "no such attribute", "'lgl', 'lgr'"}},
+        {"mesh_points_unknown", false, [](e_t e) { put_mesh(e, {0, 8}, "chebyshev"); },
+         {p0 + "/mesh/@points", "found 'chebyshev'", "expected 'lgl', 'lgr', 'lg', 'cgl' or 'other'"}},
+        {"mesh_starts_missing", false, [](e_t e) { e.create_group(p0 + "/mesh"); e.put_string(p0 + "/mesh", "points", "lgl"); },
+         {mesh_starts, "found nothing, expected a dataset"}},
+        {"mesh_starts_string", false,
+         [](e_t e) {
+             const detail::hdf5_handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+             check(H5Tset_size(type.get(), 8));
+             e.create_group(p0 + "/mesh");
+             e.put_string(p0 + "/mesh", "points", "lgl");
+             e.put_dataset(mesh_starts, {2}, {}, type.get());
+         },
+         {mesh_starts, "found string", "integers"}},
+        {"mesh_starts_rank_2", false, [](e_t e) { put_mesh(e, {0, 8}, "lgl"); e.put_dataset(mesh_starts, {1, 2}, {0, 8}, H5T_STD_I64LE); },
+         {mesh_starts, "found rank 2 (1,2)", "expected rank 1 (K) integers"}},
+        {"mesh_starts_empty", false, [](e_t e) { put_mesh(e, {}, "lgl"); }, {mesh_starts, "found (0)", "at least one interval start"}},
+        {"mesh_first_not_0", false, [](e_t e) { put_mesh(e, {3, 8}, "lgl"); }, {mesh_starts + "[0]", "found 3", "expected 0"}},
+        {"mesh_not_increasing", false, [](e_t e) { put_mesh(e, {0, 8, 8}, "lgr"); },
+         {mesh_starts + "[2]", "found 8 after 8", "strictly increasing"}},
+        {"mesh_start_at_last_node", false, [](e_t e) { put_mesh(e, {0, 7, 15}, "lgl"); },
+         {mesh_starts + "[2]", "found 15", "expected below 15 (N - 1 for 16 nodes"}},
+        {"mesh_start_fractional", false, [](e_t e) { put_mesh(e, {0, 7.5}, "lgl", H5T_IEEE_F64LE); },
+         {mesh_starts + "[1]", "found 7.5", "a whole node index"}},
+        {"mesh_starts_declared_1e9", false,
+         [](e_t e) { put_mesh(e, {0}, "lgl"); put_huge_dataset(e, mesh_starts, {1'000'000'000}); },
+         {mesh_starts, "found (1000000000)", "at most 1000000 entries"}},
         // Knots.
         {"knots_missing", true, [](e_t e) { e.remove("/knots"); }, {"/knots", "found nothing", "1 knot group(s)"}},
         {"knots_too_many", true, [](e_t e) { e.create_group("/knots/1"); e.put_string("/knots/1", "kind", "stay"); },
@@ -257,7 +296,7 @@ TEST_P(malformed_file, is_refused_naming_the_file_and_the_piece)
     RecordProperty("message", message);
     EXPECT_THAT(message, StartsWith(path + ": "));
     for (const auto& piece : c.pieces) EXPECT_THAT(message, HasSubstr(piece));
-    if (r.read == &read_solution_in_process) {
+    if (std::string(r.name) == "in_process") {
         EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0) << "an HDF5 object left open on the error path";
     }
 }
@@ -295,11 +334,26 @@ TEST_P(unreadable_file, text_file_is_refused)
     const auto path = dir.file("solution.h5");
     std::FILE* f = std::fopen(path.c_str(), "w");
     ASSERT_NE(f, nullptr);
-    std::fputs("time,r,theta\n0,1,0\n", f);
+    std::fputs("t;r;theta\n0;1;0\n", f);
     std::fclose(f);
     const auto message = input_error_message([&] { (void)GetParam().read(path, read_limits{}); });
     EXPECT_THAT(message, StartsWith(path + ": "));
     EXPECT_THAT(message, HasSubstr("without an HDF5 signature"));
+}
+
+TEST_P(unreadable_file, a_csv_file_named_h5_is_read_as_csv_by_its_signature)
+{
+    // The format is the file's signature (a header row naming `time`), never
+    // its name: a CSV file states no model, so without one it is refused so.
+    const temp_dir dir;
+    const auto path = dir.file("solution.h5");
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("time,r,theta\n0,1,0\n", f);
+    std::fclose(f);
+    const auto message = input_error_message([&] { (void)GetParam().read(path, read_limits{}); });
+    EXPECT_THAT(message, StartsWith(path + ": the model: found a csv file"));
+    EXPECT_THAT(message, HasSubstr("expected them from --case CASE.json, or --model ID"));
 }
 
 TEST_P(unreadable_file, truncated_hdf5_file_is_refused)

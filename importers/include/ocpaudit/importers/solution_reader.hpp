@@ -20,7 +20,10 @@
 #include "ocpaudit/core/solution.hpp"
 
 #include <cstddef>
+#include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace ocpaudit {
 
@@ -32,6 +35,23 @@ struct read_limits {
     long max_phases = 10'000;
     double timeout_seconds = 20.0;   ///< wall clock for the child
     std::size_t memory_bytes = std::size_t{2} << 30; ///< RLIMIT_AS of the child
+};
+
+/// What a file that does not state its problem (MAT-files of GPOPS-II and DIDO,
+/// CSV) is read and audited against: the model, its parameters and the cost,
+/// from a case file (--case) or the command line (--model, --parameter, --cost),
+/// and the knot kinds between its phases (continuous where not given). A format
+/// version 1 file states all of it itself and is read without it.
+struct problem_statement {
+    std::string model;                          ///< empty: not given
+    std::map<std::string, double> parameters;
+    std::optional<cost_kind> cost;
+    std::vector<knot_kind> knots;               ///< empty: every knot continuous
+    /// Where it came from, for messages, e.g. "--case earth_mars_flyby/case.json".
+    std::string origin;
+    /// Given by --model / --parameter / --cost: then refused for a file that
+    /// states its own problem, rather than silently not used.
+    bool from_command_line = false;
 };
 
 /// Sandboxed read, then validate_solution: the result, or input_error
@@ -46,6 +66,14 @@ struct read_limits {
 /// @throws input_error for every defect of the file (docs/solution-format.md lists them);
 ///         std::system_error when no pipe or child process can be made.
 [[nodiscard]] solution read_solution(const std::string& path, const read_limits& limits = {});
+/// The same for any registered format (HDF5 version 1, MAT, CSV: recognised by
+/// its signature, never its name); a file that does not state its problem gets
+/// @p problem's model, parameters, cost and knot kinds.
+/// @throws input_error as above, and naming what is missing when such a file is
+///         read without a model or cost ("... expected --case CASE.json, or
+///         --model ID --parameter NAME=VALUE ... --cost minimum-time|mayer").
+[[nodiscard]] solution read_solution(const std::string& path, const read_limits& limits,
+                                     const problem_statement& problem);
 
 /// Unguarded read in this process, then validate_solution: same checks and
 /// messages as read_solution,
@@ -55,5 +83,12 @@ struct read_limits {
 /// program wrote itself; read_solution for everything else.
 /// timeout_seconds and memory_bytes of @p limits are not used here.
 [[nodiscard]] solution read_solution_in_process(const std::string& path, const read_limits& limits = {});
+[[nodiscard]] solution read_solution_in_process(const std::string& path, const read_limits& limits,
+                                                const problem_statement& problem);
+
+/// The registered format of the file at @p path by its signature ("hdf5",
+/// "mat", "csv"); "hdf5" (the default, whose reader names the defect) when no
+/// reader recognises it.
+[[nodiscard]] std::string solution_format(const std::string& path);
 
 } // namespace ocpaudit
