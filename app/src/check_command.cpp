@@ -146,7 +146,11 @@ std::vector<report_output> report_outputs(const check_options& o, bool strict)
 CLI::App* add_check_command(CLI::App& app, check_options& o)
 {
     CLI::App* c = app.add_subcommand("check", "Audit one solution file (format version 1, docs/solution-format.md).");
-    c->add_option("FILE", o.file, "Solution file (HDF5).")->required();
+    c->add_option("FILE", o.file,
+                  "Solution file: HDF5 format version 1, a MAT-file of GPOPS-II or DIDO, or CSV (recognised by its "
+                  "signature, not its name; MAT and CSV take the model, parameters and cost from --case or "
+                  "--model/--parameter/--cost).")
+        ->required();
     c->add_option("--json", o.json_out, "Also write the machine-readable report to this file.");
     c->add_option("--report", o.reports, report_help());
     c->add_option("--case", o.case_file,
@@ -177,7 +181,7 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
         ->check(CLI::Range(0, 10000));
     c->add_option("--threshold", o.thresholds, threshold_help());
     c->add_option("--read-timeout", o.read_timeout,
-                  "Seconds the sandboxed HDF5 reader may take before the file is refused.")
+                  "Seconds the sandboxed reader (HDF5, matio, CSV) may take before the file is refused.")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     c->add_option("--max-nodes", o.max_nodes,
@@ -185,6 +189,7 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
                   "global interpolants cost O(N) per evaluation and O(N^2) to build).")
         ->capture_default_str()
         ->check(CLI::Range(2L, 1'000'000L));
+    add_problem_options(*c, o.problem);
     return c;
 }
 
@@ -204,7 +209,7 @@ int run_check(const check_options& o)
         read_limits limits;
         limits.timeout_seconds = o.read_timeout;
         limits.max_nodes = o.max_nodes;
-        const solution sol = read_solution(o.file, limits);
+        const solution sol = read_solution(o.file, limits, make_problem(o.problem, the_case ? &*the_case : nullptr, o.case_file));
         const auto m = make_model(sol.model, sol.parameters);
         audit_document doc = audit(sol, *m, the_case ? &*the_case : nullptr, settings);
         doc.provenance = provenance;

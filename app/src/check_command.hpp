@@ -1,6 +1,8 @@
 #pragma once
 // `ocpaudit check`: options as plain data, and the run that turns them into an exit status.
 
+#include "problem_options.hpp"
+
 #include "ocpaudit/checks/audit_settings.hpp"
 
 #include <CLI/CLI.hpp>
@@ -30,6 +32,7 @@ struct check_options {
     /// O(N^2) to set up, so a file of 10^6 nodes would not hang the reader but the
     /// audit; 5000 is ten times the largest pseudospectral phase in common use.
     long max_nodes = 5000;
+    problem_options problem; ///< for a MAT or CSV file
 };
 
 /// Adds the `check` subcommand and its options to @p app.

@@ -1,4 +1,5 @@
 #include "check_command.hpp"
+#include "convert_command.hpp"
 #include "ocpaudit/core/command_line.hpp"
 #include "ocpaudit/version.hpp"
 
@@ -15,7 +16,10 @@ int main(int argc, char** argv)
     app.require_subcommand(1);
     ocpaudit::app::check_options options;
     CLI::App* check = ocpaudit::app::add_check_command(app, options);
+    ocpaudit::app::convert_options convert_options;
+    CLI::App* convert = ocpaudit::app::add_convert_command(app, convert_options);
     if (const auto stop = ocpaudit::parse_command_line(app, argc, argv)) return *stop;
     if (check->parsed()) return ocpaudit::app::run_check(options);
+    if (convert->parsed()) return ocpaudit::app::run_convert(convert_options);
     return 2;
 }

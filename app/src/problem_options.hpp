@@ -1,0 +1,32 @@
+#pragma once
+// What a MAT or CSV file lacks (model, parameters, cost, knot kinds), from the
+// case file or the command line: options shared by `check` and `convert`.
+
+#include "ocpaudit/cases/case_definition.hpp"
+#include "ocpaudit/importers/solution_reader.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ocpaudit::app {
+
+struct problem_options {
+    std::string model;
+    std::vector<std::string> parameters; ///< NAME=VALUE
+    std::string cost;
+    std::vector<std::string> knots;      ///< one kind per junction
+};
+
+/// Adds --model, --parameter, --cost and --knots to @p command.
+void add_problem_options(CLI::App& command, problem_options& options);
+
+/// The case's model, parameters and cost, each replaced by the command line's
+/// where given; the knot kinds from --knots.
+/// @throws input_error for a malformed --parameter or an unknown --cost or knot kind.
+[[nodiscard]] problem_statement make_problem(const problem_options& options, const case_definition* the_case,
+                                             const std::string& case_file);
+
+} // namespace ocpaudit::app
