@@ -13,7 +13,8 @@ add_executable(test_importers
   test_malformed_files.cpp
   test_sandbox.cpp
   test_hostile_files.cpp
-  test_reader_registry.cpp)
+  test_reader_registry.cpp
+  test_other_formats.cpp)
 # NOTE: the tests reach into importers/src for the RAII HDF5 handle (to write
 # malformed files), the sandbox and the codec, which have no public header.
 target_include_directories(test_importers PRIVATE ${PROJECT_SOURCE_DIR}/importers/src)
