@@ -11,3 +11,10 @@ target_link_libraries(test_cli_mission PRIVATE ocpaudit::importers ocpaudit::mis
 target_compile_definitions(test_cli_mission PRIVATE OCPAUDIT_EXE="$<TARGET_FILE:ocpaudit>")
 add_dependencies(test_cli_mission ocpaudit)
 gtest_discover_tests(test_cli_mission PROPERTIES TIMEOUT 120)
+
+add_executable(test_cli_formats test_cli_formats.cpp)
+target_link_libraries(test_cli_formats PRIVATE ocpaudit::importers nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_cli_formats PRIVATE OCPAUDIT_EXE="$<TARGET_FILE:ocpaudit>"
+  OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_formats ocpaudit)
+gtest_discover_tests(test_cli_formats PROPERTIES TIMEOUT 120 LABELS formats)
