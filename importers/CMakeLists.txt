@@ -2,6 +2,7 @@
 # ships a pkg-config file, no CMake package.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(matio REQUIRED IMPORTED_TARGET GLOBAL matio)
+find_package(ZLIB REQUIRED)
 
 add_library(ocpaudit_importers
   src/hdf5_handle.cpp
@@ -18,4 +19,4 @@ target_include_directories(ocpaudit_importers
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ocpaudit_importers
   PUBLIC ocpaudit::core
-  PRIVATE hdf5::hdf5 PkgConfig::matio fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE hdf5::hdf5 PkgConfig::matio ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json)

@@ -30,11 +30,15 @@
 #include <fmt/ranges.h>
 
 #include <matio.h>
+#include <zlib.h>
 
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <cstring>
 #include <memory>
 #include <optional>
@@ -102,6 +106,95 @@ std::vector<std::string> field_names(const matvar_t* v)
     return names;
 }
 
+/// The first @p n bytes of the file, or "" when it is shorter.
+std::string head_of(const std::string& path, std::size_t n)
+{
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return {};
+    std::string head(n, '\0');
+    const auto got = ::pread(fd, head.data(), n, 0);
+    ::close(fd);
+    return got == static_cast<ssize_t>(n) ? head : std::string();
+}
+
+// NOTE: a MAT-file of version 5 to 7.3 opens with a 116-byte text header
+// "MATLAB 5.0 MAT-file" or "MATLAB 7.3 MAT-file" (MathWorks, "MAT-File
+// Format", level 5; a 7.3 file is HDF5 behind this 512-byte user block).
+// Version 4 files have no signature and are not read.
+bool is_level5(const std::string& path) { return head_of(path, 128).rfind("MATLAB 5.0 MAT-file", 0) == 0; }
+bool is_v73(const std::string& path) { return head_of(path, 128).rfind("MATLAB 7.3 MAT-file", 0) == 0; }
+
+constexpr std::uint32_t mi_compressed = 15;
+
+/// The zlib stream of a compressed element (what save -v7 writes) must inflate
+/// to its end with its Adler-32 checksum right. NOTE: matio stops inflating
+/// once it has the bytes it wants and never reaches the checksum, so a damaged
+/// stream would otherwise give whatever numbers it inflates to.
+void check_zlib_stream(const std::string& path, std::ifstream& in, std::uint64_t bytes, std::size_t element,
+                       std::uint64_t at)
+{
+    z_stream z{};
+    if (inflateInit(&z) != Z_OK) throw std::runtime_error("zlib: inflateInit failed");
+    const std::unique_ptr<z_stream, int (*)(z_stream*)> owner(&z, inflateEnd);
+    std::vector<unsigned char> input(64 * 1024), output(256 * 1024);
+    int status = Z_OK;
+    while (bytes > 0 && status == Z_OK) {
+        const auto chunk = static_cast<std::size_t>(std::min<std::uint64_t>(bytes, input.size()));
+        if (!in.read(reinterpret_cast<char*>(input.data()), static_cast<std::streamsize>(chunk))) break;
+        bytes -= chunk;
+        z.next_in = input.data();
+        z.avail_in = static_cast<uInt>(chunk);
+        do {
+            z.next_out = output.data();
+            z.avail_out = static_cast<uInt>(output.size());
+            status = inflate(&z, Z_NO_FLUSH);
+        } while (status == Z_OK && z.avail_out == 0);
+        if (status == Z_BUF_ERROR) status = Z_OK; // NOTE: only "needs more input" here.
+    }
+    if (status != Z_STREAM_END || bytes > 0 || z.avail_in > 0)
+        throw_input_error(path,
+                          fmt::format("compressed element {} (at byte {}) whose zlib stream {}", element, at,
+                                      status == Z_DATA_ERROR ? fmt::format("is damaged ({})", z.msg != nullptr ? z.msg : "data error")
+                                      : status == Z_STREAM_END ? std::string("ends before the element")
+                                                               : std::string("does not end (is it truncated?)")),
+                          "a complete, undamaged MAT-file");
+}
+
+/// A level 5 MAT-file (versions 5 to 7) whose top-level elements all end
+/// within the file: each is a tag (type, byte count) and its bytes, from byte
+/// 128 on (MathWorks, "MAT-File Format", Data Element Format). Read with plain
+/// I/O, because matio reads a truncated element's data short without saying so.
+/// @throws input_error naming the element that runs past the end.
+void check_level5_complete(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(0, std::ios::end);
+    const auto size = static_cast<std::uint64_t>(in.tellg());
+    char endian[2] = {};
+    in.seekg(126);
+    in.read(endian, 2);
+    const bool swap = endian[0] == 'M' && endian[1] == 'I';
+    const auto word = [&](const unsigned char* b) {
+        return swap ? (std::uint32_t{b[0]} << 24) | (std::uint32_t{b[1]} << 16) | (std::uint32_t{b[2]} << 8) | b[3]
+                    : (std::uint32_t{b[3]} << 24) | (std::uint32_t{b[2]} << 16) | (std::uint32_t{b[1]} << 8) | b[0];
+    };
+    std::uint64_t at = 128;
+    for (std::size_t element = 1; at < size; ++element) {
+        unsigned char tag[8] = {};
+        in.seekg(static_cast<std::streamoff>(at));
+        if (size - at < 8 || !in.read(reinterpret_cast<char*>(tag), 8))
+            throw_input_error(path, fmt::format("{} byte(s) after element {}, too few for a tag", size - at, element - 1),
+                              "a complete MAT-file (is it truncated?)");
+        const std::uint64_t bytes = word(tag + 4);
+        if (bytes > size - at - 8)
+            throw_input_error(path, fmt::format("top-level element {} (at byte {}) declaring {} bytes where {} remain",
+                                                element, at, bytes, size - at - 8),
+                              "a complete MAT-file (is it truncated?)");
+        if (word(tag) == mi_compressed) check_zlib_stream(path, in, bytes, element, at);
+        at += 8 + bytes;
+    }
+}
+
 class mat_file {
 public:
     mat_file(std::string path, const read_limits& limits, const problem_statement& problem)
@@ -112,6 +205,7 @@ public:
     solution read()
     {
         Mat_LogInitFunc("ocpaudit", quiet_log);
+        if (is_level5(m_path)) check_level5_complete(m_path);
         m_mat.reset(Mat_Open(m_path.c_str(), MAT_ACC_RDONLY));
         if (!m_mat) throw_input_error(m_path, "a file matio cannot open", "a MAT-file of version 5, 6, 7 or 7.3");
         const auto version = Mat_GetVersion(m_mat.get());
@@ -126,7 +220,7 @@ public:
         } else if (has("primal")) {
             read_dido(sol);
         } else {
-            throw_input_error(m_path, names.empty() ? std::string("no variables")
+            throw_input_error(m_path, names.empty() ? std::string("no variables matio can read (a damaged or truncated file?)")
                                                     : fmt::format("the variables {}", fmt::join(names, ", ")),
                               "GPOPS-II's 'output' (output.result.solution.phase(p).time, .state, .control) or "
                               "DIDO's 'primal' (primal.nodes, primal.states, primal.controls)");
@@ -215,9 +309,14 @@ private:
             fail(piece, fmt::format("{} ({})", class_name(v->class_type), dims_text(v)),
                  fmt::format("a struct with a field '{}'", name));
         matvar_t* f = Mat_VarGetStructFieldByName(v, name, index);
-        if (f == nullptr && required)
-            fail(fmt::format("{}.{}", piece, name), fmt::format("nothing (the fields: {})", fmt::join(field_names(v), ", ")),
+        if (f == nullptr && required) {
+            const auto names = field_names(v);
+            const bool listed = std::find(names.begin(), names.end(), name) != names.end();
+            fail(fmt::format("{}.{}", piece, name),
+                 listed ? std::string("a field matio could not read (a damaged or truncated file?)")
+                        : fmt::format("nothing (the fields: {})", fmt::join(names, ", ")),
                  expected);
+        }
         return f;
     }
 
@@ -417,19 +516,7 @@ private:
 
 bool recognises_mat(const std::string& path)
 {
-    // NOTE: a MAT-file of version 5 to 7.3 opens with a 116-byte text header
-    // "MATLAB 5.0 MAT-file" or "MATLAB 7.3 MAT-file" (MathWorks, "MAT-File
-    // Format", level 5; a 7.3 file is HDF5 behind this 512-byte user block).
-    // Version 4 files have no signature and are not read.
-    static constexpr char v5[] = "MATLAB 5.0 MAT-file";
-    static constexpr char v73[] = "MATLAB 7.3 MAT-file";
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return false;
-    char head[128] = {};
-    const auto got = ::pread(fd, head, sizeof head, 0);
-    ::close(fd);
-    if (got != static_cast<ssize_t>(sizeof head)) return false;
-    return std::memcmp(head, v5, sizeof v5 - 1) == 0 || std::memcmp(head, v73, sizeof v73 - 1) == 0;
+    return is_level5(path) || is_v73(path);
 }
 
 solution read_mat(const std::string& path, const read_limits& limits, const problem_statement& problem)

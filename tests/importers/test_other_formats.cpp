@@ -11,12 +11,14 @@
 #include "raw_readers.hpp"
 #include "test_files.hpp"
 
+#include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/importers/solution_reader.hpp"
 
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -365,6 +367,90 @@ TEST_P(other_format_input, csv_columns_in_any_order_blank_lines_and_crlf)
 
 INSTANTIATE_TEST_SUITE_P(both_readers, other_format_input, ::testing::ValuesIn(both_readers()),
                          [](const auto& info) { return std::string(info.param.name); });
+
+} // namespace
+} // namespace ocpaudit::test
+
+namespace ocpaudit::test {
+namespace {
+
+std::string bytes_of(const fs::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(other_formats_hostile, damaged_mat_files_are_input_errors_of_the_sandboxed_reader)
+{
+    // matio, like HDF5, may crash or hang on a damaged file; read_solution runs
+    // it in the sandboxed child, so every damage ends as an input_error naming
+    // the file (a clean refusal, a crash or a timeout), never a crash here.
+    const temp_dir dir;
+    read_limits limits;
+    limits.timeout_seconds = 5;
+    for (const char* name : {"flyby_40_gpops_v6.mat", "flyby_40_dido_v7.mat", "flyby_40_gpops_v73.mat"}) {
+        const auto original = bytes_of(fixtures / name);
+        // Truncated anywhere: always refused (matio alone reads a cut element short).
+        for (std::size_t cut = 128; cut < original.size(); cut += original.size() / 7) {
+            const auto path = dir.file(fmt::format("cut_{}_{}", cut, name));
+            write_text(path, original.substr(0, cut));
+            EXPECT_THAT(input_error_message([&] { (void)read_solution(path, limits, sail_problem()); }), StartsWith(path + ": "));
+        }
+        std::vector<std::string> damaged;
+        for (std::size_t at = 136; at < original.size(); at += original.size() / 11) {
+            auto flipped = original;
+            for (std::size_t i = at; i < std::min(at + 8, flipped.size()); ++i) flipped[i] = static_cast<char>(~flipped[i]);
+            damaged.push_back(std::move(flipped));
+        }
+        for (std::size_t i = 0; i < damaged.size(); ++i) {
+            const auto path = dir.file(fmt::format("damaged_{}_{}", i, name));
+            write_text(path, damaged[i]);
+            // NOTE: a compressed (-v7) element carries zlib's Adler-32 checksum,
+            // so any damage is found; in an uncompressed one a flipped byte
+            // inside a number's data reads as another number.
+            if (std::string(name).find("_v7.") != std::string::npos) {
+                EXPECT_THAT(input_error_message([&] { (void)read_solution(path, limits, sail_problem()); }),
+                            StartsWith(path + ": found compressed element 1 (at byte 128) whose zlib stream is damaged"));
+                continue;
+            }
+            try {
+                const auto sol = read_solution(path, limits, sail_problem());
+                EXPECT_EQ(sol.phases.size(), 1U) << path;
+            } catch (const input_error& e) {
+                EXPECT_THAT(std::string(e.what()), StartsWith(path + ": ")) << e.what();
+            }
+        }
+    }
+}
+
+TEST(other_formats_hostile, a_v73_mat_file_declaring_1e9_nodes_is_refused_before_reading)
+{
+    // matio's v7.3 file is HDF5: replace primal.nodes by a chunked dataset of
+    // MATLAB size 1 x 10^9 (HDF5 (10^9, 1)) that is declared but never written.
+    const temp_dir dir;
+    const auto path = dir.file("huge73.mat");
+    fs::copy_file(fixtures / "flyby_40_dido_v73.mat", path);
+    {
+        h5_edit e(path);
+        e.remove("/primal/nodes");
+        const hsize_t dims[2] = {1'000'000'000, 1};
+        const hsize_t chunk[2] = {1024, 1};
+        const detail::hdf5_handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+        const detail::hdf5_handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+        ASSERT_GE(H5Pset_chunk(dcpl.get(), 2, chunk), 0);
+        const detail::hdf5_handle d(H5Dcreate2(e.file(), "/primal/nodes", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
+                                               dcpl.get(), H5P_DEFAULT), H5Dclose);
+        ASSERT_TRUE(d.valid());
+        const detail::hdf5_handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(type.get(), 6);
+        const detail::hdf5_handle scalar(H5Screate(H5S_SCALAR), H5Sclose);
+        const detail::hdf5_handle a(H5Acreate2(d.get(), "MATLAB_class", type.get(), scalar.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+        ASSERT_GE(H5Awrite(a.get(), type.get(), "double"), 0);
+    }
+    const auto message = input_error_message([&] { (void)read_solution(path, {}, sail_problem()); });
+    EXPECT_THAT(message, AllOf(StartsWith(path + ": primal.nodes: found (1,1000000000)"),
+                               HasSubstr("expected at most 1000000 in each dimension (read_limits::max_nodes)")));
+}
 
 } // namespace
 } // namespace ocpaudit::test
