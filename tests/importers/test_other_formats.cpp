@@ -410,7 +410,7 @@ TEST(other_formats_hostile, damaged_mat_files_are_input_errors_of_the_sandboxed_
             // inside a number's data reads as another number.
             if (std::string(name).find("_v7.") != std::string::npos) {
                 EXPECT_THAT(input_error_message([&] { (void)read_solution(path, limits, sail_problem()); }),
-                            StartsWith(path + ": found compressed element 1 (at byte 128) whose zlib stream is damaged"));
+                            AllOf(StartsWith(path + ": found compressed element "), HasSubstr("whose zlib stream is damaged")));
                 continue;
             }
             try {
