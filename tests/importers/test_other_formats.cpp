@@ -294,6 +294,40 @@ TEST_P(other_format_input, gpops_mesh_becomes_lgr_intervals)
     EXPECT_THAT(message(path), StartsWith(path + ": output.result.setup.mesh.phase(1).colpoints(2): found 0.5, expected a whole number"));
 }
 
+TEST_P(other_format_input, gpops_mesh_from_the_last_mesh_history_entry)
+{
+    // Without output.result.setup.mesh, the mesh of output.meshhistory(end).
+    const auto path = m_dir.file("history.mat");
+    const auto sol = one_phase_solution();
+    auto output = gpops_output(sol);
+    const auto history_entry = [](const std::vector<double>& colpoints) {
+        Eigen::RowVectorXd points(static_cast<Eigen::Index>(colpoints.size()));
+        for (std::size_t j = 0; j < colpoints.size(); ++j) points(static_cast<Eigen::Index>(j)) = colpoints[j];
+        auto phase = mat_struct("phase", 1, {"colpoints", "fraction"});
+        mat_set(phase.get(), "colpoints", 0, mat_double("colpoints", points));
+        mat_set(phase.get(), "fraction", 0,
+                mat_double("fraction", Eigen::RowVectorXd::Constant(points.size(), 1.0 / static_cast<double>(points.size()))));
+        auto mesh = mat_struct("mesh", 1, {"phase"});
+        mat_set(mesh.get(), "phase", 0, std::move(phase));
+        return mesh;
+    };
+    auto history = mat_struct("meshhistory", 2, {"mesh"});
+    mat_set(history.get(), "mesh", 0, history_entry({15}));
+    mat_set(history.get(), "mesh", 1, history_entry({5, 5, 5}));
+    // output gets a second field: rebuild it with both.
+    auto with_history = mat_struct("output", 1, {"result", "meshhistory"});
+    mat_set(with_history.get(), "result", 0,
+            mat_var(Mat_VarDuplicate(Mat_VarGetStructFieldByName(output.get(), "result", 0), 1)));
+    mat_set(with_history.get(), "meshhistory", 0, std::move(history));
+    for (const auto version : {MAT_FT_MAT5, MAT_FT_MAT73}) {
+        write_mat(path, version, {with_history.get()});
+        const auto back = read_solution(path, {}, sail_problem());
+        ASSERT_TRUE(back.phases[0].mesh.has_value());
+        EXPECT_EQ(back.phases[0].mesh->interval_start_nodes, (std::vector<Eigen::Index>{0, 5, 10}))
+            << "the last entry's mesh, not the first's";
+    }
+}
+
 TEST_P(other_format_input, csv_ragged_row)
 {
     const auto path = m_dir.file("ragged.csv");
