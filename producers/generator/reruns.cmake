@@ -18,6 +18,8 @@ set(ocpaudit_reproduction_tolerance 1e-9)
 set(ocpaudit_references
   "earth-mars-flyby|16|earth_mars_flyby/flyby_16.h5"
   "earth-mars-flyby|40|earth_mars_flyby/flyby_40.h5"
+  "earth-mars-flyby|8|earth_mars_flyby/flyby_hp_10x8_lgl.h5|--mesh 10 --points lgl"
+  "earth-mars-flyby|8|earth_mars_flyby/flyby_hp_10x8_lgr.h5|--mesh 10 --points lgr"
   "earth-mars-rendezvous|40|earth_mars_rendezvous/rendezvous_40.h5"
   "earth-mars-rendezvous|60|earth_mars_rendezvous/rendezvous_60.h5"
   "earth-mars-rendezvous|8|earth_mars_rendezvous/rendezvous_hp_10x8_lgl.h5|--mesh 10 --points lgl"
