@@ -18,11 +18,11 @@
 namespace ocpaudit {
 
 enum class interpolant_kind {
-    lagrange,     ///< barycentric Lagrange over all the phase's nodes (the pseudospectral representation)
+    lagrange,     ///< barycentric Lagrange per interval of the phase's representation (phase_polynomial)
     linear,       ///< piecewise linear
     pchip,        ///< Boost.Math pchip (monotone piecewise cubic Hermite)
     cubic_spline, ///< C2 cubic spline: slopes from the continuity system, evaluated by Boost.Math cubic_hermite
-    steering      ///< Lagrange-interpolated costates fed to the model's optimal_control(x, lambda)
+    steering      ///< costates interpolated as lagrange does, fed to the model's optimal_control(x, lambda)
 };
 
 [[nodiscard]] const char* to_string(interpolant_kind kind);
