@@ -100,9 +100,8 @@ Eigen::VectorXd compute_interval_nodes(mesh_points points, int n);
 Eigen::VectorXd interval_nodes(mesh_points points, int n)
 {
     if (n < 2) throw std::invalid_argument("interval_nodes: n must be >= 2");
-    // NOTE: every recognition computes the sets it compares with (Newton, O(n^2)
-    // each), and an audit recognises each phase once per interpolant it builds;
-    // the sets are fixed numbers, so each thread keeps the ones it has made.
+    // NOTE: the sets are fixed numbers (Newton, O(n^2) each): each thread keeps
+    // the ones it has made, for callers that build many meshes (mesh_times).
     thread_local std::map<std::pair<mesh_points, int>, Eigen::VectorXd> made;
     const auto key = std::make_pair(points, n);
     if (const auto it = made.find(key); it != made.end()) return it->second;
