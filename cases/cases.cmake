@@ -16,28 +16,28 @@
 # event) not listed as failing or inconclusive passed, so a CLI that ignores
 # --case cannot match.
 set(ocpaudit_corrupted_variants
-  "earth_mars_flyby|flyby_40.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
+  "earth_mars_flyby|flyby_40.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint|"
   "earth_mars_flyby|flyby_40.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
   "earth_mars_flyby|flyby_40.h5|wrong-beta|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,adjoint,case_parameters,event:r_f:propagated|"
   "earth_mars_flyby|flyby_40.h5|time-stretch-1pct|1|feasibility,adjoint,event:r_f:propagated|"
-  "earth_mars_flyby|flyby_40.h5|costate-flip|1|hamiltonian_zero,hamiltonian_file,second_order,steering_law,adjoint,event:r_f:propagated|"
-  "earth_mars_flyby|flyby_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
-  "earth_mars_rendezvous|rendezvous_40.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
+  "earth_mars_flyby|flyby_40.h5|costate-flip|1|hamiltonian_zero,hamiltonian_file,second_order,steering_law|"
+  "earth_mars_flyby|flyby_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint|"
+  "earth_mars_rendezvous|rendezvous_40.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,event:r_f:propagated,event:u_f:propagated|"
   "earth_mars_rendezvous|rendezvous_40.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
   "earth_mars_rendezvous|rendezvous_40.h5|wrong-beta|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,adjoint,case_parameters,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
   "earth_mars_rendezvous|rendezvous_40.h5|time-stretch-1pct|1|feasibility,adjoint,event:r_f:propagated,event:v_f:propagated|"
   "earth_mars_rendezvous|rendezvous_40.h5|costate-flip|1|feasibility,hamiltonian_zero,hamiltonian_file,second_order,steering_law,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
-  "earth_mars_rendezvous|rendezvous_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
+  "earth_mars_rendezvous|rendezvous_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
   "earth_mars_rendezvous|rendezvous_hp_10x8_lgl.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
-  "earth_mars_rendezvous|rendezvous_hp_10x8_lgl.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
+  "earth_mars_rendezvous|rendezvous_hp_10x8_lgl.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint|"
   "earth_mars_rendezvous|rendezvous_hp_10x8_lgr.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
-  "earth_mars_rendezvous|rendezvous_hp_10x8_lgr.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
-  "mars_earth_rendezvous|rendezvous_40.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
+  "earth_mars_rendezvous|rendezvous_hp_10x8_lgr.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint|"
+  "mars_earth_rendezvous|rendezvous_40.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
   "mars_earth_rendezvous|rendezvous_40.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
   "mars_earth_rendezvous|rendezvous_40.h5|wrong-beta|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,adjoint,case_parameters,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
   "mars_earth_rendezvous|rendezvous_40.h5|time-stretch-1pct|1|feasibility,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
   "mars_earth_rendezvous|rendezvous_40.h5|costate-flip|1|feasibility,hamiltonian_zero,hamiltonian_file,second_order,steering_law,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
-  "mars_earth_rendezvous|rendezvous_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law|"
+  "mars_earth_rendezvous|rendezvous_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
 )
 
 # Seconds a single ocpaudit run may take (six integrators, five interpolants).

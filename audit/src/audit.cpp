@@ -98,8 +98,9 @@ audit_document audit(const solution& sol, const model& m, const case_definition*
 {
     audit_report report = run_audit(sol, m, settings);
     std::vector<check_result> checks = std::move(report.checks);
-    // NOTE: the mission audit reconstructs controls with the verdict's interpolant,
-    // which reads the costates when it steers: the reconstructed ones, if any.
+    // NOTE: the mission audit reconstructs each phase's controls with the
+    // interpolant that witnessed its feasibility (report.flown), which reads the
+    // costates when it steers: the reconstructed ones, if any.
     const solution& checked = report.with_reconstructed_costates ? *report.with_reconstructed_costates : sol;
 
     // Knots, swingbys and the chained propagation: for every multi-phase
@@ -108,7 +109,7 @@ audit_document audit(const solution& sol, const model& m, const case_definition*
     if (sol.phases.size() > 1 || (the_case && the_case->has_mission_section)) {
         mission_settings mission_of_case = the_case ? the_case->mission : default_mission_settings();
         if (the_case) mission_of_case.event_knots = knots_named_by_events(*the_case, checked);
-        mission = run_mission_audit(checked, m, settings.integrators.front(), report.interpolant, mission_of_case,
+        mission = run_mission_audit(checked, m, settings.integrators.front(), report.flown, mission_of_case,
                                     settings.thresholds.feasibility);
         checks.insert(checks.end(), mission->checks.begin(), mission->checks.end());
     }

@@ -9,8 +9,8 @@ namespace ocpaudit {
 
 using namespace detail;
 
-check_result check_adjoint(const solution& sol, const model& m, interpolant_kind kind, const integrator& integ,
-                           double threshold)
+check_result check_adjoint(const solution& sol, const model& m, const std::vector<interpolant_kind>& kinds,
+                           const integrator& integ, double threshold)
 {
     const char* name = "adjoint";
     const char* unit = "relative to max |lambda_file|";
@@ -21,6 +21,7 @@ check_result check_adjoint(const solution& sol, const model& m, interpolant_kind
     int worst_component = 0;
     for (std::size_t p = 0; p < sol.phases.size(); ++p) {
         const auto& ph = sol.phases[p];
+        const interpolant_kind kind = kinds.at(p);
         const auto controls = make_control_interpolant(kind, ph, m);
         const std::vector<double> bounds = restart_step_bounds(sol, p, integ.settings());
         const phase_propagation prop = propagate_with_adjoint(m, ph, *controls, integ, bounds);
@@ -38,8 +39,9 @@ check_result check_adjoint(const solution& sol, const model& m, interpolant_kind
     return {name, judge_at_most(worst.value, threshold), worst.value, threshold, unit,
             fmt::format("phase {}, node {}, {}", worst.phase, worst.node,
                         m.costate_names().at(static_cast<std::size_t>(worst_component))),
-            fmt::format("lambda' = -dH/dx from the first node's costates, {}/{}", to_string(integ.settings().kind),
-                        to_string(kind))};
+            fmt::format("lambda' = -dH/dx from the first node's costates, {}/{} (each phase along the path its "
+                        "feasibility witness flies)",
+                        to_string(integ.settings().kind), to_string(kinds.at(static_cast<std::size_t>(worst.phase))))};
 }
 
 /// The registry entry (check_registry.cpp: CHECK(adjoint)).
@@ -50,7 +52,7 @@ check_definition adjoint_check()
                       member_threshold("adjoint", &audit_thresholds::adjoint, "relative",
                                        "the reference extremals give 1e-12 to 1e-9"),
                       [](const node_check_context& c) {
-                          return check_adjoint(c.sol, c.m, c.interpolant, c.reference, c.settings.thresholds.adjoint);
+                          return check_adjoint(c.sol, c.m, c.flown, c.reference, c.settings.thresholds.adjoint);
                       }));
 }
 

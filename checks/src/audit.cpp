@@ -85,8 +85,14 @@ void mark_reconstructed(check_result& c, const audit_report& report, double unce
 Eigen::VectorXd audit_report::propagated_final_state() const
 {
     const propagation_record* last = nullptr;
+    const int last_phase = flown.empty() ? -1 : static_cast<int>(flown.size()) - 1;
+    const interpolant_kind kind = flown.empty() ? interpolant : flown.back();
+    const integrator_kind reference = propagations.empty() ? integrator_kind::odeint_rkf78
+                                                           : propagations.front().integrator.kind;
     for (const auto& r : propagations)
-        if (r.interpolant == interpolant && (!last || r.phase > last->phase)) last = &r;
+        if (r.interpolant == kind && r.integrator.kind == reference && (last_phase < 0 || r.phase == last_phase)
+            && (!last || r.phase > last->phase))
+            last = &r;
     if (!last || !last->success)
         return Eigen::VectorXd::Constant(static_cast<Eigen::Index>(state_names.size()),
                                          std::numeric_limits<double>::quiet_NaN());
@@ -155,11 +161,23 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
             }
             return out;
         };
+    // The feasibility witnesses, chosen before the checks so that every check
+    // flies each phase the way feasibility judged it.
+    const bool steering_agrees =
+        costates && check_steering_law(checked, m, settings.thresholds.steering_law_deg).status == check_status::pass;
+    const feasibility_inputs inputs{report.propagations, report.interpolant, settings.interpolant.has_value(),
+                                    steering_agrees, integrators.front()->settings().kind, every_integrator};
+    const std::vector<phase_witness> chosen = feasibility_witnesses(inputs, report.state_names, settings.thresholds);
+    report.flown.assign(checked.phases.size(), report.interpolant);
+    for (const auto& w : chosen) report.flown.at(static_cast<std::size_t>(w.phase)) = w.kind;
+    for (auto& r : witnesses) report.propagations.push_back(std::move(r));
+    witnesses.clear();
     const node_check_context context{checked,           m,
                                      settings,          report.interpolant,
                                      primary,           report.propagations,
                                      every_integrator,  report.state_names,
-                                     *integrators.front(), report.reconstructions};
+                                     *integrators.front(), report.reconstructions,
+                                     chosen,            report.flown};
     const double uncertainty = get_threshold(settings.thresholds, "costate_uncertainty");
     for (const auto& check : node_checks()) {
         report.checks.push_back(check.run(context));

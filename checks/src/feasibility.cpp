@@ -144,8 +144,8 @@ std::string figure(const propagation_record& r)
 }
 
 /// The feasibility of phase @p p judged by its witnesses (check_feasibility).
-check_result witnessed_phase(const feasibility_inputs& in, int p, const std::vector<std::string>& names,
-                             const audit_thresholds& thr)
+phase_witness witnessed_phase(const feasibility_inputs& in, int p, const std::vector<std::string>& names,
+                              const audit_thresholds& thr)
 {
     std::vector<interpolant_kind> kinds{in.verdict};
     for (const auto& r : in.records)
@@ -190,7 +190,16 @@ check_result witnessed_phase(const feasibility_inputs& in, int p, const std::vec
             first_inconclusive = std::move(r), inconclusive_by = kind;
     }
     if (!judged && first_inconclusive) judged = std::move(first_inconclusive), judged_by = inconclusive_by;
-    if (!judged && any_witness) judged = judge(best_kind), judged_by = best_kind;
+    // NOTE: when no witness flies, the verdict's interpolant speaks for the phase
+    // if it is a witness (the path the report's other figures were made on), else
+    // the witness that misses least.
+    if (!judged && any_witness) {
+        const interpolant_kind speaker = not_a_witness(in, in.verdict).empty()
+                                                 && reference_record(in.records, p, in.verdict, in.reference)
+                                             ? in.verdict
+                                             : best_kind;
+        judged = judge(speaker), judged_by = speaker;
+    }
     if (!judged) {
         check_result r;
         r.name = "feasibility";
@@ -214,24 +223,32 @@ check_result witnessed_phase(const feasibility_inputs& in, int p, const std::vec
                               why.empty() ? "" : " (not a witness: " + why + ")");
     }
     if (!others.empty()) judged->detail += "; the others (reference integrator): " + others;
-    return *judged;
+    return {p, judged_by.value_or(in.verdict), judged_by.has_value(), std::move(*judged)};
 }
 
 } // namespace
 
-check_result check_feasibility(const feasibility_inputs& inputs, const std::vector<std::string>& state_names,
-                               const audit_thresholds& thresholds)
+std::vector<phase_witness> feasibility_witnesses(const feasibility_inputs& inputs,
+                                                 const std::vector<std::string>& state_names,
+                                                 const audit_thresholds& thresholds)
 {
     std::set<int> phases;
     for (const auto& r : inputs.records) phases.insert(r.phase);
+    std::vector<phase_witness> out;
+    for (int index : phases) out.push_back(witnessed_phase(inputs, index, state_names, thresholds));
+    return out;
+}
+
+check_result check_feasibility(const std::vector<phase_witness>& witnesses, const audit_thresholds& thresholds)
+{
     check_result total;
     total.name = "feasibility";
     total.threshold = thresholds.feasibility;
     total.value = std::numeric_limits<double>::quiet_NaN();
     total.detail = "no propagation ran";
     bool have = false;
-    for (int index : phases) {
-        check_result r = witnessed_phase(inputs, index, state_names, thresholds);
+    for (const auto& w : witnesses) {
+        check_result r = w.result;
         // The phase with the worst status, among equals the largest error, is reported.
         if (!have || severity(r.status) > severity(total.status)
             || (r.status == total.status && r.value > total.value))
@@ -252,15 +269,7 @@ check_definition feasibility_check()
         "inconclusive when the integrators spread by more than integrator_agreement",
         member_threshold("feasibility", &audit_thresholds::feasibility, "DU, rad, DU/TU",
                          "the exact rendezvous extremal at 40 LGL nodes misses by 1.5e-6; a 1e-3 DU error must fail"),
-        [](const node_check_context& c) {
-            const bool costates = detail::phase_without_costates(c.sol) < 0;
-            const feasibility_inputs inputs{
-                c.propagations, c.interpolant, c.settings.interpolant.has_value(),
-                costates && check_steering_law(c.sol, c.m, c.settings.thresholds.steering_law_deg).status
-                                == check_status::pass,
-                c.reference.settings().kind, c.propagate_every_integrator};
-            return check_feasibility(inputs, c.state_names, c.settings.thresholds);
-        },
+        [](const node_check_context& c) { return check_feasibility(c.witnesses, c.settings.thresholds); },
         {member_threshold("integrator_agreement", &audit_thresholds::integrator_agreement, "DU, rad, DU/TU",
                           "100x below feasibility, so the integrators' own spread (1.1e-8 to 1.3e-8) cannot decide "
                           "a pass")});

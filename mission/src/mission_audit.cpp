@@ -60,11 +60,19 @@ std::vector<cyclic_row> cyclic_table(const solution& sol, const model& m, const 
 mission_audit run_mission_audit(const solution& sol, const model& m, const integrator_settings& integrator,
                                 interpolant_kind kind, const mission_settings& settings, double phase_tolerance)
 {
+    return run_mission_audit(sol, m, integrator, std::vector<interpolant_kind>(sol.phases.size(), kind), settings,
+                             phase_tolerance);
+}
+
+mission_audit run_mission_audit(const solution& sol, const model& m, const integrator_settings& integrator,
+                                const std::vector<interpolant_kind>& kinds, const mission_settings& settings,
+                                double phase_tolerance)
+{
     mission_audit out;
     out.checks = check_mission(sol, m, settings);
     if (sol.phases.size() < 2) return out;
     out.encounters = encounter_table(sol, m, settings);
-    const phase_interpolants controls = make_phase_interpolants(kind, sol, m);
+    const phase_interpolants controls = make_phase_interpolants(kinds, sol, m);
     const bool geometry = m.capabilities().geometry;
     for (auto mode : {jump_mode::file_delta_v, jump_mode::physical_turn}) {
         chained_record rec;

@@ -216,9 +216,18 @@ chained_result propagate_chained(const model& m, const solution& sol, interpolan
 
 phase_interpolants make_phase_interpolants(interpolant_kind kind, const solution& sol, const model& m)
 {
+    return make_phase_interpolants(std::vector<interpolant_kind>(sol.phases.size(), kind), sol, m);
+}
+
+phase_interpolants make_phase_interpolants(const std::vector<interpolant_kind>& kinds, const solution& sol,
+                                           const model& m)
+{
+    if (kinds.size() != sol.phases.size())
+        throw_input_error(sol.source + ": interpolants", fmt::format("{} kinds", kinds.size()),
+                          fmt::format("one per phase ({})", sol.phases.size()));
     phase_interpolants out;
-    for (const phase& ph : sol.phases) {
-        out.owned.push_back(make_control_interpolant(kind, ph, m));
+    for (std::size_t k = 0; k < sol.phases.size(); ++k) {
+        out.owned.push_back(make_control_interpolant(kinds[k], sol.phases[k], m));
         out.view.push_back(out.owned.back().get());
     }
     return out;

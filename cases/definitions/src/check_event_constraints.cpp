@@ -28,8 +28,8 @@ check_result event_result(const event_constraint& c, double value, double tolera
     r.unit = "canonical";
     const auto last = sol.phases.empty() ? 0 : sol.phases.size() - 1;
     const auto last_node = sol.phases.empty() ? 0 : sol.phases.back().nodes() - 1;
-    r.where = propagated ? fmt::format("propagated state at phase {} node {} (reference integrator, primary "
-                                       "interpolant); initial values from phase 0 node 0",
+    r.where = propagated ? fmt::format("propagated state at phase {} node {} (reference integrator, each "
+                                       "phase's feasibility witness); initial values from phase 0 node 0",
                                        last, last_node)
                          : fmt::format("solution nodes: phase 0 node 0, phase {} node {}", last, last_node);
     r.value = event_violation(c, value);

@@ -44,6 +44,11 @@ enum class costate_source {
 struct audit_report {
     std::vector<std::string> state_names;
     interpolant_kind interpolant = interpolant_kind::lagrange; ///< the primary one used
+    /// Per phase, the interpolant its path is flown with: the reconstruction that
+    /// witnessed its feasibility (checks.hpp feasibility_witnesses; the primary one
+    /// where none could). The adjoint check, propagated_final_state and the
+    /// chained propagation use these.
+    std::vector<interpolant_kind> flown;
     std::vector<costate_source> costates; ///< per phase
     /// Per phase: the reconstruction, where one was run (a phase without costates
     /// under audit_settings::reconstruct_costates); std::nullopt elsewhere.
@@ -56,7 +61,7 @@ struct audit_report {
     check_status verdict = check_status::pass;
 
     /// The reference integrator's propagated state at the last node of the last
-    /// phase, with the primary interpolant (NaN when that propagation failed).
+    /// phase, with its flown interpolant (NaN when that propagation failed).
     [[nodiscard]] Eigen::VectorXd propagated_final_state() const;
 };
 

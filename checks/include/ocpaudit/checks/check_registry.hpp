@@ -16,6 +16,7 @@
 
 #include "ocpaudit/checks/audit.hpp"
 #include "ocpaudit/checks/audit_settings.hpp"
+#include "ocpaudit/checks/checks.hpp"
 #include "ocpaudit/checks/check_result.hpp"
 #include "ocpaudit/core/model.hpp"
 #include "ocpaudit/core/solution.hpp"
@@ -54,6 +55,10 @@ struct node_check_context {
     const integrator& reference;                    ///< the first of settings.integrators
     /// Per phase, the costate reconstruction run_audit made (std::nullopt where none).
     const std::vector<std::optional<phase_costate_reconstruction>>& reconstructions;
+    /// Per phase, the reconstruction that witnesses its feasibility (checks.hpp).
+    const std::vector<phase_witness>& witnesses;
+    /// Per phase, the interpolant its path is flown with: the witness's.
+    const std::vector<interpolant_kind>& flown;
 
     /// The value of the threshold @p name in settings.thresholds (get_threshold).
     [[nodiscard]] double threshold(const std::string& name) const;

@@ -37,18 +37,33 @@ struct feasibility_inputs {
     const std::function<std::vector<propagation_record>(int, interpolant_kind)>& every_integrator;
 };
 
-/// "feasibility": do the node states follow from a control consistent with the
-/// file? Per phase, the witnesses are the reconstructions that honour the file's
-/// node controls: the node-value interpolants (lagrange, linear, pchip,
-/// cubic-spline) always, the steering one only where the steering_law check
-/// passes; only the chosen one when the user chose (verdict_chosen). In order,
-/// the verdict interpolant first, the first witness that flies within the
-/// threshold under the reference integrator is propagated with every integrator
-/// and judges (pass, or inconclusive when the integrators spread by more than
-/// integrator_agreement or some failed). When none flies, the best witness judges
-/// (fail when every integrator misses). The detail names what the others gave.
-[[nodiscard]] check_result check_feasibility(const feasibility_inputs& inputs,
-                                             const std::vector<std::string>& state_names,
+/// The reconstruction that witnesses one phase's feasibility, and its verdict.
+struct phase_witness {
+    int phase = 0;
+    interpolant_kind kind = interpolant_kind::lagrange; ///< the one that judged (the verdict's when none could)
+    bool witnessed = false;                             ///< false: no reconstruction honouring the node controls ran
+    check_result result;                                ///< "feasibility" of this phase
+};
+
+/// Do the node states follow from a control consistent with the file? Per
+/// phase, the witnesses are the reconstructions that honour the file's node
+/// controls: the node-value interpolants (lagrange, linear, pchip, cubic-spline)
+/// always, the steering one only where the steering_law check passes; only the
+/// chosen one when the user chose (verdict_chosen). In order, the verdict
+/// interpolant first, the first witness that flies within the threshold under
+/// the reference integrator is propagated with every integrator and judges
+/// (pass, or inconclusive when the integrators spread by more than
+/// integrator_agreement or some failed). When none flies, the verdict's
+/// interpolant judges if it is a witness, else the witness that misses least
+/// (fail when every integrator misses). The detail names what the others
+/// gave. run_audit chooses them before the checks, so that the adjoint check,
+/// the propagated final state and the chained propagation fly what feasibility judged.
+[[nodiscard]] std::vector<phase_witness> feasibility_witnesses(const feasibility_inputs& inputs,
+                                                               const std::vector<std::string>& state_names,
+                                                               const audit_thresholds& thresholds);
+
+/// "feasibility": the worst phase of @p witnesses (worst status, among equals the largest error).
+[[nodiscard]] check_result check_feasibility(const std::vector<phase_witness>& witnesses,
                                              const audit_thresholds& thresholds);
 
 /// "control_bounds": controls within the model's bounds at the nodes and at
@@ -72,7 +87,8 @@ struct feasibility_inputs {
 [[nodiscard]] check_result check_steering_law(const solution& sol, const model& m, double threshold_deg);
 /// "adjoint": costates propagated from the first node (lambda' = -dH/dx along the
 /// propagated trajectory) versus the file's, relative to the largest file costate.
-[[nodiscard]] check_result check_adjoint(const solution& sol, const model& m, interpolant_kind kind,
+/// Phase p flies with @p kinds[p] (the feasibility witnesses' interpolants).
+[[nodiscard]] check_result check_adjoint(const solution& sol, const model& m, const std::vector<interpolant_kind>& kinds,
                                          const integrator& integ, double threshold);
 
 /// "costate_reconstruction": the worst phase's residual of the reconstructed

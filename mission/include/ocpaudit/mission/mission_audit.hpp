@@ -66,5 +66,10 @@ struct mission_audit {
 [[nodiscard]] mission_audit run_mission_audit(const solution& sol, const model& m, const integrator_settings& integrator,
                                               interpolant_kind kind, const mission_settings& settings,
                                               double phase_tolerance);
+/// The same with phase k's controls reconstructed by @p kinds[k] (e.g. the
+/// interpolants that witnessed each phase's feasibility, audit_report::flown).
+[[nodiscard]] mission_audit run_mission_audit(const solution& sol, const model& m, const integrator_settings& integrator,
+                                              const std::vector<interpolant_kind>& kinds,
+                                              const mission_settings& settings, double phase_tolerance);
 
 } // namespace ocpaudit

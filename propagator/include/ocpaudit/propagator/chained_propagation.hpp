@@ -117,6 +117,9 @@ struct phase_interpolants {
 /// @throws input_error as make_control_interpolant.
 [[nodiscard]] phase_interpolants make_phase_interpolants(interpolant_kind kind, const solution& sol,
                                                          const model& m);
+/// The same with @p kinds[k] for phase k. @throws input_error unless one kind per phase.
+[[nodiscard]] phase_interpolants make_phase_interpolants(const std::vector<interpolant_kind>& kinds,
+                                                         const solution& sol, const model& m);
 
 /// Per node interval of @p ph (N - 1 entries) the step bound the integrator
 /// gets: settings.max_step (0: none), and within chain.knot_window intervals
