@@ -80,8 +80,10 @@ protected:
         return path;
     }
 
-    /// Runs check on both files with @p options; expects equal verdicts, checks and propagations.
-    void expect_same_report(const std::string& file, const std::string& v1, const std::string& options) const
+    /// Runs check on both files with @p options; expects equal verdicts, checks and propagations
+    /// (and, for @p declared_mesh, every phase interpolated per interval of the declared mesh in both).
+    void expect_same_report(const std::string& file, const std::string& v1, const std::string& options,
+                            bool declared_mesh = false) const
     {
         const auto a = m_dir / "a.json", b = m_dir / "b.json";
         const auto ra = run("check '" + file + "' " + options + " --json '" + a.string() + "'");
@@ -95,6 +97,18 @@ protected:
         EXPECT_EQ(without(ja.at("checks").dump(), file), without(jb.at("checks").dump(), v1)) << file;
         EXPECT_EQ(ja.at("propagations").dump(), jb.at("propagations").dump()) << file;
         EXPECT_GE(ja.at("checks").size(), 8U);
+        if (declared_mesh) {
+            for (const auto* j : {&ja, &jb}) {
+                const auto& phases = j->at("solution").at("phases");
+                ASSERT_FALSE(phases.empty());
+                for (const auto& p : phases) {
+                    const auto representation = p.at("representation").get<std::string>();
+                    EXPECT_NE(representation.find("declared mesh"), std::string::npos) << file << ": " << representation;
+                    EXPECT_NE(representation.find("10 intervals of LGR nodes"), std::string::npos) << file << ": " << representation;
+                }
+            }
+            EXPECT_EQ(ja.at("solution").at("phases").dump(), jb.at("solution").at("phases").dump()) << file;
+        }
     }
 
     fs::path m_dir;
@@ -105,6 +119,7 @@ struct fixture {
     std::string reference;
     std::string case_file;
     bool hamiltonian = true;
+    bool declared_mesh = false; ///< the phases are interpolated per interval of the file's declared mesh
 };
 
 std::vector<fixture> all_fixtures()
@@ -124,6 +139,15 @@ std::vector<fixture> all_fixtures()
             out.push_back({dir + stem + "_dido_" + v + ".mat", ref, case_file});
         }
     }
+    // GPOPS-II files of the hp references on a declared LGR mesh, the mesh in
+    // output.result.setup.mesh: the version 1 file keeps the reference's /phases/0/mesh.
+    const std::vector<std::tuple<std::string, std::string, std::string>> hp{
+        {"flyby_hp_10x8_lgr", "cases/earth_mars_flyby/flyby_hp_10x8_lgr.h5", "cases/earth_mars_flyby/case.json"},
+        {"rendezvous_hp_10x8_lgr", "cases/earth_mars_rendezvous/rendezvous_hp_10x8_lgr.h5",
+         "cases/earth_mars_rendezvous/case.json"}};
+    for (const auto& [stem, ref, case_file] : hp)
+        for (const std::string v : {"v6", "v7", "v73"})
+            out.push_back({"tests/importers/fixtures/" + stem + "_gpops_" + v + ".mat", ref, case_file, false, true});
     return out;
 }
 
@@ -136,7 +160,8 @@ protected:
 TEST_P(fixture_report, equals_the_version_1_file_of_the_same_numbers)
 {
     const auto& f = GetParam();
-    expect_same_report(source(f.file), same_numbers(f.reference, f.hamiltonian), "--case '" + source(f.case_file) + "'");
+    expect_same_report(source(f.file), same_numbers(f.reference, f.hamiltonian), "--case '" + source(f.case_file) + "'",
+                       f.declared_mesh);
 }
 
 INSTANTIATE_TEST_SUITE_P(every_fixture, fixture_report, ::testing::ValuesIn(all_fixtures()), [](const auto& info) {

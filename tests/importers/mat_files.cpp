@@ -68,7 +68,11 @@ mat_var gpops_output(const solution& sol, const gpops_options& o)
             const auto& c = o.colpoints[k];
             Eigen::RowVectorXd points(static_cast<Eigen::Index>(c.size()));
             for (std::size_t j = 0; j < c.size(); ++j) points(static_cast<Eigen::Index>(j)) = c[j];
-            const Eigen::RowVectorXd fraction = Eigen::RowVectorXd::Constant(points.size(), 1.0 / static_cast<double>(points.size()));
+            Eigen::RowVectorXd fraction = Eigen::RowVectorXd::Constant(points.size(), 1.0 / static_cast<double>(points.size()));
+            if (k < o.fraction.size() && !o.fraction[k].empty()) {
+                fraction.resize(static_cast<Eigen::Index>(o.fraction[k].size()));
+                for (std::size_t j = 0; j < o.fraction[k].size(); ++j) fraction(static_cast<Eigen::Index>(j)) = o.fraction[k][j];
+            }
             mat_set(mesh_phases.get(), "colpoints", k, mat_double("colpoints", points));
             mat_set(mesh_phases.get(), "fraction", k, mat_double("fraction", fraction));
         }

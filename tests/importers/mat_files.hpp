@@ -34,6 +34,8 @@ struct gpops_options {
     bool costates = true;
     /// Per phase: colpoints of output.result.setup.mesh.phase(p) (empty: no mesh).
     std::vector<std::vector<double>> colpoints;
+    /// Per phase: fraction of the same phase (empty: 1/K each, K = colpoints' size).
+    std::vector<std::vector<double>> fraction;
 };
 
 /// `output.result.solution.phase(p)`: time N x 1, state N x nx, control N x nu, costate N x nx.

@@ -49,6 +49,7 @@ struct fixture {
     std::string reference; ///< in cases/
     bool costates = true;
     bool hamiltonian = true;
+    bool mesh = false; ///< carries the reference's declared mesh (GPOPS-II's output.result.setup.mesh)
 };
 
 void PrintTo(const fixture& f, std::ostream* os) { *os << f.file; }
@@ -69,6 +70,12 @@ std::vector<fixture> all_fixtures()
             out.push_back({fmt::format("{}_dido_{}.mat", stem, v), ref});
         }
     }
+    // The hp references sampled on a declared LGR mesh (10 intervals of 7 Radau
+    // points, 71 nodes): GPOPS-II fixtures only, the mesh as colpoints/fraction.
+    for (const auto& [stem, ref] : std::vector<std::pair<std::string, std::string>>{
+             {"flyby_hp_10x8_lgr", "earth_mars_flyby/flyby_hp_10x8_lgr.h5"},
+             {"rendezvous_hp_10x8_lgr", "earth_mars_rendezvous/rendezvous_hp_10x8_lgr.h5"}})
+        for (const char* v : {"v6", "v7", "v73"}) out.push_back({fmt::format("{}_gpops_{}.mat", stem, v), ref, true, false, true});
     return out;
 }
 
@@ -106,7 +113,15 @@ TEST_P(fixture_file, holds_exactly_the_numbers_of_its_version_1_reference)
         if (f.hamiltonian) {
             EXPECT_TRUE(*p.hamiltonian == *q.hamiltonian) << "hamiltonian of phase " << k;
         }
-        EXPECT_FALSE(p.mesh.has_value());
+        if (f.mesh) {
+            // The reader's colpoints -> interval starts must be the reference's own mesh.
+            ASSERT_TRUE(q.mesh.has_value()) << "phase " << k;
+            ASSERT_TRUE(p.mesh.has_value()) << "phase " << k;
+            EXPECT_EQ(p.mesh->interval_start_nodes, q.mesh->interval_start_nodes) << "phase " << k;
+            EXPECT_EQ(p.mesh->points, q.mesh->points) << "phase " << k;
+        } else {
+            EXPECT_FALSE(p.mesh.has_value());
+        }
     }
 }
 
