@@ -110,6 +110,11 @@ void check_phase(const phase& ph, const model& m, const std::string& where, bool
         return with_names ? names_rule{&wanted, required, &m.id()} : names_rule{};
     };
     check_member(ph.states, {where, "states"}, n, m.nx(), "state", m.id(), ph.names.states, rule(m.state_names(), true));
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::VectorXd row = ph.states.row(i).transpose();
+        if (const auto bad = m.outside_domain(std::span<const double>(row.data(), static_cast<std::size_t>(row.size()))))
+            throw_input_error(fmt::format("{}[{}]", piece{where, "states"}.text(), i), bad->found, bad->expected);
+    }
     check_member(ph.controls, {where, "controls"}, n, m.nu(), "control", m.id(), ph.names.controls,
                  rule(m.control_names(), true));
     if (ph.costates)

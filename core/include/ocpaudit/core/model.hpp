@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -31,6 +32,13 @@ inline constexpr int max_model_controls = 16;
 struct cartesian_state {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+};
+
+/// Why a state is outside a model's domain (a singularity of its coordinates),
+/// in the words of input_error: what was found and what was expected.
+struct state_domain_violation {
+    std::string found;    ///< e.g. "phi = 1.5707963 (cos phi = 6e-17)"
+    std::string expected; ///< e.g. "|phi| < pi/2: sail3d-spherical is singular at the poles"
 };
 
 /// What a model declares about itself, so callers query rather than probe.
@@ -115,6 +123,16 @@ public:
     /// capabilities().geometry; @throws std::logic_error otherwise.
     virtual void from_cartesian(const cartesian_state& c, std::span<const double> reference,
                                 std::span<double> x) const;
+
+    /// Whether the model is defined at state @p x (nx entries): std::nullopt
+    /// when it is, else what is wrong. validate_phase calls it on every node
+    /// state, so a file with a state at a singularity of the coordinates is an
+    /// input error, never a NaN in a check. The default: every finite state is
+    /// in the domain.
+    [[nodiscard]] virtual std::optional<state_domain_violation> outside_domain(std::span<const double> /*x*/) const
+    {
+        return std::nullopt;
+    }
 
     /// A box of states where the model is regular (away from its singularities)
     /// and of the size its problems visit: where the conformance suite samples.
