@@ -2,6 +2,7 @@
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/sail2d_polar.hpp"
+#include "ocpaudit/core/sail3d_spherical.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -27,6 +28,10 @@ const std::vector<model_entry>& registry()
         {{sail2d_polar::model_id, {"beta", "mu"}, {{"beta", 0.17}, {"mu", 1.0}}, {{"beta", 0.0}, {"mu", 1.0}}},
          [](const std::map<std::string, double>& p) {
              return std::make_unique<sail2d_polar>(p.at("beta"), p.at("mu"));
+         }},
+        {{sail3d_spherical::model_id, {"beta", "mu"}, {{"beta", 0.17}, {"mu", 1.0}}, {{"beta", 0.0}, {"mu", 1.0}}},
+         [](const std::map<std::string, double>& p) {
+             return std::make_unique<sail3d_spherical>(p.at("beta"), p.at("mu"));
          }},
     };
     return entries;
