@@ -8,3 +8,8 @@ add_executable(test_costate_reconstruction test_costate_reconstruction.cpp)
 target_link_libraries(test_costate_reconstruction PRIVATE ocpaudit::checks ocpaudit::audit ocpaudit::cases
   ocpaudit::case_tools ocpaudit::test_support GTest::gtest_main)
 gtest_discover_tests(test_costate_reconstruction PROPERTIES TIMEOUT 240)
+
+# An exact 3-D extremal (sail3d-spherical) integrated in the test, and its single defects.
+add_executable(test_sail3d_extremal test_sail3d_extremal.cpp)
+target_link_libraries(test_sail3d_extremal PRIVATE ocpaudit::checks ocpaudit::propagator GTest::gtest_main)
+gtest_discover_tests(test_sail3d_extremal PROPERTIES TIMEOUT 240)
