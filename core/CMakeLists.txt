@@ -9,6 +9,7 @@ add_library(ocpaudit_core
   src/model_registry.cpp
   src/sail2d_polar.cpp
   src/sail3d_spherical.cpp
+  src/sail2d_rate.cpp
   src/units.cpp)
 add_library(ocpaudit::core ALIAS ocpaudit_core)
 target_include_directories(ocpaudit_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -2,6 +2,7 @@
 
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/sail2d_polar.hpp"
+#include "ocpaudit/core/sail2d_rate.hpp"
 #include "ocpaudit/core/sail3d_spherical.hpp"
 
 #include <fmt/format.h>
@@ -32,6 +33,12 @@ const std::vector<model_entry>& registry()
         {{sail3d_spherical::model_id, {"beta", "mu"}, {{"beta", 0.17}, {"mu", 1.0}}, {{"beta", 0.0}, {"mu", 1.0}}},
          [](const std::map<std::string, double>& p) {
              return std::make_unique<sail3d_spherical>(p.at("beta"), p.at("mu"));
+         }},
+        // NOTE: alpha_dot_max = 1 rad/TU (57 deg in 58 days) is an illustrative bound, not a thesis figure.
+        {{sail2d_rate::model_id, {"beta", "mu", "alpha_dot_max"}, {{"beta", 0.17}, {"mu", 1.0}, {"alpha_dot_max", 1.0}},
+          {{"beta", 0.0}, {"mu", 1.0}, {"alpha_dot_max", 1.0}}},
+         [](const std::map<std::string, double>& p) {
+             return std::make_unique<sail2d_rate>(p.at("beta"), p.at("mu"), p.at("alpha_dot_max"));
          }},
     };
     return entries;

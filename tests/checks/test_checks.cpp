@@ -425,5 +425,21 @@ TEST(hamiltonian_zero, applies_to_minimum_time_only)
     EXPECT_EQ(check_hamiltonian_zero(sol, *m, 1e-6).status, check_status::skipped);
 }
 
+// NOTE: sail2d-rate's control (the sail's turning rate) enters H linearly: d2H/du2 = 0
+// at every control, so the second-order check has nothing to judge and must say why
+// rather than pass on a zero Hessian.
+TEST(second_order, is_skipped_with_the_reason_when_the_control_enters_h_linearly)
+{
+    const auto m = make_model("sail2d-rate", {{"beta", 0.17}, {"mu", 1.0}, {"alpha_dot_max", 1.0}});
+    ASSERT_TRUE(m->capabilities().control_enters_linearly);
+    solution sol;
+    sol.model = m->id();
+    const auto r = check_second_order(sol, *m, default_audit_settings().thresholds.second_order);
+    EXPECT_EQ(r.status, check_status::skipped);
+    EXPECT_NE(r.detail.find("enters H linearly"), std::string::npos) << r.detail;
+    EXPECT_NE(r.detail.find("Legendre-Clebsch does not apply"), std::string::npos) << r.detail;
+}
+
 } // namespace
 } // namespace ocpaudit
+
