@@ -124,7 +124,6 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
     for (auto k : settings.compared_interpolants)
         if (k != report.interpolant && (k != interpolant_kind::steering || costates)) kinds.push_back(k);
 
-    std::vector<propagation_record> primary;
     for (std::size_t p = 0; p < checked.phases.size(); ++p) {
         const phase& ph = checked.phases[p];
         for (auto kind : kinds) {
@@ -134,12 +133,12 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
                 const std::vector<double> bounds = restart_step_bounds(checked, p, integrators[i]->settings());
                 report.propagations.push_back(
                     propagate_record(m, ph, static_cast<int>(p), *controls, *integrators[i], bounds));
-                if (kind == report.interpolant) primary.push_back(report.propagations.back());
             }
         }
     }
 
-    // The feasibility witnesses' further records, added to the report after the checks.
+    // The feasibility witnesses' further records (the other integrators of a
+    // witness that is not the verdict's interpolant), added to the report.
     std::vector<propagation_record> witnesses;
     const std::function<std::vector<propagation_record>(int, interpolant_kind)> every_integrator =
         [&](int p, interpolant_kind kind) {
@@ -171,26 +170,28 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
     report.flown.assign(checked.phases.size(), report.interpolant);
     for (const auto& w : chosen) report.flown.at(static_cast<std::size_t>(w.phase)) = w.kind;
     for (auto& r : witnesses) report.propagations.push_back(std::move(r));
-    witnesses.clear();
-    const node_check_context context{checked,           m,
-                                     settings,          report.interpolant,
-                                     primary,           report.propagations,
-                                     every_integrator,  report.state_names,
-                                     *integrators.front(), report.reconstructions,
-                                     chosen,            report.flown};
+    const node_check_context context{checked,
+                                     m,
+                                     settings,
+                                     report.interpolant,
+                                     report.state_names,
+                                     *integrators.front(),
+                                     report.reconstructions,
+                                     chosen,
+                                     report.flown};
     const double uncertainty = get_threshold(settings.thresholds, "costate_uncertainty");
+    const bool steering_flown =
+        std::find(report.flown.begin(), report.flown.end(), interpolant_kind::steering) != report.flown.end();
     for (const auto& check : node_checks()) {
         report.checks.push_back(check.run(context));
         // NOTE: feasibility and control_bounds read the costates too when the verdict
-        // steers, and feasibility when its judging witness is the steering one.
-        const check_result& last = report.checks.back();
+        // steers, and feasibility when a phase's judging witness is the steering one.
         if (check.reads_costates
             || (report.interpolant == interpolant_kind::steering
                 && (check.name == "feasibility" || check.name == "control_bounds"))
-            || (check.name == "feasibility" && last.where.ends_with("/" + std::string(to_string(interpolant_kind::steering)))))
+            || (check.name == "feasibility" && steering_flown))
             mark_reconstructed(report.checks.back(), report, uncertainty);
     }
-    for (auto& r : witnesses) report.propagations.push_back(std::move(r));
     report.verdict = overall_verdict(report.checks);
     return report;
 }

@@ -223,7 +223,7 @@ phase_witness witnessed_phase(const feasibility_inputs& in, int p, const std::ve
                               why.empty() ? "" : " (not a witness: " + why + ")");
     }
     if (!others.empty()) judged->detail += "; the others (reference integrator): " + others;
-    return {p, judged_by.value_or(in.verdict), judged_by.has_value(), std::move(*judged)};
+    return {p, judged_by.value_or(in.verdict), std::move(*judged)};
 }
 
 } // namespace

@@ -22,7 +22,6 @@
 #include "ocpaudit/core/solution.hpp"
 #include "ocpaudit/propagator/integrator.hpp"
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,11 +45,6 @@ struct node_check_context {
     const model& m;
     const audit_settings& settings;
     interpolant_kind interpolant;                   ///< the primary (verdict's) interpolant
-    const std::vector<propagation_record>& primary; ///< records with the primary interpolant, every integrator and phase
-    const std::vector<propagation_record>& propagations; ///< every record run_audit made before the checks
-    /// Phase p with an interpolant under every integrator, the missing records
-    /// run on demand and added to the report (the feasibility witnesses).
-    const std::function<std::vector<propagation_record>(int, interpolant_kind)>& propagate_every_integrator;
     const std::vector<std::string>& state_names;
     const integrator& reference;                    ///< the first of settings.integrators
     /// Per phase, the costate reconstruction run_audit made (std::nullopt where none).

@@ -41,7 +41,6 @@ struct feasibility_inputs {
 struct phase_witness {
     int phase = 0;
     interpolant_kind kind = interpolant_kind::lagrange; ///< the one that judged (the verdict's when none could)
-    bool witnessed = false;                             ///< false: no reconstruction honouring the node controls ran
     check_result result;                                ///< "feasibility" of this phase
 };
 
