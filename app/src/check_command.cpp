@@ -91,16 +91,8 @@ audit_settings make_settings(const check_options& o, audit_settings base)
         const auto eq = item.find('=');
         if (eq == std::string::npos)
             throw_input_error(fmt::format("--threshold '{}'", item), "no '='", "NAME=VALUE");
-        const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
-        double v = 0.0;
-        try {
-            std::size_t used = 0;
-            v = std::stod(value, &used);
-            if (used != value.size()) throw std::invalid_argument("trailing characters");
-        } catch (const std::exception&) {
-            throw_input_error(fmt::format("--threshold '{}'", item), fmt::format("value '{}'", value), "a number");
-        }
-        set_threshold(s.thresholds, name, v);
+        set_threshold(s.thresholds, item.substr(0, eq),
+                      option_number(fmt::format("--threshold '{}'", item), item.substr(eq + 1)));
     }
     return s;
 }

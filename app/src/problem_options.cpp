@@ -25,6 +25,17 @@ void add_problem_options(CLI::App& c, problem_options& o)
         ->delimiter(',');
 }
 
+double option_number(const std::string& option, const std::string& value)
+{
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(value, &used);
+        if (used == value.size()) return v;
+    } catch (const std::exception&) {
+    }
+    throw_input_error(option, fmt::format("value '{}'", value), "a number");
+}
+
 problem_statement make_problem(const problem_options& o, const case_definition* the_case, const std::string& case_file)
 {
     problem_statement p;
@@ -47,15 +58,8 @@ problem_statement make_problem(const problem_options& o, const case_definition* 
             const auto eq = item.find('=');
             const auto option = fmt::format("--parameter '{}'", item);
             if (eq == std::string::npos || eq == 0) throw_input_error(option, "no NAME=", "NAME=VALUE, e.g. beta=0.17");
-            const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
-            double v = 0.0;
-            try {
-                std::size_t used = 0;
-                v = std::stod(value, &used);
-                if (used != value.size()) throw std::invalid_argument("trailing characters");
-            } catch (const std::exception&) {
-                throw_input_error(option, fmt::format("value '{}'", value), "a number");
-            }
+            const std::string name = item.substr(0, eq);
+            const double v = option_number(option, item.substr(eq + 1));
             if (!p.parameters.emplace(name, v).second) throw_input_error(option, "a parameter given twice", "each once");
         }
     }

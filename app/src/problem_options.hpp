@@ -20,6 +20,11 @@ struct problem_options {
     std::vector<std::string> knots;      ///< one kind per junction
 };
 
+/// The VALUE of a NAME=VALUE option given as @p option (e.g. "--threshold
+/// 'feasibility=x'"), the whole text a number (std::stod, nothing left over).
+/// @throws input_error "<option>: found value '<value>', expected a number" otherwise.
+[[nodiscard]] double option_number(const std::string& option, const std::string& value);
+
 /// Adds --model, --parameter, --cost and --knots to @p command.
 void add_problem_options(CLI::App& command, problem_options& options);
 
