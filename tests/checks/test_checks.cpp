@@ -105,9 +105,11 @@ TEST(corrupted, control_node_off_by_5_degrees_fails_the_steering_law)
     EXPECT_EQ(f.status, check_status::fail) << f.detail;
     EXPECT_NE(f.detail.find("(not a witness: steering_law fails"), std::string::npos) << f.detail;
     EXPECT_GT(f.value, 1e-3) << "the best reconstruction through the node misses by 6e-3 (measured)";
-    for (const auto& p : r.propagations)
-        if (p.interpolant == interpolant_kind::steering && p.integrator.kind == integrator_kind::odeint_rkf78)
+    for (const auto& p : r.propagations) {
+        if (p.interpolant == interpolant_kind::steering && p.integrator.kind == integrator_kind::odeint_rkf78) {
             EXPECT_LT(p.max_error.maxCoeff(), 1e-8) << "the steering rebuild flies the states";
+        }
+    }
 
     audit_settings steering = default_audit_settings();
     steering.interpolant = interpolant_kind::steering;
