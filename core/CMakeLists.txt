@@ -1,5 +1,6 @@
 add_library(ocpaudit_core
   src/body.cpp
+  src/orbit.cpp
   src/solution.cpp
   src/validate_solution.cpp
   src/input_error.cpp
@@ -13,4 +14,4 @@ add_library(ocpaudit_core
   src/units.cpp)
 add_library(ocpaudit::core ALIAS ocpaudit_core)
 target_include_directories(ocpaudit_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ocpaudit_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+target_link_libraries(ocpaudit_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers fmt::fmt)
