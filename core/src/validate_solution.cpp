@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -171,6 +173,16 @@ void validate_solution(const solution& sol)
         m = make_model(sol.model, sol.parameters);
     } catch (const input_error& e) {
         throw input_error(at(e.what()));
+    }
+    for (const auto& [name, value] : sol.static_parameters) {
+        const auto where = at("/static_parameters/@" + name);
+        // NOTE: case events name them as variables, so a name must be one.
+        const bool identifier = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
+                                std::all_of(name.begin(), name.end(), [](char ch) {
+                                    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+                                });
+        if (!identifier) throw_input_error(where, fmt::format("the name '{}'", name), "a name of letters, digits and _, not starting with a digit");
+        if (!std::isfinite(value)) throw_input_error(where, fmt::format("{}", value), "a finite number");
     }
     if (sol.phases.empty()) throw_input_error(at("/phases"), "no phases", "at least one phase group /phases/0");
     for (std::size_t k = 0; k < sol.phases.size(); ++k)

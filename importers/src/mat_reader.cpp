@@ -405,7 +405,21 @@ private:
             name_columns(p);
             sol.phases.push_back(std::move(p));
         }
+        read_gpops_static_parameters(solution_var, sol);
         read_gpops_mesh(output.get(), result, sol);
+    }
+
+    /// GPOPS-II's static parameters (optional output.result.solution.parameter,
+    /// a 1 x np vector, unnamed): parameter_1 ... parameter_np, MATLAB's 1-based
+    /// indices, so a case's events can name them.
+    void read_gpops_static_parameters(matvar_t* solution_var, solution& sol) const
+    {
+        matvar_t* v = field(solution_var, "output.result.solution", "parameter", 0, "", false);
+        if (v == nullptr || numel(v) == 0) return;
+        const std::string piece = "output.result.solution.parameter";
+        const auto values = vector(v, piece, "a 1 x np double vector of the static parameters");
+        for (Eigen::Index i = 0; i < values.size(); ++i)
+            sol.static_parameters[fmt::format("parameter_{}", i + 1)] = values(i);
     }
 
     /// The mesh of each phase, where the file has one.

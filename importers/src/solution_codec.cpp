@@ -155,6 +155,7 @@ std::string encode_solution(const solution& sol)
     const json j{{"source", sol.source},   {"format_version", sol.format_version},
                  {"model", sol.model},     {"cost", to_string(sol.cost)},
                  {"producer", sol.producer}, {"parameters", sol.parameters},
+                 {"static_parameters", sol.static_parameters},
                  {"phases", std::move(phases)}, {"knots", std::move(knots)}};
     const auto raw = json::to_cbor(j);
     return {raw.begin(), raw.end()};
@@ -173,6 +174,7 @@ solution decode_solution(const std::string& data, const read_limits& limits)
         sol.cost = *cost;
         sol.producer = j.at("producer").get<std::string>();
         sol.parameters = j.at("parameters").get<std::map<std::string, double>>();
+        sol.static_parameters = j.at("static_parameters").get<std::map<std::string, double>>();
 
         const auto& phases = j.at("phases");
         if (!phases.is_array() || phases.size() > static_cast<std::size_t>(limits.max_phases))

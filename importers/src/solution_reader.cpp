@@ -354,24 +354,31 @@ private:
         const auto cost_text = *read_string(root, "/", "cost", true, "'minimum-time' or 'mayer'");
         sol.cost = parse_cost_kind(cost_text, m_path + ": /@cost");
         sol.producer = read_string(root, "/", "producer", false, "a free-text string").value_or("");
-        sol.parameters = read_parameters(root);
+        sol.parameters = read_parameters(root, "parameters", "one attribute per model parameter");
+        // NOTE: optional (added after the first draft of version 1): a file
+        // without it has no free scalars.
+        if (has_link(root, "/static_parameters", "static_parameters"))
+            sol.static_parameters =
+                read_parameters(root, "static_parameters", "one attribute per free scalar of the solution");
     }
 
-    std::map<std::string, double> read_parameters(hid_t root) const
+    /// The float64 scalar attributes of the group @p name of the root.
+    std::map<std::string, double> read_parameters(hid_t root, const char* name_of_group, const char* one_each) const
     {
-        const auto group = open_object(root, "/", "parameters", H5I_GROUP);
+        const auto piece_of_group = join_path("/", name_of_group);
+        const auto group = open_object(root, "/", name_of_group, H5I_GROUP);
         attribute_names names;
         hsize_t position = 0;
         if (H5Aiterate2(group.get(), H5_INDEX_NAME, H5_ITER_INC, &position, collect_attribute_name, &names) < 0)
-            fail("/parameters", unreadable("attribute list"), "readable parameter attributes");
+            fail(piece_of_group, unreadable("attribute list"), "readable parameter attributes");
         if (names.too_many)
-            fail("/parameters", fmt::format("more than {} attributes", max_parameters), "one attribute per model parameter");
+            fail(piece_of_group, fmt::format("more than {} attributes", max_parameters), one_each);
         if (names.overlong)
-            fail("/parameters", fmt::format("an attribute name longer than {} bytes", max_member_name_bytes),
+            fail(piece_of_group, fmt::format("an attribute name longer than {} bytes", max_member_name_bytes),
                  "parameter names");
         std::map<std::string, double> parameters;
         for (const auto& name : names.names) {
-            const auto piece = attribute_path("/parameters", name);
+            const auto piece = attribute_path(piece_of_group, name);
             const auto attr = open_attribute(group.get(), piece, name.c_str(), true, "a float64 scalar");
             parameters[name] = read_number(attr->get(), piece);
         }

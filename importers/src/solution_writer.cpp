@@ -47,6 +47,10 @@ public:
 
         const auto parameters = create_group(root.get(), "parameters");
         for (const auto& [name, value] : sol.parameters) write_float64(parameters.get(), name.c_str(), value);
+        if (!sol.static_parameters.empty()) {
+            const auto statics = create_group(root.get(), "static_parameters");
+            for (const auto& [name, value] : sol.static_parameters) write_float64(statics.get(), name.c_str(), value);
+        }
 
         const auto phases = create_group(root.get(), "phases");
         const auto state_names = fmt::format("{}", fmt::join(m->state_names(), ","));

@@ -56,8 +56,16 @@ mat_var gpops_output(const solution& sol, const gpops_options& o)
         mat_set(phases.get(), "control", k, mat_double("control", p.controls));
         if (o.costates && p.costates) mat_set(phases.get(), "costate", k, mat_double("costate", *p.costates));
     }
-    auto solution_var = mat_struct("solution", 1, {"phase"});
+    std::vector<std::string> solution_fields{"phase"};
+    if (!sol.static_parameters.empty()) solution_fields.emplace_back("parameter");
+    auto solution_var = mat_struct("solution", 1, solution_fields);
     mat_set(solution_var.get(), "phase", 0, std::move(phases));
+    if (!sol.static_parameters.empty()) {
+        Eigen::RowVectorXd values(static_cast<Eigen::Index>(sol.static_parameters.size()));
+        Eigen::Index i = 0;
+        for (const auto& [name, value] : sol.static_parameters) values(i++) = value;
+        mat_set(solution_var.get(), "parameter", 0, mat_double("parameter", values));
+    }
     std::vector<std::string> result_fields{"solution"};
     if (!o.colpoints.empty()) result_fields.emplace_back("setup");
     auto result = mat_struct("result", 1, result_fields);

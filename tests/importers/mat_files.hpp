@@ -38,7 +38,8 @@ struct gpops_options {
     std::vector<std::vector<double>> fraction;
 };
 
-/// `output.result.solution.phase(p)`: time N x 1, state N x nx, control N x nu, costate N x nx.
+/// `output.result.solution.phase(p)`: time N x 1, state N x nx, control N x nu, costate N x nx;
+/// `output.result.solution.parameter`: sol.static_parameters' values in name order, when any.
 [[nodiscard]] mat_var gpops_output(const solution& sol, const gpops_options& options = {});
 /// `primal(p)`: nodes 1 x N, states nx x N, controls nu x N; `dual(p)`: dynamics, Hamiltonian.
 [[nodiscard]] mat_var dido_primal(const solution& sol);

@@ -94,6 +94,27 @@ std::vector<malformed_case> malformed_cases()
         {"parameter_absent", false, [](e_t e) { e.remove_attribute("/parameters", "beta"); }, {"/parameters/@beta", "no such attribute"}},
         {"parameter_unknown", false, [](e_t e) { e.put_number("/parameters", "gamma", 1.0); }, {"/parameters/@gamma", "unknown parameter"}},
         {"parameter_nan", false, [](e_t e) { e.put_number("/parameters", "beta", nan); }, {"/parameters/@beta", "found nan"}},
+        {"static_parameter_string", false,
+         [](e_t e) {
+             e.create_group("/static_parameters");
+             e.put_string("/static_parameters", "nu_mars", "0.5");
+         },
+         {"/static_parameters/@nu_mars", "found string"}},
+        {"static_parameter_nan", false,
+         [](e_t e) {
+             e.create_group("/static_parameters");
+             e.put_number("/static_parameters", "nu_mars", nan);
+         },
+         {"/static_parameters/@nu_mars", "found nan", "a finite number"}},
+        {"static_parameter_not_a_name", false,
+         [](e_t e) {
+             e.create_group("/static_parameters");
+             e.put_number("/static_parameters", "2nu", 0.5);
+         },
+         {"/static_parameters/@2nu", "the name '2nu'", "letters, digits and _"}},
+        {"static_parameters_a_dataset", false,
+         [](e_t e) { e.put_dataset("/static_parameters", {2}, {0.5, 1.0}); },
+         {"/static_parameters", "found a dataset", "a group"}},
         // Phase groups.
         {"phases_missing", false, [](e_t e) { e.remove("/phases"); }, {"/phases", "found nothing", "expected a group"}},
         {"phases_empty", false, [](e_t e) { e.remove("/phases"); e.create_group("/phases"); }, {"/phases", "found no phases"}},

@@ -21,6 +21,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <iterator>
 
 namespace ocpaudit::test {
@@ -307,6 +308,21 @@ TEST_P(other_format_input, gpops_mesh_becomes_lgr_intervals)
                                      HasSubstr("expected 15 (N - 1 for the 16 times")));
     write_mat(path, MAT_FT_MAT5, {gpops_output(sol, {true, {{4, 0.5, 10.5}}}).get()});
     EXPECT_THAT(message(path), StartsWith(path + ": output.result.setup.mesh.phase(1).colpoints(2): found 0.5, expected a whole number"));
+}
+
+TEST_P(other_format_input, gpops_static_parameters_are_read_by_their_index)
+{
+    // GPOPS-II's output.result.solution.parameter is an unnamed 1 x np vector.
+    const auto path = m_dir.file("parameters.mat");
+    auto sol = one_phase_solution();
+    sol.static_parameters = {{"parameter_1", 0.25}, {"parameter_2", -1.5}};
+    for (const auto version : {MAT_FT_MAT5, MAT_FT_MAT73}) {
+        write_mat(path, version, {gpops_output(sol).get()});
+        EXPECT_EQ(read_solution(path, {}, sail_problem()).static_parameters, sol.static_parameters);
+    }
+    sol.static_parameters = {{"parameter_1", std::numeric_limits<double>::quiet_NaN()}};
+    write_mat(path, MAT_FT_MAT5, {gpops_output(sol).get()});
+    EXPECT_THAT(message(path), StartsWith(path + ": output.result.solution.parameter(1,1): found nan, expected a finite number"));
 }
 
 TEST_P(other_format_input, gpops_mesh_from_the_last_mesh_history_entry)

@@ -42,6 +42,7 @@ void expect_same(const solution& a, const solution& b)
     EXPECT_EQ(a.cost, b.cost);
     EXPECT_EQ(a.producer, b.producer);
     EXPECT_EQ(a.parameters, b.parameters);
+    EXPECT_EQ(a.static_parameters, b.static_parameters);
     ASSERT_EQ(a.phases.size(), b.phases.size());
     for (std::size_t k = 0; k < a.phases.size(); ++k) {
         const auto& p = a.phases[k];
@@ -80,6 +81,19 @@ TEST_P(valid_file, round_trip_of_two_phases_is_exact)
     const auto back = read(path);
     EXPECT_EQ(back.source, path);
     expect_same(written, back);
+}
+
+TEST_P(valid_file, round_trip_of_static_parameters_is_exact)
+{
+    const temp_dir dir;
+    const auto path = dir.file("statics.h5");
+    auto written = one_phase_solution();
+    written.static_parameters = {{"nu_earth", -0.3 + 1e-16}, {"nu_mars", 2.0 + 4e-16}, {"_k2", 7.0}};
+    write_solution(path, written);
+    expect_same(written, read(path));
+    written.static_parameters.clear();
+    write_solution(path, written);
+    EXPECT_TRUE(read(path).static_parameters.empty()) << "a file without /static_parameters has none";
 }
 
 TEST_P(valid_file, round_trip_of_hp_meshes_is_exact)

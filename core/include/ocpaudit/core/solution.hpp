@@ -90,6 +90,10 @@ struct solution {
     cost_kind cost = cost_kind::minimum_time;
     std::string producer;
     std::map<std::string, double> parameters;
+    /// The solution's free scalars (optional `/static_parameters`, one named
+    /// attribute each, GPOPS-II's `parameter`), e.g. a departure true anomaly;
+    /// empty when the file has none. Case events and the report use them by name.
+    std::map<std::string, double> static_parameters;
     std::vector<phase> phases;
     std::vector<knot> knots;               ///< phases.size() - 1 entries
 };
