@@ -18,7 +18,7 @@ std::vector<double> values(const Eigen::VectorXd& v) { return {v.data(), v.data(
 
 solution_summary summarize(const solution& sol, const std::vector<costate_source>& sources)
 {
-    solution_summary out{sol.model, to_string(sol.cost), sol.producer, sol.parameters, {}, "file"};
+    solution_summary out{sol.model, to_string(sol.cost), sol.producer, sol.parameters, {}, "file", sol.static_parameters};
     for (std::size_t p = 0; p < sol.phases.size(); ++p) {
         const auto& ph = sol.phases[p];
         const costate_source source = p < sources.size() ? sources[p]

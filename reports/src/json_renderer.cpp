@@ -57,7 +57,8 @@ json solution_json(const solution_summary& sol)
                           {"costates", ph.costates}, {"costates_source", ph.costates_source},
                           {"hamiltonian", ph.hamiltonian}, {"representation", ph.representation}});
     return {{"model", sol.model}, {"cost", sol.cost}, {"producer", sol.producer},
-            {"parameters", sol.parameters}, {"costates", sol.costates}, {"phases", phases}};
+            {"parameters", sol.parameters}, {"static_parameters", sol.static_parameters},
+            {"costates", sol.costates},     {"phases", phases}};
 }
 
 json mission_json(const mission_section& mission)

@@ -44,6 +44,12 @@ void write_header(buffer out, const audit_document& doc)
     fmt::format_to(out, "model {} ({}), cost {}, {} phase(s)", sol.model, params, sol.cost, sol.phases.size());
     if (!sol.producer.empty()) fmt::format_to(out, ", producer \"{}\"", sol.producer);
     fmt::format_to(out, "\n");
+    if (!sol.static_parameters.empty()) {
+        std::string statics;
+        for (const auto& [k, v] : sol.static_parameters)
+            statics += fmt::format("{}{} = {:.10g}", statics.empty() ? "" : ", ", k, v);
+        fmt::format_to(out, "static parameters: {}\n", statics);
+    }
     for (std::size_t p = 0; p < sol.phases.size(); ++p) {
         const auto& ph = sol.phases[p];
         fmt::format_to(out, "phase {}{}: {} nodes, t = {:.6g} .. {:.6g} TU ({:.4f} years, {:.2f} days), costates: {}\n",

@@ -48,6 +48,7 @@ audit_document hand_made()
     audit_document doc;
     doc.provenance = {"1.2.3", "in.h5", "ab", "case.json"};
     doc.solution = solution_summary{"m", "mayer", "", {{"beta", 0.1}}, {{"leg", 3, 0.0, 1.0, true, false}}};
+    doc.solution->static_parameters = {{"nu_mars", 1.25}, {"nu_earth", -0.5}};
     doc.interpolant = "linear";
     doc.state_names = {"a", "b"};
     check_result c;
@@ -86,9 +87,11 @@ TEST(reports, every_format_renders_a_document_made_by_hand)
     EXPECT_TRUE(j.at("mission").at("chained")[0].at("final_error").is_null()) << "NaN is null";
     EXPECT_TRUE(j.at("mission").at("chained")[0].at("misses")[0].at("closest_approach_body_radii").is_null());
     EXPECT_EQ(j.at("solution").at("phases")[0].at("nodes"), 3);
+    EXPECT_EQ(j.at("solution").at("static_parameters").at("nu_mars"), 1.25);
 
     const std::string text = render("text", doc);
     EXPECT_NE(text.find("case case.json"), std::string::npos);
+    EXPECT_NE(text.find("static parameters: nu_earth = -0.5, nu_mars = 1.25\n"), std::string::npos) << text;
     EXPECT_NE(text.find("3.000e-05 b (2)"), std::string::npos) << "the largest error, its state and node:\n" << text;
     EXPECT_NE(text.find("Encounters (thesis Table 5 form)"), std::string::npos);
     EXPECT_NE(text.find("final drift: max |propagated - node| at the last node = -"), std::string::npos);

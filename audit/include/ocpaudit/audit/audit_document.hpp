@@ -69,6 +69,8 @@ struct solution_summary {
     /// "file" (every phase's from the file), "reconstructed" (some phase's by
     /// --reconstruct-costates), "none" (some phase has none).
     std::string costates = "none";
+    /// The file's free scalars (/static_parameters), by name.
+    std::map<std::string, double> static_parameters;
 };
 
 /// One re-propagation of one phase (run_audit's propagation_record, less the states).
