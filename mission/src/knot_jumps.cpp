@@ -1,5 +1,6 @@
 #include "ocpaudit/mission/knot_jumps.hpp"
 
+#include "ocpaudit/core/orbit.hpp"
 #include "ocpaudit/core/units.hpp"
 #include "ocpaudit/mission/swingby.hpp"
 
@@ -50,25 +51,24 @@ public:
         const knot& kn = m_sol.knots.at(k);
         if (kn.kind != knot_kind::swingby && kn.kind != knot_kind::stay) return std::nullopt;
         const Eigen::VectorXd sol_last = last_node(k), sol_next = first_node(k + 1);
-        const double a = orbit_radius(kn, sol_last);
+        const body b = orbit_of(kn, sol_last);
         knot_jump out;
         if (kn.kind == knot_kind::swingby) {
-            const auto turn = solution_turn(sol_last, sol_next, a);
+            const auto turn = solution_turn(sol_last, sol_next, b);
             out.rule = "physical turn";
-            out.state_after = turned(before, a, turn);
-            out.jump_error = turned(sol_last, a, turn) - sol_next;
-            out.jacobian = differentiate([&](const Eigen::VectorXd& x) { return turned(x, a, turn); }, before);
+            out.state_after = turned(before, b, turn);
+            out.jump_error = turned(sol_last, b, turn) - sol_next;
+            out.jacobian = differentiate([&](const Eigen::VectorXd& x) { return turned(x, b, turn); }, before);
             out.turn_angle = std::copysign(turn.angle(), turn.axis().z());
-            out.v_inf = local_vinf(before, a).norm();
+            out.v_inf = local_vinf(before, b).norm();
             return out;
         }
         const double gap = m_sol.phases[k + 1].t0() - m_sol.phases[k].tf();
-        const double angle = std::sqrt(m_settings.mu_sun / (a * a * a)) * gap;
         const Eigen::Vector3d start = cartesian_of(m_model, sol_last).position;
         out.rule = "ride with body";
-        out.state_after = ride(before, start, a, angle);
-        out.jump_error = ride(sol_last, start, a, angle) - sol_next;
-        out.jacobian = differentiate([&](const Eigen::VectorXd& x) { return ride(x, start, a, angle); }, before);
+        out.state_after = ride(before, start, b, gap);
+        out.jump_error = ride(sol_last, start, b, gap) - sol_next;
+        out.jacobian = differentiate([&](const Eigen::VectorXd& x) { return ride(x, start, b, gap); }, before);
         return out;
     }
 
@@ -80,28 +80,33 @@ private:
     }
     Eigen::VectorXd first_node(std::size_t k) const { return m_sol.phases[k].states.row(0).transpose(); }
 
-    double orbit_radius(const knot& kn, const Eigen::VectorXd& knot_state) const
+    /// The orbit of the knot's body; a body the settings do not hold moves on the
+    /// circular coplanar orbit through the knot's position.
+    body orbit_of(const knot& kn, const Eigen::VectorXd& knot_state) const
     {
-        if (const body* b = find_body(m_settings, kn.body)) return b->a;
-        return cartesian_of(m_model, knot_state).position.norm();
+        if (const body* b = find_body(m_settings, kn.body)) return *b;
+        body circular;
+        circular.name = kn.body;
+        circular.a = cartesian_of(m_model, knot_state).position.norm();
+        return circular;
     }
 
-    Eigen::Vector3d circular_velocity(const Eigen::Vector3d& position, double a) const
+    Eigen::Vector3d body_velocity(const Eigen::Vector3d& position, const body& b) const
     {
-        return circular_velocity_at(a, position, m_settings.mu_sun);
+        return body_velocity_at(b, position, m_settings.mu_sun);
     }
 
     /// V_inf of @p x in the local frame of its own position.
-    Eigen::Vector3d local_vinf(const Eigen::VectorXd& x, double a) const
+    Eigen::Vector3d local_vinf(const Eigen::VectorXd& x, const body& b) const
     {
         const cartesian_state c = cartesian_of(m_model, x);
-        return local_frame(c.position).transpose() * (c.velocity - circular_velocity(c.position, a));
+        return local_frame(c.position).transpose() * (c.velocity - body_velocity(c.position, b));
     }
 
     /// The rotation taking the solution's local V_inf- into the direction of its V_inf+.
-    Eigen::AngleAxisd solution_turn(const Eigen::VectorXd& sol_last, const Eigen::VectorXd& sol_next, double a) const
+    Eigen::AngleAxisd solution_turn(const Eigen::VectorXd& sol_last, const Eigen::VectorXd& sol_next, const body& b) const
     {
-        const Eigen::Vector3d minus = local_vinf(sol_last, a), plus = local_vinf(sol_next, a);
+        const Eigen::Vector3d minus = local_vinf(sol_last, b), plus = local_vinf(sol_next, b);
         Eigen::Vector3d axis = minus.cross(plus);
         const double angle = std::atan2(axis.norm(), minus.dot(plus));
         // NOTE: V- parallel to V+ (no turn, or a half turn) leaves the axis to
@@ -111,29 +116,29 @@ private:
     }
 
     /// @p x with its V_inf turned by @p turn (local frame), position unchanged.
-    Eigen::VectorXd turned(const Eigen::VectorXd& x, double a, const Eigen::AngleAxisd& turn) const
+    Eigen::VectorXd turned(const Eigen::VectorXd& x, const body& b, const Eigen::AngleAxisd& turn) const
     {
         cartesian_state c = cartesian_of(m_model, x);
         const Eigen::Matrix3d frame = local_frame(c.position);
-        const Eigen::Vector3d v_body = circular_velocity(c.position, a);
+        const Eigen::Vector3d v_body = body_velocity(c.position, b);
         c.velocity = v_body + frame * (turn * (frame.transpose() * (c.velocity - v_body)));
         Eigen::VectorXd out(x.size());
         m_model.from_cartesian(c, view(x), {out.data(), static_cast<std::size_t>(out.size())});
         return out;
     }
 
-    /// The body's state on its circular orbit of radius @p a, @p angle past the
-    /// direction of @p start (about the orbit normal z), as a state of the model;
-    /// components the geometry does not fix come from @p x.
-    Eigen::VectorXd ride(const Eigen::VectorXd& x, const Eigen::Vector3d& start, double a, double angle) const
+    /// The body's state on its orbit @p gap TU after it was at the true anomaly
+    /// of @p start's direction (Kepler's equation, core/orbit.hpp), as a state of
+    /// the model; components the geometry does not fix come from @p x.
+    Eigen::VectorXd ride(const Eigen::VectorXd& x, const Eigen::Vector3d& start, const body& b, double gap) const
     {
-        const Eigen::Vector3d direction = Eigen::Vector3d(start.x(), start.y(), 0.0).normalized();
-        const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(angle) / ride_step)));
+        const double mu = m_settings.mu_sun;
+        const double nu0 = true_anomaly_at_position(b, start);
+        const double swept = true_anomaly_after(b, nu0, gap, mu) - nu0;
+        const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(swept) / ride_step)));
         Eigen::VectorXd reference = x, out(x.size());
         for (int i = 1; i <= steps; ++i) {
-            cartesian_state c;
-            c.position = a * (Eigen::AngleAxisd(angle * i / steps, Eigen::Vector3d::UnitZ()) * direction);
-            c.velocity = circular_velocity(c.position, a);
+            const cartesian_state c = state_at_true_anomaly(b, true_anomaly_after(b, nu0, gap * i / steps, mu), mu);
             m_model.from_cartesian(c, view(reference), {out.data(), static_cast<std::size_t>(out.size())});
             reference = out;
         }

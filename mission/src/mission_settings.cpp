@@ -5,7 +5,11 @@ namespace ocpaudit {
 mission_settings default_mission_settings()
 {
     mission_settings s;
-    for (const auto& b : builtin_bodies()) s.bodies[b.name] = b;
+    for (const auto& b : builtin_bodies()) {
+        body circular = b;
+        circular.e = circular.inclination = circular.raan = circular.arg_periapsis = 0.0;
+        s.bodies[b.name] = circular;
+    }
     return s;
 }
 

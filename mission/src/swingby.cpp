@@ -1,5 +1,6 @@
 #include "ocpaudit/mission/swingby.hpp"
 
+#include "ocpaudit/core/orbit.hpp"
 #include "ocpaudit/core/units.hpp"
 
 #include <Eigen/Geometry>
@@ -30,7 +31,10 @@ Eigen::Vector3d circular_velocity_at(double a, const Eigen::Vector3d& position, 
 
 Eigen::Vector3d body_velocity_at(const body& b, const Eigen::Vector3d& position, double mu_sun)
 {
-    return circular_velocity_at(b.a, position, mu_sun);
+    // NOTE: the circular coplanar orbit keeps its closed form, so the chapter III
+    // figures are the same to the last bit.
+    if (b.e == 0.0 && b.inclination == 0.0) return circular_velocity_at(b.a, position, mu_sun);
+    return state_at_true_anomaly(b, true_anomaly_at_position(b, position), mu_sun).velocity;
 }
 
 Eigen::Vector3d excess_velocity(const cartesian_state& spacecraft, const body& b, double mu_sun)

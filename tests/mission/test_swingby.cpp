@@ -4,6 +4,7 @@
 // the code's scaled form (V in units of sqrt(mu / R), r_p in radii R).
 
 #include "ocpaudit/core/body.hpp"
+#include "ocpaudit/core/orbit.hpp"
 #include "ocpaudit/core/units.hpp"
 #include "ocpaudit/mission/swingby.hpp"
 
@@ -17,8 +18,23 @@ namespace {
 
 constexpr double deg = units::pi / 180.0;
 
-const body& mars() { return builtin_body_named("mars"); }
-const body& earth() { return builtin_body_named("earth"); }
+/// The chapter III bodies: the table's a, mu and R on circular coplanar orbits
+/// (what default_mission_settings() holds).
+body circular(body b)
+{
+    b.e = b.inclination = b.raan = b.arg_periapsis = 0.0;
+    return b;
+}
+const body& mars()
+{
+    static const body b = circular(builtin_body_named("mars"));
+    return b;
+}
+const body& earth()
+{
+    static const body b = circular(builtin_body_named("earth"));
+    return b;
+}
 
 /// The spacecraft at distance @p r on the x axis with velocity @p v: there the
 /// local polar frame (r_hat, theta_hat) is (x, y), so (u, v) = (v_x, v_y).
@@ -114,6 +130,25 @@ TEST(swingby_geometry, excess_velocity_and_launch_excess)
     EXPECT_EQ(body_mean_motion(earth()), 1.0);
     // On the z axis the body's direction is undefined.
     EXPECT_TRUE(std::isnan(body_velocity_at(mars(), Eigen::Vector3d(0.0, 0.0, 1.0))(0)));
+}
+
+TEST(swingby_geometry, an_elliptic_inclined_body_moves_with_its_orbit_velocity_where_the_spacecraft_meets_it)
+{
+    // Table 9's Mars: at a point of its orbit the body's velocity is the orbit's
+    // there; off the orbit (radially out, or along the normal) it is the velocity
+    // at the same anomaly, since the spacecraft meeting the body says where it is.
+    const body& table = builtin_body_named("mars");
+    for (const double nu : {-2.5, -0.3, 0.0, 1.2, 3.0}) {
+        const auto s = state_at_true_anomaly(table, nu);
+        EXPECT_NEAR((body_velocity_at(table, s.position) - s.velocity).norm(), 0.0, 1e-15) << nu;
+        const Eigen::Vector3d off = 1.01 * s.position + 1e-3 * perifocal_to_ecliptic(table).col(2);
+        EXPECT_NEAR((body_velocity_at(table, off) - s.velocity).norm(), 0.0, 1e-15) << nu;
+    }
+    // Not the circular velocity: Mars's speed varies by 2e (19%) over its orbit.
+    const auto perihelion = state_at_true_anomaly(table, 0.0);
+    EXPECT_GT(body_velocity_at(table, perihelion.position).norm(), 1.09 * std::sqrt(1.0 / table.a));
+    EXPECT_GT(std::abs(body_velocity_at(table, state_at_true_anomaly(table, 1.0).position).z()), 1e-3)
+        << "an inclined orbit's velocity leaves the ecliptic";
 }
 
 TEST(swingby_geometry, swingby_from_states_in_km_s)

@@ -24,9 +24,10 @@ enum class jump_mode {
     /// V_inf+ (the rotation about V_inf- x V_inf+ by the angle between them, in
     /// the local frame of each side's position), keeping |V_inf| (zero-sphere
     /// patched conic); position unchanged. Stay knots: the spacecraft rides with
-    /// the body over the time gap, so phase k + 1 starts from the body's state,
-    /// on a circular orbit of radius a advanced by n gap (n = sqrt(mu/a^3)) from
-    /// the solution's knot position (the solution says the body is there); the
+    /// the body over the time gap, so phase k + 1 starts from the body's state
+    /// on its orbit (core/orbit.hpp: Kepler's equation over the gap) from the true
+    /// anomaly of the solution's knot position (the solution says the body is
+    /// there; on a circular orbit of radius a, advanced by n gap); the
     /// incoming miss does not carry over (the encounter misses report it).
     /// Continuous and impulse knots: as file_delta_v. Needs the model's geometry.
     physical_turn
@@ -36,8 +37,8 @@ enum class jump_mode {
 [[nodiscard]] std::optional<jump_mode> jump_mode_from_string(const std::string& text);
 
 /// The chain's knot rule for @p mode, over @p sol with the bodies of @p settings
-/// (a body the settings do not know, or a knot without @body, uses the radius
-/// of the solution's knot position). @p m and @p sol must outlive the rule
+/// (a body the settings do not know, or a knot without @body, moves on the
+/// circular coplanar orbit of the solution's knot position). @p m and @p sol must outlive the rule
 /// (@p settings is copied).
 /// Empty for file_delta_v. The rule's Jacobian is central differences of the
 /// rule itself (it is smooth; step 1e-7 relative, error ~1e-9).

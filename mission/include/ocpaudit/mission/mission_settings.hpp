@@ -37,7 +37,7 @@ inline constexpr double default_knot_state_tolerance = 1e-6;
 inline constexpr double default_vinf_tolerance = 1e-6;
 
 struct mission_settings {
-    /// Bodies by name (a knot's @body). Default: the core table's (builtin_bodies()).
+    /// Bodies by name (a knot's @body). Default: default_mission_settings()'s.
     std::map<std::string, body> bodies;
     /// Periapsis limits by body name; a body not listed gets periapsis_limits{}.
     std::map<std::string, periapsis_limits> periapsis;
@@ -65,7 +65,9 @@ struct mission_settings {
     std::optional<std::map<std::size_t, std::vector<std::string>>> event_knots;
 };
 
-/// The built-in bodies (core/body.hpp), default limits and tolerances, no launch limit.
+/// The built-in bodies (core/body.hpp) on circular coplanar orbits of their
+/// semi-major axes (the chapter III problems: a case declares elliptic orbits),
+/// default limits and tolerances, no launch limit.
 [[nodiscard]] mission_settings default_mission_settings();
 
 /// The body named @p name, or nullptr.

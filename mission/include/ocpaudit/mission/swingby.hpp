@@ -18,11 +18,12 @@ namespace ocpaudit {
 [[nodiscard]] Eigen::Vector3d circular_velocity_at(double a, const Eigen::Vector3d& position, double mu_sun = 1.0);
 
 /// The body's heliocentric velocity where the spacecraft meets it, at @p position:
-/// its circular speed sqrt(mu_sun / a) along z x position (prograde, parallel to
-/// the ecliptic). NOTE: the circular orbit of radius a of thesis chapter III: the
-/// spacecraft is at the body at a swingby, so the body moves at the spacecraft's
-/// position (in the planar model: (u, v) = (0, sqrt(mu_sun / a)) in the local
-/// polar frame). circular_velocity_at(b.a, position, mu_sun).
+/// its velocity on its orbit (core/orbit.hpp) at the true anomaly of
+/// @p position's direction in the orbit plane (true_anomaly_at_position). NOTE:
+/// the spacecraft is at the body at a swingby, so the body is where the
+/// spacecraft is; no epoch is needed. For the circular coplanar orbit of thesis
+/// chapter III this is circular_velocity_at(b.a, position, mu_sun) (in the planar
+/// model: (u, v) = (0, sqrt(mu_sun / a)) in the local polar frame).
 [[nodiscard]] Eigen::Vector3d body_velocity_at(const body& b, const Eigen::Vector3d& position, double mu_sun = 1.0);
 
 /// Hyperbolic excess velocity V_inf = V_spacecraft - V_body (eq. 16), canonical.
