@@ -17,6 +17,7 @@ endif()
 add_library(ocpaudit_cases
   src/event_constraint.cpp
   src/event_variables.cpp
+  src/event_functions.cpp
   src/event_program.cpp
   src/load_case.cpp
   src/check_event_constraints.cpp)

@@ -14,6 +14,7 @@ namespace ocpaudit {
 
 struct event_program::impl {
     event_variables variables;
+    event_functions functions; ///< holds the orbits the parsers' callbacks read
     std::vector<event_constraint> constraints;
     // NOTE: muparser keeps raw pointers to the slots, so they live in one
     // heap block that never moves, and the parsers are never copied.
@@ -36,12 +37,14 @@ bool is_identifier(const std::string& s)
 
 } // namespace
 
-event_program::event_program(event_variables variables, std::vector<event_constraint> constraints,
-                             const std::string& source, const std::string& pointer_prefix)
+event_program::event_program(event_variables variables, event_functions functions,
+                             std::vector<event_constraint> constraints, const std::string& source,
+                             const std::string& pointer_prefix)
     : m_impl(std::make_unique<impl>())
 {
     auto& p = *m_impl;
     p.variables = std::move(variables);
+    p.functions = std::move(functions);
     p.constraints = std::move(constraints);
     const auto n = p.variables.size();
     p.slots = std::make_unique<double[]>(n);
@@ -49,10 +52,15 @@ event_program::event_program(event_variables variables, std::vector<event_constr
     for (std::size_t i = 0; i < p.constraints.size(); ++i) {
         const auto& c = p.constraints[i];
         const auto where = fmt::format("{}: {}/{}/expression (constraint '{}')", source, pointer_prefix, i, c.name);
-        const auto expected = fmt::format("an expression over {}", fmt::join(names, ", "));
+        const auto expected =
+            p.functions.names().empty()
+                ? fmt::format("an expression over {}", fmt::join(names, ", "))
+                : fmt::format("an expression over {} calling {}", fmt::join(names, ", "),
+                              fmt::join(p.functions.names(), ", "));
         auto parser = std::make_unique<mu::Parser>();
         try {
             for (std::size_t k = 0; k < n; ++k) parser->DefineVar(names[k], &p.slots[k]);
+            p.functions.define_on(*parser);
             parser->SetExpr(c.expression);
             int results = 0;
             // NOTE: the first Eval parses the whole expression into byte code;

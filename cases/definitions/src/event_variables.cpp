@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 namespace ocpaudit {
@@ -43,7 +44,7 @@ event_variables event_variables::endpoints(const std::vector<std::string>& state
     event_variables vars;
     for (const auto end : {endpoint::initial, endpoint::final}) {
         for (std::size_t j = 0; j < state_names.size(); ++j)
-            vars.add(state_names[j] + suffix(end), state_source{end, static_cast<int>(j), std::nullopt, std::nullopt});
+            vars.add(state_names[j] + suffix(end), state_source{end, static_cast<int>(j), false, std::nullopt, std::nullopt});
         vars.add(std::string("t") + suffix(end), time_source{end, std::nullopt, std::nullopt});
     }
     vars.add("pi", fixed_source{units::pi});
@@ -57,7 +58,7 @@ bool event_variables::add_phase_endpoints(const std::vector<std::string>& state_
         for (const auto end : {endpoint::initial, endpoint::final}) {
             const auto tail = fmt::format("{}_p{}", suffix(end), k);
             for (std::size_t j = 0; j < state_names.size(); ++j)
-                all = add(state_names[j] + tail, state_source{end, static_cast<int>(j), k, std::nullopt}) && all;
+                all = add(state_names[j] + tail, state_source{end, static_cast<int>(j), false, k, std::nullopt}) && all;
             all = add("t" + tail, time_source{end, k, std::nullopt}) && all;
         }
     }
@@ -70,10 +71,31 @@ bool event_variables::add_leg_endpoints(const std::vector<std::string>& state_na
     for (const auto end : {endpoint::initial, endpoint::final}) {
         const auto tail = fmt::format("{}_{}", suffix(end), leg);
         for (std::size_t j = 0; j < state_names.size(); ++j)
-            all = add(state_names[j] + tail, state_source{end, static_cast<int>(j), std::nullopt, leg}) && all;
+            all = add(state_names[j] + tail, state_source{end, static_cast<int>(j), false, std::nullopt, leg}) && all;
         all = add("t" + tail, time_source{end, std::nullopt, leg}) && all;
     }
     return all;
+}
+
+bool event_variables::add_cartesian_endpoints(std::shared_ptr<const model> geometry, int phases)
+{
+    static const std::array<const char*, 6> components{"x", "y", "z", "vx", "vy", "vz"};
+    m_geometry = std::move(geometry);
+    bool all = true;
+    const auto add_all = [&](endpoint end, std::optional<int> phase, const std::string& tail) {
+        for (std::size_t j = 0; j < components.size(); ++j)
+            all = add(components[j] + tail, state_source{end, static_cast<int>(j), true, phase, std::nullopt}) && all;
+    };
+    for (const auto end : {endpoint::initial, endpoint::final}) add_all(end, std::nullopt, suffix(end));
+    for (int k = 0; k < phases; ++k)
+        for (const auto end : {endpoint::initial, endpoint::final})
+            add_all(end, k, fmt::format("{}_p{}", suffix(end), k));
+    return all;
+}
+
+bool event_variables::add_static_parameter(const std::string& name)
+{
+    return add(name, static_parameter_source{name});
 }
 
 bool event_variables::add(const std::string& name, event_variable_source source)
@@ -94,6 +116,33 @@ std::vector<std::string> event_variables::names() const
     out.reserve(m_variables.size());
     for (const auto& v : m_variables) out.push_back(v.name);
     return out;
+}
+
+double event_variables::ecliptic_component(const solution& sol, const state_source& s, std::size_t phase_index,
+                                           const std::optional<Eigen::VectorXd>& propagated_final) const
+{
+    if (!m_geometry) throw std::logic_error("event_variables: an ecliptic source without a geometry");
+    const auto& ph = sol.phases[phase_index];
+    const auto nx = static_cast<Eigen::Index>(m_geometry->nx());
+    Eigen::VectorXd x;
+    if (s.end == endpoint::final && propagated_final && !s.phase) {
+        x = *propagated_final;
+    } else {
+        if (ph.nodes() == 0)
+            throw_input_error(fmt::format("{}: /phases/{}/time", sol.source, phase_index), "no node", "at least one node");
+        x = s.end == endpoint::initial ? Eigen::VectorXd(ph.states.row(0).transpose())
+                                       : Eigen::VectorXd(ph.states.row(ph.states.rows() - 1).transpose());
+    }
+    if (x.size() != nx)
+        throw_input_error(fmt::format("{}: /phases/{}/states", sol.source, phase_index),
+                          fmt::format("{} columns", x.size()),
+                          fmt::format("the {} states of {} for its ecliptic coordinates", nx, m_geometry->id()));
+    // NOTE: a state outside the model's domain (r = 0, a pole) has no Cartesian
+    // image the constraint could use: NaN, so the constraint is inconclusive.
+    if (m_geometry->outside_domain(std::span<const double>(x.data(), static_cast<std::size_t>(x.size()))))
+        return nan;
+    const auto c = cartesian_of(*m_geometry, x);
+    return s.component < 3 ? c.position(s.component) : c.velocity(s.component - 3);
 }
 
 std::vector<double> event_variables::bind(const solution& sol,
@@ -126,6 +175,7 @@ std::vector<double> event_variables::bind(const solution& sol,
                     const auto s = on_phase(source);
                     if (s.leg && !s.phase) return nan;
                     if (s.phase && static_cast<std::size_t>(*s.phase) > last) return nan;
+                    if (s.ecliptic) return ecliptic_component(sol, s, index_of(s.end, s.phase), propagated_final);
                     if (s.end == endpoint::final && propagated_final && !s.phase) {
                         if (s.component >= propagated_final->size())
                             throw_input_error(fmt::format("propagated final state of {}", sol.source),
@@ -151,6 +201,14 @@ std::vector<double> event_variables::bind(const solution& sol,
                     return s.end == endpoint::initial ? ph.t0() : ph.tf();
                 },
                 [](const fixed_source& s) { return s.value; },
+                [&](const static_parameter_source& s) {
+                    const auto it = sol.static_parameters.find(s.name);
+                    if (it == sol.static_parameters.end())
+                        throw_input_error(fmt::format("{}: /static_parameters/@{}", sol.source, s.name),
+                                          "no such attribute",
+                                          fmt::format("the free scalar '{}' the case's events use", s.name));
+                    return it->second;
+                },
             },
             var.source));
     }
@@ -173,6 +231,7 @@ std::optional<std::size_t> event_variables::knot_of(std::size_t index, const sol
                           [&](const state_source& s) { return side(s); },
                           [&](const time_source& s) { return side(s); },
                           [](const fixed_source&) -> std::optional<std::size_t> { return std::nullopt; },
+                          [](const static_parameter_source&) -> std::optional<std::size_t> { return std::nullopt; },
                       },
                       m_variables.at(index).source);
 }

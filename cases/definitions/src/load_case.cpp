@@ -3,7 +3,9 @@
 #include "ocpaudit/checks/audit_settings.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/cases/event_functions.hpp"
 #include "ocpaudit/core/body.hpp"
+#include "ocpaudit/core/units.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -11,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -126,7 +129,8 @@ private:
 
 /// A bound is a number or an expression over the case's fixed values
 /// (parameters, constants, body radii, pi), e.g. "sqrt(mu / a_mars)".
-double bound(const case_reader& rd, const json& j, const std::string& pointer, const event_variables& vars)
+double bound(const case_reader& rd, const json& j, const std::string& pointer, const event_variables& vars,
+             const event_functions& functions)
 {
     if (j.is_number()) return rd.number(j, pointer);
     if (!j.is_string()) rd.fail(pointer, describe(j), "a number or an expression string over the case's constants");
@@ -141,6 +145,7 @@ double bound(const case_reader& rd, const json& j, const std::string& pointer, c
                 fixed.push_back(v.name);
             }
         }
+        functions.define_on(parser);
         parser.SetExpr(text);
         value = parser.Eval();
     } catch (const mu::Parser::exception_type& e) {
@@ -151,10 +156,54 @@ double bound(const case_reader& rd, const json& j, const std::string& pointer, c
     return value;
 }
 
-/// A case body as the mission checks see it: the built-in body of that name
-/// (core/body.hpp) supplies the elements, mu and R the case leaves out; a body
-/// the table does not hold has only the case's a (circular, coplanar) and NaN
-/// mu and R unless the case gives them.
+/// A case body as the mission checks see it: the case's orbit (circular and
+/// coplanar at a unless it declares "orbit": "elliptic"), and the built-in body
+/// of that name (core/body.hpp) supplies the mu and R the case leaves out; a
+/// body the table does not hold has NaN mu and R unless the case gives them.
+/// A body's orbit: "orbit" ("circular", the default, or "elliptic") and, for an
+/// elliptic one, its elements: the built-in body's (Table 9) unless the case
+/// gives them; a body the table does not hold must give all four.
+void read_orbit(const case_reader& rd, const json& j, const std::string& pointer, const std::optional<body>& builtin,
+                case_body& out)
+{
+    static constexpr std::array<const char*, 4> elements{"e", "inclination_deg", "raan_deg", "arg_periapsis_deg"};
+    const std::string orbit = j.contains("orbit") ? rd.string(j["orbit"], pointer + "/orbit") : "circular";
+    if (orbit != "circular" && orbit != "elliptic")
+        rd.fail(pointer + "/orbit", fmt::format("'{}'", orbit), "'circular' or 'elliptic'");
+    out.elliptic = orbit == "elliptic";
+    for (const char* member : elements) {
+        if (!j.contains(member)) {
+            if (out.elliptic && !builtin)
+                rd.fail(pointer + "/" + member, "no such member",
+                        fmt::format("the element {} of '{}', which is not a built-in body", member, out.name));
+            continue;
+        }
+        if (!out.elliptic)
+            rd.fail(pointer + "/" + member, "an orbital element of a circular orbit",
+                    "\"orbit\": \"elliptic\" beside it, or no element");
+    }
+    if (!out.elliptic) return;
+    constexpr double deg = units::pi / 180.0;
+    if (builtin) {
+        out.e = builtin->e;
+        out.inclination = builtin->inclination;
+        out.raan = builtin->raan;
+        out.arg_periapsis = builtin->arg_periapsis;
+    }
+    if (j.contains("e")) {
+        out.e = rd.number(j["e"], pointer + "/e");
+        if (!(out.e >= 0.0 && out.e < 1.0)) rd.fail(pointer + "/e", excerpt(j["e"]), "an eccentricity in [0, 1)");
+    }
+    if (j.contains("inclination_deg")) {
+        const double i = rd.number(j["inclination_deg"], pointer + "/inclination_deg");
+        if (!(i >= 0.0 && i <= 180.0))
+            rd.fail(pointer + "/inclination_deg", excerpt(j["inclination_deg"]), "an inclination in [0, 180] degrees");
+        out.inclination = i * deg;
+    }
+    if (j.contains("raan_deg")) out.raan = rd.number(j["raan_deg"], pointer + "/raan_deg") * deg;
+    if (j.contains("arg_periapsis_deg")) out.arg_periapsis = rd.number(j["arg_periapsis_deg"], pointer + "/arg_periapsis_deg") * deg;
+}
+
 body mission_body(const case_body& b)
 {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -167,6 +216,10 @@ body mission_body(const case_body& b)
         out.radius_km = nan;
     }
     out.a = b.a;
+    out.e = b.e;
+    out.inclination = b.inclination;
+    out.raan = b.raan;
+    out.arg_periapsis = b.arg_periapsis;
     if (b.mu_km3_s2) out.mu_km3_s2 = *b.mu_km3_s2;
     if (b.radius_km) out.radius_km = *b.radius_km;
     return out;
@@ -261,7 +314,7 @@ case_definition parse_case(std::string_view text, const std::string& source, con
     }
     rd.object(doc, "");
     rd.keys(doc, "", {"name", "description", "model", "cost", "events", "solutions"},
-            {"bodies", "constants", "thresholds", "phases", "legs", "mission"});
+            {"bodies", "constants", "thresholds", "phases", "legs", "mission", "static_parameters"});
 
     case_definition c;
     c.source = source;
@@ -308,6 +361,25 @@ case_definition parse_case(std::string_view text, const std::string& source, con
             c.legs.push_back(leg);
         }
     }
+    // NOTE: the ecliptic endpoints need the model's geometry, which depends on no
+    // parameter a wrong-beta file could change.
+    {
+        std::shared_ptr<const model> geometry = make_model(c.model, c.parameters);
+        if (geometry->capabilities().geometry) vars.add_cartesian_endpoints(std::move(geometry), c.phases.value_or(1));
+    }
+    if (doc.contains("static_parameters")) {
+        const auto names = rd.strings(doc["static_parameters"], "/static_parameters");
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            const auto pointer = fmt::format("/static_parameters/{}", i);
+            if (!is_identifier(names[i]))
+                rd.fail(pointer, fmt::format("the name '{}'", names[i]), "a name of letters, digits and _");
+            if (!vars.add_static_parameter(names[i]))
+                rd.fail(pointer, fmt::format("the name '{}', already a variable", names[i]),
+                        fmt::format("a name other than {}", vars.names()));
+            c.static_parameters.push_back(names[i]);
+        }
+    }
+    event_functions functions;
     const auto define = [&](const std::string& name, double value, const std::string& pointer) {
         if (!vars.add(name, fixed_source{value}))
             rd.fail(pointer, fmt::format("the name '{}', already a variable", name),
@@ -330,12 +402,14 @@ case_definition parse_case(std::string_view text, const std::string& source, con
         for (std::size_t i = 0; i < bodies.size(); ++i) {
             const auto pointer = fmt::format("/bodies/{}", i);
             const auto& b = rd.object(bodies[i], pointer);
-            rd.keys(b, pointer, {"name"}, {"a", "mu_km3_s2", "radius_km"});
+            rd.keys(b, pointer, {"name"},
+                    {"a", "mu_km3_s2", "radius_km", "orbit", "e", "inclination_deg", "raan_deg", "arg_periapsis_deg"});
             case_body body;
             body.name = rd.identifier(b["name"], pointer + "/name");
+            const auto builtin = builtin_body(body.name);
+            read_orbit(rd, b, pointer, builtin, body);
             // NOTE: a built-in body (core/body.hpp) takes its a from the table
             // unless the case overrides it; any other body must give its a.
-            const auto builtin = builtin_body(body.name);
             if (b.contains("a"))
                 body.a = rd.positive(b["a"], pointer + "/a");
             else if (builtin)
@@ -350,6 +424,11 @@ case_definition parse_case(std::string_view text, const std::string& source, con
             const double mu_sun = c.parameters.contains("mu") ? c.parameters.at("mu") : 1.0;
             define("n_" + body.name, std::sqrt(mu_sun / (body.a * body.a * body.a)), pointer + "/name");
             c.mission.bodies[body.name] = mission_body(body);
+            for (const auto& name : event_functions::names_of(body.name))
+                if (vars.contains(name))
+                    rd.fail(pointer + "/name", fmt::format("the body '{}', whose function '{}' is a variable's name", body.name, name),
+                            "a body whose functions' names are free");
+            functions.add_body(c.mission.bodies[body.name], c.parameters.contains("mu") ? c.parameters.at("mu") : 1.0);
             c.bodies.push_back(std::move(body));
         }
     }
@@ -379,8 +458,8 @@ case_definition parse_case(std::string_view text, const std::string& source, con
         ec.expression = rd.string(cj["expression"], pointer + "/expression");
         if (!cj.contains("lower") && !cj.contains("upper"))
             rd.fail(pointer, "neither 'lower' nor 'upper'", "at least one bound");
-        if (cj.contains("lower")) ec.lower = bound(rd, cj["lower"], pointer + "/lower", vars);
-        if (cj.contains("upper")) ec.upper = bound(rd, cj["upper"], pointer + "/upper", vars);
+        if (cj.contains("lower")) ec.lower = bound(rd, cj["lower"], pointer + "/lower", vars, functions);
+        if (cj.contains("upper")) ec.upper = bound(rd, cj["upper"], pointer + "/upper", vars, functions);
         if (ec.lower > ec.upper)
             rd.fail(pointer, fmt::format("lower {} > upper {}", ec.lower, ec.upper), "lower <= upper");
         if (cj.contains("on")) {
@@ -392,7 +471,7 @@ case_definition parse_case(std::string_view text, const std::string& source, con
         }
         c.events.push_back(std::move(ec));
     }
-    c.program = std::make_shared<const event_program>(std::move(vars), c.events, source, "/events/constraints");
+    c.program = std::make_shared<const event_program>(std::move(vars), std::move(functions), c.events, source, "/events/constraints");
 
     if (doc.contains("thresholds")) {
         const auto& known = known_threshold_names();

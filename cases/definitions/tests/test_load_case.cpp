@@ -70,7 +70,7 @@ TEST(load_case, a_built_in_body_takes_its_figures_from_the_body_table_unless_the
     EXPECT_EQ(c.bodies[1].a, table_mars.a) << "a from core/body.hpp";
     const body& mars = c.mission.bodies.at("mars");
     EXPECT_EQ(mars.a, table_mars.a);
-    EXPECT_EQ(mars.e, table_mars.e) << "the elements come with the name";
+    EXPECT_EQ(mars.e, 0.0) << "circular coplanar unless the case declares \"orbit\": \"elliptic\"";
     EXPECT_EQ(mars.mu_km3_s2, table_mars.mu_km3_s2);
     EXPECT_EQ(mars.radius_km, 3400.0) << "the case's override";
     EXPECT_EQ(c.events[0].lower, table_mars.a) << "a_mars is the table's";

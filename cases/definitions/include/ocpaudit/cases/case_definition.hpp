@@ -19,10 +19,18 @@
 
 namespace ocpaudit {
 
-/// A body on a circular coplanar orbit.
+/// A body of the case. Its orbit is circular and coplanar at a (the chapter III
+/// problems) unless the case declares "orbit": "elliptic", which takes the
+/// built-in body's Table 9 elements (core/body.hpp), each overridable by the
+/// members e, inclination_deg, raan_deg, arg_periapsis_deg.
 struct case_body {
     std::string name;                   ///< lower case, e.g. "earth"; variable a_<name>
-    double a = 0.0;                     ///< orbit radius, DU
+    double a = 0.0;                     ///< semi-major axis (the orbit radius when circular), DU
+    double e = 0.0;                     ///< eccentricity
+    double inclination = 0.0;           ///< rad
+    double raan = 0.0;                  ///< longitude of the ascending node, rad
+    double arg_periapsis = 0.0;         ///< rad
+    bool elliptic = false;              ///< "orbit": "elliptic"
     std::optional<double> mu_km3_s2;    ///< gravitational parameter, for swing-bys
     std::optional<double> radius_km;
 };
@@ -48,6 +56,9 @@ struct case_definition {
     std::map<std::string, double> parameters;    ///< e.g. beta, mu
     cost_kind cost = cost_kind::minimum_time;
     std::vector<case_body> bodies;
+    /// The solution's free scalars the events use (/static_parameters): each a
+    /// variable of that name, bound from the solution file.
+    std::vector<std::string> static_parameters;
     /// The number of phases of the case's solutions (/phases); it defines the
     /// per-phase variables <state>_0_p<k> ... for k < phases, and case_parameters
     /// fails on a solution with another count. std::nullopt: not declared, and

@@ -4,6 +4,7 @@
 /// bound to one value slot per event variable.
 
 #include "ocpaudit/cases/event_constraint.hpp"
+#include "ocpaudit/cases/event_functions.hpp"
 #include "ocpaudit/cases/event_variables.hpp"
 
 #include <memory>
@@ -15,11 +16,12 @@ namespace ocpaudit {
 
 class event_program {
 public:
-    /// Parses every expression. @p source names the case file and @p pointer_prefix
-    /// the JSON array holding the constraints (e.g. "/events/constraints"), for messages.
+    /// Parses every expression, over @p variables and calling @p functions.
+    /// @p source names the case file and @p pointer_prefix the JSON array holding
+    /// the constraints (e.g. "/events/constraints"), for messages.
     /// @throws input_error "<source>: <prefix>/<i>/expression: found '<expr>' (<muparser
     ///         message or unknown variable>), expected ..." on a syntax error or unknown name.
-    event_program(event_variables variables, std::vector<event_constraint> constraints,
+    event_program(event_variables variables, event_functions functions, std::vector<event_constraint> constraints,
                   const std::string& source, const std::string& pointer_prefix);
     ~event_program();
     event_program(const event_program&) = delete;
