@@ -1,5 +1,7 @@
 #include "check_command.hpp"
 
+#include "batch_run.hpp"
+
 #include "ocpaudit/audit/audit.hpp"
 #include "ocpaudit/cases/load_case.hpp"
 #include "ocpaudit/checks/check_registry.hpp"
@@ -51,7 +53,8 @@ std::string report_help()
     return text;
 }
 
-/// @param base the defaults, or a case's (settings_for_case), before the command line's options.
+} // namespace
+
 audit_settings make_settings(const check_options& o, audit_settings base)
 {
     audit_settings s = std::move(base);
@@ -97,6 +100,8 @@ audit_settings make_settings(const check_options& o, audit_settings base)
     return s;
 }
 
+namespace {
+
 void write_file(const std::string& option, const std::string& path, const std::string& text)
 {
     std::ofstream out(path);
@@ -138,12 +143,18 @@ std::vector<report_output> report_outputs(const check_options& o, bool strict)
 
 CLI::App* add_check_command(CLI::App& app, check_options& o)
 {
-    CLI::App* c = app.add_subcommand("check", "Audit one solution file (format version 1, docs/solution-format.md).");
-    c->add_option("FILE", o.file,
+    CLI::App* c = app.add_subcommand(
+        "check", "Audit a solution file (format version 1, docs/solution-format.md), or a batch of them.");
+    c->add_option("FILE", o.files,
                   "Solution file: HDF5 format version 1, a MAT-file of GPOPS-II or DIDO, or CSV (recognised by its "
                   "signature, not its name; MAT and CSV take the model, parameters and cost from --case or "
-                  "--model/--parameter/--cost).")
-        ->required();
+                  "--model/--parameter/--cost). Several files, or a directory (its .h5, .hdf5, .mat and .csv files, "
+                  "recursively, in name order), audit a batch: a summary table on stdout, --jsonl for the reports.");
+    c->add_option("--files-from", o.files_from, "A batch: the files listed in LIST, one per line ('-': stdin).");
+    c->add_option("--jsonl", o.jsonl_out,
+                  "A batch's reports as JSON Lines, one line per file in the order given (each line the --json "
+                  "report of that file, an error report for a bad file).");
+    c->add_option("-j,--jobs", o.jobs, "A batch's parallel workers (default: the cores).")->check(CLI::Range(1, 1024));
     c->add_option("--json", o.json_out, "Also write the machine-readable report to this file.");
     c->add_option("--report", o.reports, report_help());
     c->add_option("--case", o.case_file,
@@ -192,9 +203,25 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
     return c;
 }
 
+audit_document audit_file(const check_options& o, const std::string& file, const case_definition* the_case,
+                          const audit_settings& settings)
+{
+    report_provenance provenance{std::string(version), file, sha256_file(file), o.case_file};
+    read_limits limits;
+    limits.timeout_seconds = o.read_timeout;
+    limits.max_nodes = o.max_nodes;
+    const solution sol = read_solution(file, limits, make_problem(o.problem, the_case, o.case_file));
+    const auto m = make_model(sol.model, sol.parameters);
+    audit_document doc = audit(sol, *m, the_case, settings);
+    doc.provenance = std::move(provenance);
+    return doc;
+}
+
 int run_check(const check_options& o)
 {
-    report_provenance provenance{std::string(version), o.file, "", o.case_file};
+    if (is_batch(o)) return run_batch(o);
+    const std::string file = o.files.empty() ? std::string() : o.files.front();
+    report_provenance provenance{std::string(version), file, "", o.case_file};
     // NOTE: outside the try block, so the error report of the catch below can
     // still print the settings once they were made.
     std::optional<settings_summary> ran_with;
@@ -204,14 +231,8 @@ int run_check(const check_options& o)
         if (!o.case_file.empty()) the_case = load_case(o.case_file);
         const audit_settings settings = make_settings(o, the_case ? settings_for_case(*the_case) : default_audit_settings());
         ran_with = summarize(settings);
-        provenance.input_sha256 = sha256_file(o.file);
-        read_limits limits;
-        limits.timeout_seconds = o.read_timeout;
-        limits.max_nodes = o.max_nodes;
-        const solution sol = read_solution(o.file, limits, make_problem(o.problem, the_case ? &*the_case : nullptr, o.case_file));
-        const auto m = make_model(sol.model, sol.parameters);
-        audit_document doc = audit(sol, *m, the_case ? &*the_case : nullptr, settings);
-        doc.provenance = provenance;
+        if (file.empty()) throw_input_error("FILE", "no solution file", "a file, several, a directory or --files-from LIST");
+        const audit_document doc = audit_file(o, file, the_case ? &*the_case : nullptr, settings);
         std::cout << render("text", doc);
         for (const auto& r : outputs) write_file(r.option, r.path, render(r.format, doc));
         return doc.verdict == check_status::pass ? 0 : 1;

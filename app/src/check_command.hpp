@@ -3,6 +3,8 @@
 
 #include "problem_options.hpp"
 
+#include "ocpaudit/audit/audit_document.hpp"
+#include "ocpaudit/cases/case_definition.hpp"
 #include "ocpaudit/checks/audit_settings.hpp"
 
 #include <CLI/CLI.hpp>
@@ -13,7 +15,12 @@
 namespace ocpaudit::app {
 
 struct check_options {
-    std::string file;
+    /// The solution files and directories given (FILE...); one file is a
+    /// single audit, anything more a batch (batch_run.hpp).
+    std::vector<std::string> files;
+    std::string files_from;  ///< --files-from LIST: one path per line, '-' for stdin
+    std::string jsonl_out;   ///< --jsonl PATH: a batch's reports, one JSON line per file
+    int jobs = 0;            ///< -j N: a batch's workers; 0: the cores
     std::string json_out;
     std::string case_file;
     std::string interpolant = "auto";
@@ -41,6 +48,17 @@ CLI::App* add_check_command(CLI::App& app, check_options& options);
 
 /// Runs the audit: 0 every check passed, 1 a check failed or was inconclusive,
 /// 2 bad input (message on stderr, and the JSON error report when asked for).
+/// A batch (several files, a directory, --files-from) runs run_batch.
 int run_check(const check_options& options);
+
+/// The audit of @p file with @p settings (and @p the_case, may be null): reads
+/// it in the sandbox and audits it; the document's provenance names the file.
+/// @throws input_error on bad input.
+[[nodiscard]] audit_document audit_file(const check_options& options, const std::string& file,
+                                        const case_definition* the_case, const audit_settings& settings);
+
+/// The settings @p options ask for over @p base (the defaults or a case's).
+/// @throws input_error for an unknown name or a malformed NAME=VALUE.
+[[nodiscard]] audit_settings make_settings(const check_options& options, audit_settings base);
 
 } // namespace ocpaudit::app

@@ -159,6 +159,13 @@ void restore_default_signals()
         ::dup2(null_fd, STDOUT_FILENO);
         ::close(null_fd);
     }
+    // NOTE: a batch forks readers from several threads at once, so this child
+    // may hold the write end of another reader's pipe (O_CLOEXEC closes it only
+    // at exec); holding it would keep that reader's parent from seeing its end
+    // until this child exits, so a hanging file could time out a good one.
+    // Every descriptor but stdio and the reply pipe is closed.
+    if (fd > STDERR_FILENO + 1) ::close_range(STDERR_FILENO + 1, static_cast<unsigned>(fd - 1), 0);
+    ::close_range(static_cast<unsigned>(fd + 1), ~0U, 0);
     // NOTE: made before the work runs, so that reporting an exhausted memory
     // limit needs no allocation.
     const std::string out_of_memory =

@@ -5,6 +5,8 @@
 // cannot carry (GPOPS-II: the Hamiltonian; all three: phase names); the two
 // JSON reports' "checks" and "propagations" must be equal byte for byte.
 
+#include "cli_support.hpp"
+
 #include "ocpaudit/importers/solution_reader.hpp"
 #include "ocpaudit/importers/solution_writer.hpp"
 
@@ -29,43 +31,11 @@ std::string without(std::string text, const std::string& path)
     return text;
 }
 
-struct run_result {
-    int status = -1;
-    std::string out;
-    std::string err;
-};
+using ocpaudit::test::run_result;
+using ocpaudit::test::slurp;
 
-std::string slurp(const fs::path& p)
-{
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string source(const std::string& rel) { return std::string(OCPAUDIT_SOURCE_DIR) + "/" + rel; }
-
-class formats : public ::testing::Test {
+class formats : public ocpaudit::test::cli_fixture {
 protected:
-    void SetUp() override
-    {
-        auto name = std::string(::testing::UnitTest::GetInstance()->current_test_info()->name());
-        for (auto& c : name)
-            if (c == '/') c = '_';
-        m_dir = fs::temp_directory_path() / ("ocpaudit_formats_" + std::to_string(::getpid()) + "_" + name);
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
-
-    run_result run(const std::string& args) const
-    {
-        const auto out = m_dir / "stdout.txt", err = m_dir / "stderr.txt";
-        const std::string cmd = std::string("'") + OCPAUDIT_EXE + "' " + args + " >'" + out.string() + "' 2>'" +
-                                err.string() + "'";
-        const int raw = std::system(cmd.c_str());
-        return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-    }
-
     /// The reference's numbers as a version 1 file, without what @p layout lacks.
     std::string same_numbers(const std::string& reference, bool hamiltonian) const
     {

@@ -1,0 +1,30 @@
+#pragma once
+// `ocpaudit check` over many files: the file list, the parallel audits, the
+// JSON Lines and the summary table.
+
+#include "check_command.hpp"
+
+#include <string>
+#include <vector>
+
+namespace ocpaudit::app {
+
+/// Whether @p options ask for a batch: more than one FILE, a directory, or --files-from.
+[[nodiscard]] bool is_batch(const check_options& options);
+
+/// The files of a batch, in the order given: each FILE (a directory expands to
+/// its .h5, .hdf5, .mat and .csv files, recursively, in name order), then the
+/// lines of --files-from (blank lines skipped). @throws input_error for a
+/// directory or list that cannot be read, or an empty batch.
+[[nodiscard]] std::vector<std::string> batch_files(const check_options& options);
+
+/// Audits every file of the batch with -j workers, each file read in its own
+/// sandboxed child as a single audit is. A bad file is its own error report and
+/// never stops or changes the others. Writes the summary table to stdout, the
+/// reports to --jsonl, a progress line to stderr when it is a terminal.
+/// @return the worst status of the files: 2 if any was bad input, else 1 if any
+///         failed or was inconclusive, else 0; 2 for a bad batch (no file, an
+///         unreadable list, a report option that writes one file's report).
+int run_batch(const check_options& options);
+
+} // namespace ocpaudit::app

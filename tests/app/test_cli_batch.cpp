@@ -1,0 +1,121 @@
+// `ocpaudit check` over many files (issue 21, item 1): the batch's JSON Lines
+// are the single-file reports, in the order given, whatever the workers; one bad
+// file is its own error and changes nothing for the others; the exit status is
+// the worst of the files. Oracle: each file's own `ocpaudit check FILE --json`.
+
+#include "cli_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using ocpaudit::test::slurp;
+
+class batch : public ocpaudit::test::cli_fixture {
+protected:
+    /// The lines of @p path, each parsed.
+    static std::vector<json> lines(const fs::path& path)
+    {
+        std::vector<json> out;
+        std::istringstream in(slurp(path));
+        for (std::string line; std::getline(in, line);) out.push_back(json::parse(line));
+        return out;
+    }
+    /// The single-file report of @p file (nothing in a report depends on the run
+    /// but the file's path as given, so batch and single reports are equal).
+    json single(const std::string& file, const std::string& extra = "") const
+    {
+        const auto path = m_dir / "single.json";
+        (void)run("check '" + file + "' --json '" + path.string() + "' " + extra);
+        return json::parse(slurp(path));
+    }
+};
+
+const std::string flyby16 = "cases/earth_mars_flyby/flyby_16.h5";
+const std::string rendezvous40 = "cases/earth_mars_rendezvous/rendezvous_40.h5";
+const std::string cycler = "cases/synodic_cycler/ps_cycler_primer_bracket.h5";
+
+TEST_F(batch, reports_are_the_single_file_reports_in_the_order_given_and_a_bad_file_is_only_its_own_error)
+{
+    const auto bad = m_dir / "bad.h5";
+    std::ofstream(bad) << "not a solution";
+    const std::vector<std::string> files{source(flyby16), bad.string(), source(cycler), source(rendezvous40)};
+    std::string args;
+    for (const auto& f : files) args += "'" + f + "' ";
+    const auto jsonl = m_dir / "out.jsonl";
+    for (const char* jobs : {"1", "2", "4"}) {
+        const auto r = run("check " + args + "-j " + jobs + " --jsonl '" + jsonl.string() + "'");
+        EXPECT_EQ(r.status, 2) << "the worst: one file is bad input\n" << r.out << r.err;
+        const auto reports = lines(jsonl);
+        ASSERT_EQ(reports.size(), files.size()) << jobs;
+        for (std::size_t i = 0; i < files.size(); ++i)
+            EXPECT_EQ(reports[i].at("provenance").at("input_file"), files[i]) << "in the order given, -j " << jobs;
+        EXPECT_EQ(reports[1].at("verdict"), "error");
+        EXPECT_NE(reports[1].at("error").get<std::string>().find(bad.string() + ": "), std::string::npos);
+        for (const std::size_t i : {0u, 2u, 3u})
+            EXPECT_EQ(reports[i], single(files[i])) << files[i] << " -j " << jobs;
+        EXPECT_NE(r.out.find("4 file(s): 2 pass, 1 fail, 0 inconclusive, 1 error"), std::string::npos) << r.out;
+    }
+}
+
+TEST_F(batch, the_exit_status_is_the_worst_verdict)
+{
+    EXPECT_EQ(run("check '" + source(flyby16) + "' '" + source(rendezvous40) + "'").status, 0);
+    const auto r = run("check '" + source(flyby16) + "' '" + source(cycler) + "'");
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_NE(r.out.find("fail"), std::string::npos);
+}
+
+TEST_F(batch, a_directory_and_a_list_give_their_files_in_name_and_list_order)
+{
+    const auto dir = m_dir / "sweep";
+    fs::create_directories(dir / "deeper");
+    fs::copy_file(source(rendezvous40), dir / "b.h5");
+    fs::copy_file(source(flyby16), dir / "deeper" / "a.h5");
+    std::ofstream(dir / "notes.txt") << "not a solution name: left out";
+    const auto jsonl = m_dir / "dir.jsonl";
+    const auto r = run("check '" + dir.string() + "' --jsonl '" + jsonl.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    auto reports = lines(jsonl);
+    ASSERT_EQ(reports.size(), 2u);
+    EXPECT_EQ(reports[0].at("provenance").at("input_file"), (dir / "b.h5").string()) << "name order: b.h5 < deeper/a.h5";
+    EXPECT_EQ(reports[1].at("provenance").at("input_file"), (dir / "deeper" / "a.h5").string());
+
+    const auto list = m_dir / "list.txt";
+    std::ofstream(list) << source(rendezvous40) << "\n\n" << source(flyby16) << "\r\n";
+    const auto from_list = run("check --files-from '" + list.string() + "' --jsonl '" + jsonl.string() + "'");
+    EXPECT_EQ(from_list.status, 0) << from_list.err;
+    reports = lines(jsonl);
+    ASSERT_EQ(reports.size(), 2u) << "blank lines skipped, CRLF accepted";
+    EXPECT_EQ(reports[0].at("provenance").at("input_file"), source(rendezvous40));
+    const auto from_stdin = run("check --files-from - --jsonl '" + jsonl.string() + "' < '" + list.string() + "'");
+    EXPECT_EQ(from_stdin.status, 0);
+    EXPECT_EQ(lines(jsonl).size(), 2u);
+}
+
+TEST_F(batch, a_bad_batch_is_an_input_error_that_says_what_to_give)
+{
+    const auto empty = m_dir / "empty";
+    fs::create_directories(empty);
+    auto r = run("check '" + empty.string() + "'");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("the batch: found no solution file"), std::string::npos) << r.err;
+    r = run("check --files-from '" + (m_dir / "missing.txt").string() + "'");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("missing.txt: found a file that cannot be opened"), std::string::npos) << r.err;
+    r = run("check '" + source(flyby16) + "' '" + source(rendezvous40) + "' --json '" + (m_dir / "x.json").string() + "'");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--json: found a report of one file asked for a batch, expected --jsonl PATH"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(m_dir / "x.json")) << "nothing written";
+}
+
+} // namespace
