@@ -1,5 +1,7 @@
 #include "ocpaudit/core/sail2d_polar.hpp"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <algorithm>
 #include <cmath>
@@ -186,6 +188,13 @@ void sail2d_polar::from_cartesian(const cartesian_state& c, std::span<const doub
     const double cr = px / r, sr = py / r;
     x[2] = c.velocity.x() * cr + c.velocity.y() * sr;
     x[3] = -c.velocity.x() * sr + c.velocity.y() * cr;
+}
+
+std::optional<state_domain_violation> sail2d_polar::outside_domain(std::span<const double> x) const
+{
+    if (!(x[0] > 0.0))
+        return state_domain_violation{fmt::format("r = {}", x[0]), "r > 0: sail2d-polar is singular at the origin"};
+    return std::nullopt;
 }
 
 void sail2d_polar::typical_states(std::span<double> lower, std::span<double> upper) const

@@ -3,7 +3,9 @@
 // d2H/dalpha2 and the costate equations lambda' = -dH/dx, brute-force
 // minimisation of H over alpha for the steering law, and Kepler for beta = 0.
 
+#include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/sail2d_polar.hpp"
+#include "ocpaudit/core/validate_solution.hpp"
 
 #include <gtest/gtest.h>
 
@@ -182,6 +184,28 @@ TEST(sail2d_polar, zero_beta_is_kepler)
         std::array<double, 1> grad{};
         m.hamiltonian_gradient_u(s.x, u, s.lambda, grad);
         EXPECT_EQ(grad[0], 0.0) << "H does not depend on alpha without a sail";
+    }
+}
+
+TEST(sail2d_polar_domain, a_state_at_the_origin_is_an_input_error)
+{
+    // r = 0: gravity and the sail's beta mu / r^2 are infinite there and theta is
+    // undefined; a file that puts a node there is refused, never audited into NaNs.
+    const ocpaudit::sail2d_polar m(0.17, 1.0);
+    ocpaudit::phase ph;
+    ph.time = Eigen::Vector3d(0.0, 0.5, 1.0);
+    ph.states = Eigen::MatrixXd::Zero(3, 4);
+    ph.states.col(0).setConstant(1.0);
+    ph.states.col(3).setConstant(1.0);
+    ph.controls = Eigen::MatrixXd::Zero(3, 1);
+    EXPECT_NO_THROW(ocpaudit::validate_phase(ph, m, "sol.h5: /phases/0"));
+    ph.states(2, 0) = 0.0;
+    try {
+        ocpaudit::validate_phase(ph, m, "sol.h5: /phases/0");
+        FAIL() << "a state at the origin was accepted";
+    } catch (const ocpaudit::input_error& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("/states[2]: found r = 0, expected r > 0"), std::string::npos) << message;
     }
 }
 

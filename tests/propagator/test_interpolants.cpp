@@ -181,12 +181,13 @@ double max_error(interpolant_kind kind, const Eigen::VectorXd& t, F f, std::mt19
     phase ph;
     ph.time = t;
     ph.states = Eigen::MatrixXd::Zero(t.size(), 4);
+    ph.states.col(0).setOnes(); // r = 1: a state in the model's domain (r > 0); the controls are what is probed
     ph.controls.resize(t.size(), 1);
     for (Eigen::Index i = 0; i < t.size(); ++i) ph.controls(i, 0) = f(t(i));
     const auto u = make_control_interpolant(kind, ph, m);
     std::uniform_real_distribution<double> where(t(0), t(t.size() - 1));
     double worst = 0.0;
-    const std::array<double, 4> x{};
+    const std::array<double, 4> x{1.0, 0.0, 0.0, 0.0};
     for (int i = 0; i < 500; ++i) {
         const double s = where(rng);
         std::array<double, 1> out{};

@@ -59,6 +59,7 @@ TEST_P(adjoint, lambda_dot_dx_is_constant_along_the_flow)
         ph.name = c.name;
         ph.time = lgl_times(nodes, 0.0, std::numbers::pi); // half the orbit: periapsis to apoapsis
         ph.states = Eigen::MatrixXd::Zero(nodes, 4);
+        ph.states.col(0).setConstant(rp); // only row 0 is read; r > 0 keeps every node in the model's domain
         ph.states.row(0) << rp, 0.0, 0.0, std::sqrt((1.0 + e) / rp);
         ph.controls.resize(nodes, 1);
         for (int i = 0; i < nodes; ++i) ph.controls(i, 0) = 0.6 * std::sin(ph.time(i)) - 0.2; // a fixed u(t)

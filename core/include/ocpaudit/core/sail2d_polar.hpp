@@ -55,6 +55,9 @@ public:
                         std::span<double> x) const override;
     /// r in [0.5, 2] DU, theta in [0, 2 pi), u in [-0.3, 0.3], v in [0.5, 1.5] VU.
     void typical_states(std::span<double> lower, std::span<double> upper) const override;
+    /// r <= 0 (the origin, where gravity and the sail's 1/r^2 are singular and the
+    /// polar angle is undefined) is outside.
+    [[nodiscard]] std::optional<state_domain_violation> outside_domain(std::span<const double> x) const override;
 
     [[nodiscard]] double beta() const { return m_beta; }
     [[nodiscard]] double mu() const { return m_mu; }
