@@ -3,6 +3,7 @@
 #include "ocpaudit/core/body.hpp"
 #include "ocpaudit/core/input_error.hpp"
 #include "ocpaudit/core/sail2d_polar.hpp"
+#include "ocpaudit/core/sail2d_rate.hpp"
 #include "ocpaudit/core/units.hpp"
 
 #include <fmt/format.h>
@@ -204,6 +205,115 @@ ps_problem elliptic(bool rendezvous)
     return pr;
 }
 
+/// The elliptic coplanar Mars of elliptic(): its orbit's r, u, v at true anomaly th
+/// (perihelion on the x axis) less the spacecraft's, zero on the orbit.
+std::vector<ad_scalar> on_elliptic_mars(const ad_scalar& r, const ad_scalar& u, const ad_scalar& v,
+                                        const ad_scalar& th)
+{
+    using std::cos;
+    using std::sin;
+    const double p = a_mars * (1.0 - e_mars * e_mars), vp = 1.0 / std::sqrt(p);
+    return {r * (1.0 + e_mars * cos(th)) - p, u - vp * e_mars * sin(th), v - vp * (1.0 + e_mars * cos(th))};
+}
+
+/// The double rendezvous of earth_mars_earth(false) with elliptic()'s Mars: the
+/// departure angle is free (Mars's perihelion fixes the frame), the outbound leg ends on
+/// Mars's orbit with its velocity at the arrival anomaly, the return leaves at once.
+ps_problem earth_mars_earth_elliptic()
+{
+    auto pr = sail_problem("earth-mars-earth-rendezvous-elliptic",
+                           "Earth-Mars-Earth double rendezvous in minimum total time, no stay, with an elliptic "
+                           "coplanar Mars (e = 0.0935, perihelion on the x axis) and Earth circular");
+    // NOTE: guesses as earth_mars_earth's (legs 7.5 TU sweeping 4.4 rad), placed so
+    // the Mars rendezvous is at perihelion; the return ends one revolution behind
+    // Earth (theta(tf) - theta(0) = n_E tf - 2 pi).
+    const double leg = 7.5, sweep = 4.4;
+    pr.phases.push_back(guess_phase("outbound", circular_state(a_earth, -sweep),
+                                    circular_state(a_mars * (1.0 - e_mars), 0.0), 0.5, 0.0, leg));
+    auto back = guess_phase("inbound", circular_state(a_mars * (1.0 - e_mars), 0.0), circular_state(a_earth, sweep),
+                            -0.5, leg, 2.0 * leg);
+    back.t0_lower = 0.0;
+    back.t0_upper = 1e3;
+    pr.phases.push_back(std::move(back));
+    knot k;
+    k.kind = knot_kind::continuous;
+    k.body = "mars";
+    pr.knots.push_back(k);
+
+    add(pr, "r_0_p0", a_earth, a_earth);
+    add(pr, "u_0_p0", 0.0, 0.0);
+    add(pr, "v_0_p0", circular_speed(a_earth), circular_speed(a_earth));
+    // NOTE: theta(0) matters only modulo 2 pi (every event reads it through the Mars
+    // orbit's cos and sin or through theta(tf) - theta(0)): the range only keeps the
+    // NLP off far-away copies, and is three turns wide so that its ends stay inactive
+    // (one turn wide, as elliptic()'s, the optimum departure -1.26 rad lay at its end).
+    add(pr, "theta_0_range", -3.0 * units::pi - sweep, 3.0 * units::pi - sweep);
+    add(pr, "r_f_p0_orbit", 0.0, 0.0);
+    add(pr, "u_f_p0_orbit", 0.0, 0.0);
+    add(pr, "v_f_p0_orbit", 0.0, 0.0);
+    for (const char* s : {"r", "theta", "u", "v", "t"}) add(pr, fmt::format("knot_{}", s), 0.0, 0.0);
+    add(pr, "r_f_p1", a_earth, a_earth);
+    add(pr, "u_f_p1", 0.0, 0.0);
+    add(pr, "v_f_p1", circular_speed(a_earth), circular_speed(a_earth));
+    add(pr, "earth_phase_f_p1", -two_pi, -two_pi);
+    const double n_earth = mean_motion(a_earth);
+    pr.events = [n_earth](const ad_boundary& z) {
+        std::vector<ad_scalar> e{z.x0(0, r_), z.x0(0, u_), z.x0(0, v_), z.x0(0, theta_)};
+        for (auto& m : on_elliptic_mars(z.xf(0, r_), z.xf(0, u_), z.xf(0, v_), z.xf(0, theta_)))
+            e.push_back(std::move(m));
+        for (const int j : {r_, theta_, u_, v_}) e.push_back(z.x0(1, j) - z.xf(0, j));
+        e.push_back(z.t0(1) - z.tf(0));
+        e.push_back(z.xf(1, r_));
+        e.push_back(z.xf(1, u_));
+        e.push_back(z.xf(1, v_));
+        // Earth at tf, circular from theta(0) at t = 0: theta_E = theta(0) + n_E tf.
+        e.push_back(z.xf(1, theta_) - z.x0(0, theta_) - n_earth * z.tf(1));
+        return e;
+    };
+    pr.objective = [](const ad_boundary& z) { return ad_scalar(z.tf(1) - z.t0(0)); };
+    return pr;
+}
+
+/// earth_mars()'s rendezvous with the rate-limited sail (sail2d-rate): the sail angle
+/// is a state, free at both ends, its rate the control within +-alpha_dot_max.
+ps_problem rate_limited_rendezvous(double alpha_dot_max)
+{
+    ps_problem pr;
+    pr.name = "earth-mars-rendezvous-rate";
+    pr.description = fmt::format("Earth-Mars rendezvous in minimum time, circular coplanar orbits, the sail angle "
+                                 "turning at most {} rad/TU (sail2d-rate, thesis III.E)",
+                                 alpha_dot_max);
+    pr.model = sail2d_rate::model_id;
+    pr.parameters = {{"beta", beta_thesis}, {"mu", 1.0}, {"alpha_dot_max", alpha_dot_max}};
+    pr.cost = cost_kind::minimum_time;
+    // NOTE: earth_mars()'s guess (7 TU, theta at the mean rate, alpha 0.5 rad) with
+    // alpha a state held at 0.5 rad and the rate 0.
+    const double tf = 7.0;
+    ps_phase ph;
+    ph.name = "transfer";
+    ph.guess_x0 = Eigen::VectorXd(5);
+    ph.guess_x0 << a_earth, 0.0, 0.0, circular_speed(a_earth), 0.5;
+    ph.guess_xf = Eigen::VectorXd(5);
+    ph.guess_xf << a_mars, guess_rate() * tf, 0.0, circular_speed(a_mars), 0.5;
+    ph.guess_control = Eigen::VectorXd::Zero(1);
+    ph.guess_t0 = 0.0;
+    ph.guess_tf = tf;
+    pr.phases.push_back(std::move(ph));
+    add(pr, "r_0", a_earth, a_earth);
+    add(pr, "theta_0", 0.0, 0.0);
+    add(pr, "u_0", 0.0, 0.0);
+    add(pr, "v_0", circular_speed(a_earth), circular_speed(a_earth));
+    add(pr, "r_f", a_mars, a_mars);
+    add(pr, "u_f", 0.0, 0.0);
+    add(pr, "v_f", circular_speed(a_mars), circular_speed(a_mars));
+    pr.events = [](const ad_boundary& z) {
+        return std::vector<ad_scalar>{z.x0(0, r_), z.x0(0, theta_), z.x0(0, u_), z.x0(0, v_),
+                                      z.xf(0, r_), z.xf(0, u_),     z.xf(0, v_)};
+    };
+    pr.objective = [](const ad_boundary& z) { return ad_scalar(z.tf(0) - z.t0(0)); };
+    return pr;
+}
+
 /// Gravitational parameter (mu_sun = 1) and radius (DU) of a body, canonical.
 struct canonical_body {
     double mu, radius;
@@ -319,12 +429,15 @@ ps_problem earth_mars_earth_stay() { return earth_mars_earth(true); }
 ps_problem earth_mars_flyby_elliptic() { return elliptic(false); }
 ps_problem earth_mars_rendezvous_elliptic() { return elliptic(true); }
 ps_problem double_rendezvous_total_time(double beta) { return total_time_double_rendezvous(beta); }
+ps_problem earth_mars_earth_rendezvous_elliptic() { return earth_mars_earth_elliptic(); }
+ps_problem earth_mars_rendezvous_rate(double alpha_dot_max) { return rate_limited_rendezvous(alpha_dot_max); }
 
 std::vector<std::string> problem_names()
 {
     return {"earth-mars-flyby",          "earth-mars-rendezvous",          "earth-mars-earth-rendezvous",
             "earth-mars-earth-stay",     "earth-mars-flyby-elliptic",      "earth-mars-rendezvous-elliptic",
-            "synodic-cycler",            "earth-mars-earth-stay-total"};
+            "synodic-cycler",            "earth-mars-earth-stay-total",    "earth-mars-earth-rendezvous-elliptic",
+            "earth-mars-rendezvous-rate"};
 }
 
 ps_problem problem_by_name(const std::string& name)
@@ -337,6 +450,8 @@ ps_problem problem_by_name(const std::string& name)
     if (name == "earth-mars-rendezvous-elliptic") return earth_mars_rendezvous_elliptic();
     if (name == "synodic-cycler") return synodic_cycler();
     if (name == "earth-mars-earth-stay-total") return double_rendezvous_total_time(0.17);
+    if (name == "earth-mars-earth-rendezvous-elliptic") return earth_mars_earth_rendezvous_elliptic();
+    if (name == "earth-mars-rendezvous-rate") return earth_mars_rendezvous_rate(rendezvous_rate_bound);
     throw_input_error("problem", fmt::format("'{}'", name), fmt::format("one of {}", fmt::join(problem_names(), ", ")));
 }
 

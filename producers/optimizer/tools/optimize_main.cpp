@@ -34,8 +34,10 @@ void print_result(const ocpaudit::optimizer::ps_problem& problem, const ocpaudit
         fmt::print("  phase {} '{}': t in [{:.10f}, {:.10f}] TU ({:.4f} d), theta {:.6f} -> {:.6f} rad\n", p,
                    problem.phases[p].name, ph.time(0), ph.time(last), units::tu_days() * (ph.time(last) - ph.time(0)),
                    ph.states(0, 1), ph.states(last, 1));
-        fmt::print("    lambda(t0) = ({:.6f}, {:.6f}, {:.6f}, {:.6f}), H in [{:.3e}, {:.3e}], Legendre tail {:.1e}\n",
-                   l0(0), l0(1), l0(2), l0(3), ph.hamiltonian.minCoeff(), ph.hamiltonian.maxCoeff(),
+        std::vector<double> lambda0;
+        for (Eigen::Index j = 0; j < l0.size(); ++j) lambda0.push_back(l0(j));
+        fmt::print("    lambda(t0) = ({:.6f}), H in [{:.3e}, {:.3e}], Legendre tail {:.1e}\n",
+                   fmt::join(lambda0, ", "), ph.hamiltonian.minCoeff(), ph.hamiltonian.maxCoeff(),
                    ocpaudit::optimizer::legendre_tail(ph));
     }
     fmt::print("  max constraint violation {:.2e}; closure residual {:.2e} (multiplier estimate {:.2e})\n",
@@ -70,6 +72,7 @@ int main(int argc, char** argv)
     bool fixed_knots = false;
     int switch_knots = 0;
     double beta = 0.0;
+    double alpha_dot_max = 0.0;
     double bracket_factor = 0.0;
     double bracket_min_width = opt::fixed_mesh_settings{}.bracket_min_width;
     bool wrap_knots = false, wrap_after_refinement = false;
@@ -141,6 +144,9 @@ int main(int argc, char** argv)
         ->check(CLI::PositiveNumber);
     app.add_option("--beta", beta, "The sail's lightness number instead of the problem's (beta = 0.17)")
         ->check(CLI::Range(1e-3, 10.0));
+    app.add_option("--alpha-dot-max", alpha_dot_max,
+                   "The sail-angle rate bound (rad/TU) instead of the problem's, for a problem of model sail2d-rate")
+        ->check(CLI::PositiveNumber);
     app.add_option("--beta-range", beta_range,
                    "minimum-beta-cycler with --fixed-knots: the bracket [LO, HI] of the root of T(beta) = S "
                    "(TOMS 748 on mesh solves; default 0.17 0.6)")
@@ -218,6 +224,12 @@ int main(int argc, char** argv)
         }
         auto base = opt::problem_by_name(problem_name);
         if (beta > 0.0) base.parameters["beta"] = beta;
+        if (alpha_dot_max > 0.0) {
+            if (!base.parameters.contains("alpha_dot_max"))
+                ocpaudit::throw_input_error("--alpha-dot-max", fmt::format("problem '{}' (model {})", base.name, base.model),
+                                  "a problem of a model with the parameter alpha_dot_max (sail2d-rate)");
+            base.parameters["alpha_dot_max"] = alpha_dot_max;
+        }
         if (fixed_knots) {
             const auto m = opt::solve_on_fixed_mesh(base, settings, mesh_settings());
             print_result(base, m.coarse, knot_nodes);

@@ -30,6 +30,19 @@ namespace ocpaudit::optimizer {
 /// Rendezvous with the elliptic Mars: r, u, v of Mars's orbit at theta(tf).
 [[nodiscard]] ps_problem earth_mars_rendezvous_elliptic();
 
+/// The double rendezvous of earth_mars_earth_rendezvous with the elliptic Mars of
+/// earth_mars_rendezvous_elliptic (Earth circular): departure angle theta(0) free, the
+/// outbound leg ends on Mars's orbit with its velocity at theta(tf_0), a continuous knot,
+/// the return ends on Earth's orbit where Earth is, theta(tf) - theta(0) = n_E tf - 2 pi.
+[[nodiscard]] ps_problem earth_mars_earth_rendezvous_elliptic();
+
+/// The sail-angle rate bound of the rate-limited rendezvous, rad/TU (its reason:
+/// NOTES.md, "The rate-limited rendezvous").
+inline constexpr double rendezvous_rate_bound = 1.0;
+/// earth_mars_rendezvous with model sail2d-rate: x = (r, theta, u, v, alpha), alpha
+/// free at both ends, the control alpha_dot within +-@p alpha_dot_max.
+[[nodiscard]] ps_problem earth_mars_rendezvous_rate(double alpha_dot_max);
+
 /// Synodic period of the circular Earth (a = 1) and Mars (a_mars),
 /// 2 pi / (n_earth - n_mars) = 13.4119568498 TU (2.1346 years).
 [[nodiscard]] double earth_mars_synodic_period();
