@@ -20,7 +20,8 @@ add_library(ocpaudit_optimizer_transcription STATIC
   src/transcription/mesh_tools.cpp
   src/transcription/ps_segments.cpp
   src/transcription/pseudospectral.cpp
-  src/transcription/sail2d_polar_control_jacobian.cpp)
+  src/transcription/sail2d_polar_control_jacobian.cpp
+  src/transcription/sail2d_rate_control_jacobian.cpp)
 add_library(ocpaudit::optimizer_transcription ALIAS ocpaudit_optimizer_transcription)
 target_include_directories(ocpaudit_optimizer_transcription PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,9 +1,11 @@
 // The optimizer's steering-law derivatives (producers/optimizer, control_jacobians.hpp)
 // against oracles that do not share their algebra: central differences of the model's
 // own steering law (sail2d-polar, Stevens 2002 ch. III eq. 3) and its closed-form slope
-// through edge-on; and the registry's lookup by model id.
+// through edge-on; the bang-bang law of sail2d-rate (thesis III.E), constant on each side
+// of its switching surface; and the registry's lookup by model id.
 
 #include "ocpaudit/core/sail2d_polar.hpp"
+#include "ocpaudit/core/sail2d_rate.hpp"
 #include "ocpaudit/optimizer/control_jacobians.hpp"
 
 #include <gtest/gtest.h>
@@ -102,4 +104,37 @@ TEST(control_jacobians, sail2d_polar_through_edge_on)
     std::array<double, 4> du_dx{}, du_dl{};
     EXPECT_FALSE(optimal_control_jacobian(m, x, std::array<double, 4>{3.0, -1.0, 0.0, 0.0}, du_dx, du_dl))
         << "no derivative at the primer's null";
+}
+
+TEST(control_jacobians, sail2d_rate_is_zero_off_the_switching_surface_and_undefined_on_it)
+{
+    // alpha_dot* = -alpha_dot_max sign(lambda_alpha): the law does not move under any
+    // perturbation that keeps the sign of lambda_alpha, so its derivative is exactly 0
+    // there; the central differences of the model's own law say the same.
+    using ocpaudit::sail2d_rate;
+    const sail2d_rate m(beta, mu, 1.0);
+    EXPECT_NE(find_control_jacobian(sail2d_rate::model_id), nullptr);
+    const std::array<double, 5> x{1.2, 0.3, 0.01, 0.9, 0.4};
+    for (const double la : {-2.0, -1e-6, 1e-6, 3.0}) {
+        const std::array<double, 5> lambda{3.0, -1.0, 0.5, -7.0, la};
+        std::array<double, 5> du_dx{}, du_dl{};
+        du_dx.fill(1.0);
+        du_dl.fill(1.0);
+        ASSERT_TRUE(optimal_control_jacobian(m, x, lambda, du_dx, du_dl)) << "lambda_alpha = " << la;
+        for (int j = 0; j < 5; ++j) {
+            EXPECT_EQ(du_dx[j], 0.0);
+            EXPECT_EQ(du_dl[j], 0.0);
+            const double h = 1e-3 * std::abs(la);
+            auto lp = lambda, lm = lambda;
+            lp[j] += h;
+            lm[j] -= h;
+            std::array<double, 1> up{}, um{};
+            m.optimal_control(x, lp, up);
+            m.optimal_control(x, lm, um);
+            EXPECT_EQ(up[0], um[0]) << "component " << j;
+        }
+    }
+    std::array<double, 5> du_dx{}, du_dl{};
+    EXPECT_FALSE(optimal_control_jacobian(m, x, std::array<double, 5>{3.0, -1.0, 0.5, -7.0, 0.0}, du_dx, du_dl))
+        << "no derivative on the switching surface (a switch or a singular arc)";
 }

@@ -2,6 +2,7 @@
 
 #include "ocpaudit/core/model.hpp"
 #include "ocpaudit/core/sail2d_polar.hpp"
+#include "ocpaudit/core/sail2d_rate.hpp"
 
 #include <string>
 #include <utility>
@@ -12,6 +13,8 @@ namespace ocpaudit::optimizer {
 // One declaration per model's file (src/<model>_control_jacobian.cpp).
 bool sail2d_polar_control_jacobian(const model& m, std::span<const double> x, std::span<const double> lambda,
                                    std::span<double> du_dx, std::span<double> du_dlambda);
+bool sail2d_rate_control_jacobian(const model& m, std::span<const double> x, std::span<const double> lambda,
+                                  std::span<double> du_dx, std::span<double> du_dlambda);
 
 namespace {
 
@@ -20,6 +23,7 @@ const std::vector<std::pair<std::string, control_jacobian>>& registry()
 {
     static const std::vector<std::pair<std::string, control_jacobian>> rows{
         {sail2d_polar::model_id, &sail2d_polar_control_jacobian},
+        {sail2d_rate::model_id, &sail2d_rate_control_jacobian},
     };
     return rows;
 }
