@@ -38,6 +38,22 @@ set(ocpaudit_corrupted_variants
   "mars_earth_rendezvous|rendezvous_40.h5|time-stretch-1pct|1|feasibility,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
   "mars_earth_rendezvous|rendezvous_40.h5|costate-flip|1|feasibility,hamiltonian_zero,hamiltonian_file,second_order,steering_law,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
   "mars_earth_rendezvous|rendezvous_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
+  "earth_mars_earth_rendezvous_elliptic|ps_double_rendezvous_elliptic_5x20_refined.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_file,steering_law,adjoint,chained:final_drift,event:r_f:propagated,event:u_f:propagated,event:earth_phase_cos:propagated,event:earth_phase_sin:propagated|"
+  "earth_mars_earth_rendezvous_elliptic|ps_double_rendezvous_elliptic_5x20_refined.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_file|"
+  "earth_mars_earth_rendezvous_elliptic|ps_double_rendezvous_elliptic_5x20_refined.h5|wrong-beta|1|feasibility,hamiltonian_spread,hamiltonian_file,adjoint,chained:final_drift,case_parameters,event:u_f:propagated,event:v_f:propagated,event:earth_phase_cos:propagated,event:earth_phase_sin:propagated|"
+  "earth_mars_earth_rendezvous_elliptic|ps_double_rendezvous_elliptic_5x20_refined.h5|time-stretch-1pct|1|feasibility,adjoint,chained:final_drift,event:earth_phase_cos,event:earth_phase_sin,event:u_f:propagated,event:v_f:propagated,event:earth_phase_cos:propagated,event:earth_phase_sin:propagated|"
+  "earth_mars_earth_rendezvous_elliptic|ps_double_rendezvous_elliptic_5x20_refined.h5|costate-flip|1|hamiltonian_file,second_order,steering_law|"
+  "earth_mars_earth_rendezvous_elliptic|ps_double_rendezvous_elliptic_5x20_refined.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_file,steering_law,adjoint,chained:final_drift,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated,event:earth_phase_cos:propagated,event:earth_phase_sin:propagated|"
+  # NOTE: the rate-limited reference fails its own audit (hamiltonian_spread,
+  # hamiltonian_zero, steering_law, continuous:0:hamiltonian: cases/README.md), so a
+  # corruption is caught where it adds a check the reference passes; control-5deg is
+  # +5 deg/TU on the rate alpha_dot (0.087 rad/TU), the model's one control.
+  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,steering_law,adjoint,continuous:0:hamiltonian,chained:final_drift,event:r_f:propagated,event:u_f:propagated|"
+  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,continuous:0:hamiltonian|"
+  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|wrong-beta|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,continuous:0:hamiltonian,chained:final_drift,case_parameters,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
+  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|time-stretch-1pct|1|feasibility,hamiltonian_spread,hamiltonian_zero,steering_law,adjoint,continuous:0:hamiltonian,chained:final_drift,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
+  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|costate-flip|1|hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,continuous:0:hamiltonian|"
+  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|steering-drift|1|feasibility,control_bounds,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,continuous:0:hamiltonian,chained:final_drift,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
 )
 
 # Seconds a single ocpaudit run may take (six integrators, five interpolants).
@@ -46,7 +62,8 @@ set(ocpaudit_case_timeout 60)
 set(ocpaudit_case_names earth_mars_flyby earth_mars_rendezvous mars_earth_rendezvous
   earth_mars_earth_rendezvous earth_mars_earth_rendezvous_segmented earth_mars_earth_stay
   earth_mars_earth_stay_segmented earth_mars_flyby_elliptic
-  earth_mars_rendezvous_elliptic synodic_cycler minimum_beta_cycler minimum_beta_cycler_segmented)
+  earth_mars_rendezvous_elliptic synodic_cycler minimum_beta_cycler minimum_beta_cycler_segmented
+  earth_mars_earth_rendezvous_elliptic earth_mars_rendezvous_rate)
 
 if(NOT (TARGET ocpaudit AND TARGET ocpaudit_case_runner))
   message(STATUS "cases: ocpaudit or ocpaudit_case_runner not built; no case tests")
