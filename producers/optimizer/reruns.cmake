@@ -43,7 +43,7 @@ set(ocpaudit_optimizer_files
   "earth-mars-flyby-elliptic|--nodes 40|earth_mars_flyby_elliptic/ps_flyby_elliptic_40.h5|60|optimizer"
   "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer"
   "earth-mars-rendezvous-elliptic|--nodes 20 --segments 4 --knot-from-nodes 30 --fixed-knots --refine-nodes 1e-6 --refine-passes 2|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_4x20.h5|60|optimizer"
-  "earth-mars-earth-rendezvous-elliptic|--nodes 20 --segments 5 --knot-from-nodes 60 --fixed-knots --periodic-controls --refine-nodes 1e-6 --refine-passes 2|earth_mars_earth_rendezvous_elliptic/ps_double_rendezvous_elliptic_5x20_refined.h5|300|optimizer"
+  "earth-mars-earth-rendezvous-elliptic|--nodes 20 --segments 5 --knot-from-nodes 60 --fixed-knots --periodic-controls --refine-nodes 1e-6 --refine-passes 2|earth_mars_earth_rendezvous_elliptic/ps_double_rendezvous_elliptic_5x20_refined.h5|300|optimizer,slow"
   "earth-mars-rendezvous-rate|--nodes 30 --knot-from-nodes 40 --mesh 0.1225 0.3063|earth_mars_rendezvous_rate/ps_rendezvous_rate_3x30.h5|60|optimizer"
   "synodic-cycler|--nodes 30 --switch-knots 1 --fixed-knots --knot-from-nodes 40 --periodic-controls --refine-nodes 1e-4 --refine-passes 4 --refine-max-nodes 90 --primer-brackets 30 --primer-bracket-nodes 160|synodic_cycler/ps_cycler_primer_bracket.h5|600|optimizer,slow"
   "minimum-beta-cycler|--nodes 40 --periodic-controls|minimum_beta_cycler/ps_minimum_beta_40.h5|900|optimizer,slow"
