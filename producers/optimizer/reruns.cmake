@@ -23,6 +23,11 @@
 # path-sensitive: under tol 1e-11 its bracket solve ends at IPOPT's acceptable level
 # (69 iterations) and is not kept, so the run falls back to the unbracketed mesh
 # (producers/optimizer/README.md, "Not done").
+# NOTE: the rate-limited rendezvous (ps_rendezvous_rate_3x30) is bit-identical on
+# this build, but rerun with tol 1e-11 it moves by 5.3e-4 (costates) and 2.6e-4
+# (controls) at the same optimum (tf 2e-10 TU apart, the same verdict): its singular
+# arcs leave the controls and multipliers weakly determined (H does not depend on the
+# rate there). Another machine's rounding may move it past 1e-5; the tolerance stays.
 set(ocpaudit_optimizer_tolerance 1e-5)
 # problem | optimizer options | committed file | timeout (s) | labels (comma-separated)
 # NOTE: the minimum-beta bisection (64 solves, ~4 min), the root on the knotted
