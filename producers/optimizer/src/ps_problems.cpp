@@ -245,8 +245,8 @@ ps_problem earth_mars_earth_elliptic()
     add(pr, "v_0_p0", circular_speed(a_earth), circular_speed(a_earth));
     // NOTE: theta(0) matters only modulo 2 pi (every event reads it through the Mars
     // orbit's cos and sin or through theta(tf) - theta(0)): the range only keeps the
-    // NLP off far-away copies, and is three turns wide so that its ends stay inactive
-    // (one turn wide, as elliptic()'s, the optimum departure -1.26 rad lay at its end).
+    // NLP off far-away copies, three turns wide so that an iterate never meets its ends
+    // (why: NOTES.md, "The elliptic double rendezvous").
     add(pr, "theta_0_range", -3.0 * units::pi - sweep, 3.0 * units::pi - sweep);
     add(pr, "r_f_p0_orbit", 0.0, 0.0);
     add(pr, "u_f_p0_orbit", 0.0, 0.0);
