@@ -58,6 +58,7 @@ set(ocpaudit_optimizer_files
 # that needs another, an unknown option, a value out of range.
 set(ocpaudit_optimizer_usage_errors
   "synodic-cycler --switch-knots 1 --output u.h5"
+  "synodic-cycler --alpha-dot-max 1 --output u.h5"
   "synodic-cycler --output u.h5 --frobnicate"
   "synodic-cycler --nodes 2 --output u.h5"
   "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --wrap-knots --output u.h5"

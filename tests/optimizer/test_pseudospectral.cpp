@@ -713,6 +713,62 @@ TEST(pseudospectral, unknown_problem_names_the_known_ones)
     }
 }
 
+namespace {
+
+/// The events of @p pr at boundary vector @p z (values only), against its constraint bounds.
+void expect_events_met(const opt::ps_problem& pr, const std::vector<double>& z, int nx, double tolerance)
+{
+    std::vector<opt::ad_scalar> ad;
+    for (const double v : z) ad.emplace_back(v, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(z.size())));
+    const auto e = pr.events(opt::ad_boundary(ad, static_cast<int>(pr.phases.size()), nx));
+    ASSERT_EQ(e.size(), pr.constraints.size());
+    for (std::size_t i = 0; i < e.size(); ++i) {
+        const double v = e[i].value();
+        EXPECT_GE(v, pr.constraints[i].lower - tolerance) << pr.constraints[i].name;
+        EXPECT_LE(v, pr.constraints[i].upper + tolerance) << pr.constraints[i].name;
+    }
+}
+
+} // namespace
+
+TEST(ps_problems, elliptic_double_rendezvous_is_met_by_mars_and_earth_states)
+{
+    // Mars's orbit in polar components at true anomaly th (perihelion on the x axis,
+    // mu = 1, p = a (1 - e^2)): r = p / (1 + e cos th), u = e sin th / sqrt(p), v = (1 + e
+    // cos th) / sqrt(p); Earth circular, (1, theta, 0, 1). A path that leaves Earth at
+    // theta0, meets Mars anywhere on its orbit and ends where Earth is (theta(T) = theta0 +
+    // T - 2 pi) meets every event, whatever the times and angles.
+    const auto pr = opt::problem_by_name("earth-mars-earth-rendezvous-elliptic");
+    EXPECT_EQ(pr.model, ocpaudit::sail2d_polar::model_id);
+    constexpr double a = 1.524, e = 0.0935, two_pi = 6.283185307179586;
+    const double p = a * (1.0 - e * e);
+    for (const double th : {-2.0, 0.0, 3.141592653589793}) {
+        const double theta0 = -0.95, t1 = 7.2, t = 14.47;
+        const double rm = p / (1.0 + e * std::cos(th)), um = e * std::sin(th) / std::sqrt(p),
+                     vm = (1.0 + e * std::cos(th)) / std::sqrt(p);
+        const std::vector<double> z{1.0,  theta0, 0.0, 1.0, rm,  th, um, vm, 0.0, t1,
+                                    rm,   th,     um,  vm,  1.0, theta0 + t - two_pi, 0.0, 1.0, t1, t};
+        expect_events_met(pr, z, 4, 1e-12);
+    }
+}
+
+TEST(ps_problems, rate_limited_rendezvous_is_posed_on_sail2d_rate)
+{
+    // Five states (alpha appended), one control bounded by alpha_dot_max, the circular
+    // rendezvous's seven events on r, theta, u, v alone (alpha free at both ends).
+    const auto pr = opt::problem_by_name("earth-mars-rendezvous-rate");
+    EXPECT_EQ(pr.model, "sail2d-rate");
+    EXPECT_EQ(pr.parameters.at("alpha_dot_max"), opt::rendezvous_rate_bound);
+    ASSERT_EQ(pr.phases.size(), 1U);
+    EXPECT_EQ(pr.phases[0].guess_x0.size(), 5);
+    EXPECT_EQ(pr.phases[0].guess_control.size(), 1);
+    const double vm = 1.0 / std::sqrt(1.524);
+    for (const double alpha : {-1.0, 0.3}) {
+        const std::vector<double> z{1.0, 0.0, 0.0, 1.0, alpha, 1.524, 4.3, 0.0, vm, -alpha, 0.0, 7.0};
+        expect_events_met(pr, z, 5, 1e-12);
+    }
+}
+
 // A segment whose controls are the steering law of a costate line (ps_phase::steering):
 // on the flyby's mesh [0, 0.49, 0.51, 1] the middle segment's primer is close to a
 // line over its 0.057 TU. With the slopes held at the costate equation's (dlambda/dt at
