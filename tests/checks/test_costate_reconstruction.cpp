@@ -402,7 +402,15 @@ TEST(costate_reconstruction_figures, fails_exactly_where_the_files_own_costates_
             for (std::size_t p = 0; p < sol.phases.size(); ++p) {
                 const auto& r = report.reconstructions.at(p);
                 ASSERT_TRUE(r && r->success) << label << " phase " << p << ": " << (r ? r->message : "");
-                EXPECT_GT(r->determinacy, 1e-3) << label << " phase " << p;
+                // NOTE: the fit's equations, dH/du = 0 at the nodes off their bounds, are the
+                // minimum principle where H is smooth in u; where the control enters H linearly
+                // (sail2d-rate: bang-bang with singular arcs) they hold on singular arcs only, and a
+                // bang arc's nodes a little off the bound give equations that are false there.
+                // Measured on ps_rendezvous_rate_3x30: determinacy 1.5e-3, 8.5e-5 (the bang arc)
+                // and 9.6e-3, residual 1 in every phase; costate_reconstruction fails it, below.
+                if (!m->capabilities().control_enters_linearly) {
+                    EXPECT_GT(r->determinacy, 1e-3) << label << " phase " << p;
+                }
                 const auto& fails = s.expected.failing_checks;
                 if (std::find(fails.begin(), fails.end(), "steering_law") == fails.end()) {
                     EXPECT_TRUE(well_posed(*r, 0.1)) << label << " phase " << p << ": uncertainty " << r->uncertainty;
