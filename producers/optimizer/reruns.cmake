@@ -23,6 +23,11 @@
 # path-sensitive: under tol 1e-11 its bracket solve ends at IPOPT's acceptable level
 # (69 iterations) and is not kept, so the run falls back to the unbracketed mesh
 # (producers/optimizer/README.md, "Not done").
+# NOTE: the rate-limited rendezvous (ps_rendezvous_rate_3x30) is bit-identical on
+# this build, but rerun with tol 1e-11 it moves by 5.3e-4 (costates) and 2.6e-4
+# (controls) at the same optimum (tf 2e-10 TU apart, the same verdict): its singular
+# arcs leave the controls and multipliers weakly determined (H does not depend on the
+# rate there). Another machine's rounding may move it past 1e-5; the tolerance stays.
 set(ocpaudit_optimizer_tolerance 1e-5)
 # problem | optimizer options | committed file | timeout (s) | labels (comma-separated)
 # NOTE: the minimum-beta bisection (64 solves, ~4 min), the root on the knotted
@@ -43,6 +48,8 @@ set(ocpaudit_optimizer_files
   "earth-mars-flyby-elliptic|--nodes 40|earth_mars_flyby_elliptic/ps_flyby_elliptic_40.h5|60|optimizer"
   "earth-mars-rendezvous-elliptic|--nodes 40|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_40.h5|60|optimizer"
   "earth-mars-rendezvous-elliptic|--nodes 20 --segments 4 --knot-from-nodes 30 --fixed-knots --refine-nodes 1e-6 --refine-passes 2|earth_mars_rendezvous_elliptic/ps_rendezvous_elliptic_4x20.h5|60|optimizer"
+  "earth-mars-earth-rendezvous-elliptic|--nodes 20 --segments 5 --knot-from-nodes 60 --fixed-knots --periodic-controls --refine-nodes 1e-6 --refine-passes 2|earth_mars_earth_rendezvous_elliptic/ps_double_rendezvous_elliptic_5x20_refined.h5|300|optimizer,slow"
+  "earth-mars-rendezvous-rate|--nodes 30 --knot-from-nodes 40 --mesh 0.1225 0.3063|earth_mars_rendezvous_rate/ps_rendezvous_rate_3x30.h5|60|optimizer"
   "synodic-cycler|--nodes 30 --switch-knots 1 --fixed-knots --knot-from-nodes 40 --periodic-controls --refine-nodes 1e-4 --refine-passes 4 --refine-max-nodes 90 --primer-brackets 30 --primer-bracket-nodes 160|synodic_cycler/ps_cycler_primer_bracket.h5|600|optimizer,slow"
   "minimum-beta-cycler|--nodes 40 --periodic-controls|minimum_beta_cycler/ps_minimum_beta_40.h5|900|optimizer,slow"
   "minimum-beta-cycler|--nodes 20 --switch-knots 1 --fixed-knots --knot-from-nodes 60 --periodic-controls --wrap-knots --bracket-factor 4 --beta-range 0.295 0.305|minimum_beta_cycler_segmented/ps_minimum_beta_mesh.h5|900|optimizer,slow")
@@ -51,6 +58,7 @@ set(ocpaudit_optimizer_files
 # that needs another, an unknown option, a value out of range.
 set(ocpaudit_optimizer_usage_errors
   "synodic-cycler --switch-knots 1 --output u.h5"
+  "synodic-cycler --alpha-dot-max 1 --output u.h5"
   "synodic-cycler --output u.h5 --frobnicate"
   "synodic-cycler --nodes 2 --output u.h5"
   "synodic-cycler --switch-knots 1 --fixed-knots --knot-from-nodes 40 --wrap-knots --output u.h5"
