@@ -38,10 +38,9 @@ void check_shape(const model& m, const phase& ph, bool with_costates)
     }
 }
 
-phase_propagation run(const phase& ph, const integrator& integ, const rhs_function& rhs, const std::vector<double>& y0,
-                      std::span<const double> max_steps)
+phase_propagation run_at(std::span<const double> times, const integrator& integ, const rhs_function& rhs,
+                         const std::vector<double>& y0, std::span<const double> max_steps)
 {
-    const std::vector<double> times(ph.time.data(), ph.time.data() + ph.time.size());
     integration_result r = max_steps.empty() ? integ.integrate(rhs, y0, times)
                                              : integrate_with_step_bounds(rhs, y0, times, max_steps, integ.settings());
     phase_propagation out;
@@ -52,22 +51,49 @@ phase_propagation run(const phase& ph, const integrator& integ, const rhs_functi
     return out;
 }
 
+phase_propagation run(const phase& ph, const integrator& integ, const rhs_function& rhs, const std::vector<double>& y0,
+                      std::span<const double> max_steps)
+{
+    const std::vector<double> times(ph.time.data(), ph.time.data() + ph.time.size());
+    return run_at(times, integ, rhs, y0, max_steps);
+}
+
+rhs_function state_rhs(const model& m, const control_interpolant& u)
+{
+    const auto nu = static_cast<std::size_t>(m.nu());
+    return [&m, &u, nu](double t, std::span<const double> x, std::span<double> dxdt) {
+        std::array<double, detail::max_stack_components> control; // the first nu entries are written
+        const std::span<double> control_view(control.data(), nu);
+        u.evaluate(t, x, control_view);
+        m.dynamics(x, control_view, dxdt);
+    };
+}
+
+std::vector<double> first_state(const model& m, const phase& ph)
+{
+    std::vector<double> y0(static_cast<std::size_t>(m.nx()));
+    for (Eigen::Index j = 0; j < m.nx(); ++j) y0[static_cast<std::size_t>(j)] = ph.states(0, j);
+    return y0;
+}
+
 } // namespace
 
 phase_propagation propagate_states(const model& m, const phase& ph, const control_interpolant& u,
                                    const integrator& integ, std::span<const double> max_steps)
 {
     check_shape(m, ph, false);
-    const auto nu = static_cast<std::size_t>(m.nu());
-    const rhs_function rhs = [&m, &u, nu](double t, std::span<const double> x, std::span<double> dxdt) {
-        std::array<double, detail::max_stack_components> control; // the first nu entries are written
-        const std::span<double> control_view(control.data(), nu);
-        u.evaluate(t, x, control_view);
-        m.dynamics(x, control_view, dxdt);
-    };
-    std::vector<double> y0(static_cast<std::size_t>(m.nx()));
-    for (Eigen::Index j = 0; j < m.nx(); ++j) y0[static_cast<std::size_t>(j)] = ph.states(0, j);
-    return run(ph, integ, rhs, y0, max_steps);
+    return run(ph, integ, state_rhs(m, u), first_state(m, ph), max_steps);
+}
+
+phase_propagation propagate_states_at(const model& m, const phase& ph, const control_interpolant& u,
+                                      const integrator& integ, std::span<const double> times)
+{
+    check_shape(m, ph, false);
+    if (times.empty() || times.front() != ph.time(0))
+        throw_input_error(where(ph) + ": sample times",
+                          times.empty() ? std::string("none") : fmt::format("first at t = {}", times.front()),
+                          fmt::format("the first at the first node's time t = {}", ph.time(0)));
+    return run_at(times, integ, state_rhs(m, u), first_state(m, ph), {});
 }
 
 phase_propagation propagate_with_adjoint(const model& m, const phase& ph, const control_interpolant& u,

@@ -25,6 +25,15 @@ struct phase_propagation {
 [[nodiscard]] phase_propagation propagate_states(const model& m, const phase& ph, const control_interpolant& u,
                                                  const integrator& integ, std::span<const double> max_steps = {});
 
+/// x' = f(x, u(t, x)) from the first node's state, as propagate_states, with the
+/// states returned at @p times (ascending, times[0] the first node's time, every
+/// entry within the phase) instead of the node times: a path sampled for a plot.
+/// The result's states are times.size() x nx.
+/// @throws input_error when the phase's shape does not fit @p m or @p times does
+///         not start at the first node's time.
+[[nodiscard]] phase_propagation propagate_states_at(const model& m, const phase& ph, const control_interpolant& u,
+                                                    const integrator& integ, std::span<const double> times);
+
 /// [x; lambda]' = [f; -dH/dx] from the first node's state and costates, to every
 /// node time. Result states are N x 2 nx (states then costates). The control
 /// is u(t, x) of @p u at the propagated x (a steering interpolant keeps using
