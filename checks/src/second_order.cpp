@@ -31,6 +31,39 @@ constexpr double on_bound_margin = 1e-6;
 constexpr double control_accuracy = 1e-3;
 } // namespace
 
+second_order_node second_order_at_node(const model& m, std::span<const double> x, std::span<const double> u,
+                                       std::span<const double> lambda)
+{
+    const int nu = m.nu();
+    std::array<double, max_model_controls> lower{}, upper{}, uk{};
+    m.control_bounds(std::span<double>(lower.data(), static_cast<std::size_t>(nu)),
+                     std::span<double>(upper.data(), static_cast<std::size_t>(nu)));
+    second_order_node out;
+    for (int k = 0; k < nu; ++k)
+        out.interior = out.interior && u[k] > lower[k] + on_bound_margin && u[k] < upper[k] - on_bound_margin;
+    if (!out.interior) return out;
+    std::array<double, max_model_controls * max_model_controls> hess{};
+    const std::span<double> hess_view(hess.data(), static_cast<std::size_t>(nu * nu));
+    std::copy(u.begin(), u.end(), uk.begin());
+    // The smallest eigenvalue of d2H/du2 at uk; at the node's own control also its
+    // largest entry, the scale (the neighbouring evaluations only judge, never scale).
+    const auto smallest_at = [&](std::span<const double> at, bool scale) {
+        m.hamiltonian_hessian_u(x, at, lambda, hess_view);
+        const Eigen::Map<const Eigen::MatrixXd> h(hess.data(), nu, nu);
+        if (scale) out.largest_entry = h.cwiseAbs().maxCoeff();
+        return nu == 1 ? h(0, 0) : Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(h).eigenvalues()(0);
+    };
+    double best = smallest_at(u, true);
+    for (int k = 0; k < nu; ++k)
+        for (const double step : {-control_accuracy, control_accuracy}) {
+            uk[static_cast<std::size_t>(k)] = u[k] + step;
+            best = std::max(best, smallest_at(std::span<const double>(uk.data(), u.size()), false));
+            uk[static_cast<std::size_t>(k)] = u[k];
+        }
+    out.smallest = best;
+    return out;
+}
+
 check_result check_second_order(const solution& sol, const model& m, double threshold)
 {
     const char* name = "second_order";
@@ -43,8 +76,6 @@ check_result check_second_order(const solution& sol, const model& m, double thre
     if (int p = phase_without_costates(sol); p >= 0)
         return skipped(name, threshold, unit, fmt::format("phase {} has no costates", p));
     const int nx = m.nx(), nu = m.nu();
-    std::vector<double> lower(nu), upper(nu), hess(nu * nu);
-    m.control_bounds(lower, upper);
     extreme worst(false);
     double largest = 0.0;
     int off_bound_nodes = 0, total_nodes = 0;
@@ -53,32 +84,12 @@ check_result check_second_order(const solution& sol, const model& m, double thre
         const auto& ph = sol.phases[p];
         for (Eigen::Index i = 0; i < ph.nodes(); ++i) {
             ++total_nodes;
-            const auto ui = u.of(ph.controls, i, nu);
-            bool interior = true;
-            for (int k = 0; k < nu; ++k)
-                interior = interior && ui[k] > lower[k] + on_bound_margin && ui[k] < upper[k] - on_bound_margin;
-            if (!interior) continue;
+            const second_order_node node =
+                second_order_at_node(m, x.of(ph.states, i, nx), u.of(ph.controls, i, nu), l.of(*ph.costates, i, nx));
+            if (!node.interior) continue;
             ++off_bound_nodes;
-            const auto xi = x.of(ph.states, i, nx);
-            const auto li = l.of(*ph.costates, i, nx);
-            std::array<double, max_model_controls> uk{};
-            std::copy(ui.begin(), ui.end(), uk.begin());
-            // The smallest eigenvalue of d2H/du2 at uk; at the node's own control also its
-            // largest entry, the scale (the neighbouring evaluations only judge, never scale).
-            const auto smallest_at = [&](std::span<const double> at, bool scale) {
-                m.hamiltonian_hessian_u(xi, at, li, hess);
-                const Eigen::Map<const Eigen::MatrixXd> h(hess.data(), nu, nu);
-                if (scale) largest = std::max(largest, h.cwiseAbs().maxCoeff());
-                return nu == 1 ? h(0, 0) : Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(h).eigenvalues()(0);
-            };
-            double best = smallest_at(ui, true);
-            for (int k = 0; k < nu; ++k)
-                for (const double step : {-control_accuracy, control_accuracy}) {
-                    uk[static_cast<std::size_t>(k)] = ui[k] + step;
-                    best = std::max(best, smallest_at(std::span<const double>(uk.data(), ui.size()), false));
-                    uk[static_cast<std::size_t>(k)] = ui[k];
-                }
-            worst.take(best, static_cast<int>(p), static_cast<int>(i));
+            largest = std::max(largest, node.largest_entry);
+            worst.take(node.smallest, static_cast<int>(p), static_cast<int>(i));
         }
     }
     if (!worst.found())

@@ -7,6 +7,8 @@
 #include "ocpaudit/propagator/integrator.hpp"
 
 #include <functional>
+#include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -79,6 +81,22 @@ struct phase_witness {
 /// "hamiltonian_file": max |H_file - H| / scale, where the file has `hamiltonian`.
 /// A producer reporting lambda . f alone (H - F) is accepted and named in the detail.
 [[nodiscard]] check_result check_hamiltonian_file(const solution& sol, const model& m, double threshold);
+/// d2H/du2 at one node as "second_order" judges it.
+struct second_order_node {
+    /// Every control is off its bounds by more than the check's margin; only
+    /// then are the two figures below computed (else NaN and 0).
+    bool interior = true;
+    /// The smallest eigenvalue of d2H/du2, the largest over the node's control
+    /// and the control moved by the check's control accuracy along each axis.
+    double smallest = std::numeric_limits<double>::quiet_NaN();
+    /// max |d2H/du2| at the node's control: the check's scale is its largest over the nodes.
+    double largest_entry = 0.0;
+};
+
+/// d2H/du2 at state @p x, control @p u and costates @p lambda as "second_order" judges it.
+[[nodiscard]] second_order_node second_order_at_node(const model& m, std::span<const double> x,
+                                                     std::span<const double> u, std::span<const double> lambda);
+
 /// "second_order": min d2H/du2 (smallest eigenvalue) at nodes with every control off its bounds.
 [[nodiscard]] check_result check_second_order(const solution& sol, const model& m, double threshold);
 /// "steering_law": file controls versus the model's optimal control from the
