@@ -1,5 +1,7 @@
 #include "ocpaudit/audit/audit.hpp"
 
+#include "plot_collection.hpp"
+
 #include "ocpaudit/cases/check_event_constraints.hpp"
 #include "ocpaudit/checks/audit.hpp"
 #include "ocpaudit/core/node_sets.hpp"
@@ -133,6 +135,8 @@ audit_document audit(const solution& sol, const model& m, const case_definition*
     doc.propagations.reserve(report.propagations.size());
     for (const auto& r : report.propagations) doc.propagations.push_back(entry_of(r));
     if (mission) doc.mission = section_of(*mission);
+    if (settings.collect_plot_data)
+        doc.plots = detail::collect_plot_data(checked, m, report, settings.integrators.front());
     doc.verdict = overall_verdict(checks);
     doc.checks = std::move(checks);
     return doc;

@@ -7,6 +7,7 @@
 /// turn it into text, JSON, and whatever format comes next. Non-finite numbers
 /// stay NaN or infinite here; each renderer decides how to print them.
 
+#include "ocpaudit/audit/plot_data.hpp"
 #include "ocpaudit/checks/check_result.hpp"
 
 #include <map>
@@ -176,6 +177,9 @@ struct audit_document {
     std::vector<check_result> checks;
     std::vector<propagation_entry> propagations;
     std::optional<mission_section> mission;
+    /// The time series of the plots (plot_data.hpp): present only when the audit
+    /// ran with audit_settings::collect_plot_data (a renderer that draws asked).
+    std::optional<plot_section> plots;
     /// overall_verdict(checks), set once by audit().
     check_status verdict = check_status::pass;
     /// The input error that stopped the run; set: the verdict printed is "error".

@@ -82,6 +82,10 @@ struct audit_settings {
     /// Reconstruct the costates of the phases that have none (`--reconstruct-costates`,
     /// costate_reconstruction.hpp) and run the optimality checks on them.
     bool reconstruct_costates = false;
+    /// Fill audit_document::plots (audit/plot_data.hpp): node series and sampled
+    /// paths for a renderer that draws them (the HTML report). Off by default, so
+    /// the default audit does not pay for the extra propagations.
+    bool collect_plot_data = false;
     audit_thresholds thresholds;
 };
 
