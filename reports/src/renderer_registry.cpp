@@ -7,19 +7,21 @@
 
 namespace ocpaudit {
 
-// NOTE: the registration list, one line per format: RENDERER(x, description)
-// calls `std::string render_x(const audit_document&)`, defined in x_renderer.cpp.
+// NOTE: the registration list, one line per format: RENDERER(x, draws_plots, description)
+// calls `std::string render_x(const audit_document&)`, defined in x_renderer.cpp;
+// draws_plots: it reads audit_document::plots (renderer::draws_plots).
 #define OCPAUDIT_RENDERERS(RENDERER)                                                                                   \
-    RENDERER(text, "the table a person reads (checks, errors per state, encounters, chained propagation)")            \
-    RENDERER(json, "the machine-readable report a CI gates on (README.md, JSON report)")
+    RENDERER(text, false, "the table a person reads (checks, errors per state, encounters, chained propagation)")     \
+    RENDERER(json, false, "the machine-readable report a CI gates on (README.md, JSON report)")                       \
+    RENDERER(junit, false, "JUnit XML, one testcase per check, for a CI's test results")
 
-#define OCPAUDIT_DECLARE_RENDERER(x, description) std::string render_##x(const audit_document&);
+#define OCPAUDIT_DECLARE_RENDERER(x, plots, description) std::string render_##x(const audit_document&);
 OCPAUDIT_RENDERERS(OCPAUDIT_DECLARE_RENDERER)
 #undef OCPAUDIT_DECLARE_RENDERER
 
 const std::vector<renderer>& registered_renderers()
 {
-#define OCPAUDIT_MAKE_RENDERER(x, description) renderer{#x, description, &render_##x},
+#define OCPAUDIT_MAKE_RENDERER(x, plots, description) renderer{#x, description, &render_##x, plots},
     static const std::vector<renderer> all{OCPAUDIT_RENDERERS(OCPAUDIT_MAKE_RENDERER)};
 #undef OCPAUDIT_MAKE_RENDERER
     return all;

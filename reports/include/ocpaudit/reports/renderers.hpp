@@ -3,12 +3,16 @@
 /// Report formats by name: each renders an audit_document (audit/audit_document.hpp)
 /// to text, and reads nothing else. Built in: "text" (the table a person reads:
 /// checks, thesis Table 8 errors, Table 5 encounters, chained propagation,
-/// Table 6, attribution) and "json" (the report a CI reads, README "JSON report").
+/// Table 6, attribution), "json" (the report a CI reads, README "JSON report") and
+/// "junit" (JUnit XML, one testcase per check, junit_renderer.cpp).
 ///
 /// Adding a format: one new file src/<format>_renderer.cpp defining
 /// `std::string render_<format>(const audit_document&)`, one line
-/// `RENDERER(<format>, "<what it is>")` in renderer_registry.cpp (plus the file in
-/// reports/CMakeLists.txt). The command line's `--report FORMAT=PATH` then offers it.
+/// `RENDERER(<format>, <draws plots>, "<what it is>")` in renderer_registry.cpp
+/// (plus the file in reports/CMakeLists.txt). The command line's
+/// `--report FORMAT=PATH` then offers it. A format that draws plots reads
+/// audit_document::plots, which the audit fills only when asked
+/// (audit_settings::collect_plot_data); without them it must still render.
 
 #include "ocpaudit/audit/audit_document.hpp"
 
@@ -24,6 +28,8 @@ struct renderer {
     std::string format;      ///< e.g. "json"
     std::string description; ///< one line, for --help
     renderer_function render = nullptr;
+    /// Reads audit_document::plots: the audit must run with audit_settings::collect_plot_data.
+    bool draws_plots = false;
 };
 
 /// Every registered format, in registration order.
