@@ -3,8 +3,9 @@
 /// Report formats by name: each renders an audit_document (audit/audit_document.hpp)
 /// to text, and reads nothing else. Built in: "text" (the table a person reads:
 /// checks, thesis Table 8 errors, Table 5 encounters, chained propagation,
-/// Table 6, attribution), "json" (the report a CI reads, README "JSON report") and
-/// "junit" (JUnit XML, one testcase per check, junit_renderer.cpp).
+/// Table 6, attribution), "json" (the report a CI reads, README "JSON report"),
+/// "html" (one self-contained page with the plots, html_renderer.cpp) and "junit"
+/// (JUnit XML, one testcase per check, junit_renderer.cpp).
 ///
 /// Adding a format: one new file src/<format>_renderer.cpp defining
 /// `std::string render_<format>(const audit_document&)`, one line
