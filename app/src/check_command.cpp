@@ -44,7 +44,8 @@ std::string threshold_help()
 
 std::string report_help()
 {
-    std::string text = "Also writes the report in FORMAT to PATH, FORMAT=PATH, repeatable (--json PATH is json=PATH). "
+    std::string text = "Also writes the report in FORMAT to PATH, FORMAT=PATH, repeatable (--json PATH is json=PATH, "
+                       "--html PATH html=PATH, --junit PATH junit=PATH). "
                        "Formats:";
     for (const auto& r : registered_renderers()) text += fmt::format(" {} ({});", r.format, r.description);
     text.back() = '.';
@@ -111,12 +112,14 @@ struct report_output {
     std::string path;
 };
 
-/// --json and every --report FORMAT=PATH. @p strict: a malformed item or an
+/// --json, --html, --junit and every --report FORMAT=PATH. @p strict: a malformed item or an
 /// unknown format throws input_error; otherwise it is left out (the error path).
 std::vector<report_output> report_outputs(const check_options& o, bool strict)
 {
     std::vector<report_output> out;
     if (!o.json_out.empty()) out.push_back({"--json", "json", o.json_out});
+    if (!o.html_out.empty()) out.push_back({"--html", "html", o.html_out});
+    if (!o.junit_out.empty()) out.push_back({"--junit", "junit", o.junit_out});
     for (const auto& item : o.reports) {
         const auto eq = item.find('=');
         const std::string option = fmt::format("--report '{}'", item);
@@ -145,6 +148,11 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
                   "--model/--parameter/--cost).")
         ->required();
     c->add_option("--json", o.json_out, "Also write the machine-readable report to this file.");
+    c->add_option("--html", o.html_out,
+                  "Also write the HTML report to this file (--report html=PATH): one self-contained page with the "
+                  "checks, the plots of every phase and the tables, opened offline.");
+    c->add_option("--junit", o.junit_out,
+                  "Also write the report as JUnit XML to this file (--report junit=PATH): one testcase per check.");
     c->add_option("--report", o.reports, report_help());
     c->add_option("--case", o.case_file,
                   "Case file (JSON, cases/README.md): adds its event constraints, checked on the solution's "
@@ -202,7 +210,11 @@ int run_check(const check_options& o)
         const auto outputs = report_outputs(o, true);
         std::optional<case_definition> the_case;
         if (!o.case_file.empty()) the_case = load_case(o.case_file);
-        const audit_settings settings = make_settings(o, the_case ? settings_for_case(*the_case) : default_audit_settings());
+        audit_settings settings = make_settings(o, the_case ? settings_for_case(*the_case) : default_audit_settings());
+        // NOTE: the plot data costs a sampled propagation per interpolant and
+        // phase: collected only when a format that draws asks for it.
+        for (const auto& r : outputs)
+            settings.collect_plot_data = settings.collect_plot_data || find_renderer(r.format).draws_plots;
         ran_with = summarize(settings);
         provenance.input_sha256 = sha256_file(o.file);
         read_limits limits;

@@ -15,6 +15,8 @@ namespace ocpaudit::app {
 struct check_options {
     std::string file;
     std::string json_out;
+    std::string html_out;  ///< --html: --report html=PATH
+    std::string junit_out; ///< --junit: --report junit=PATH
     std::string case_file;
     std::string interpolant = "auto";
     std::vector<std::string> integrators;
