@@ -59,7 +59,8 @@ TEST_F(cli, help_explains_every_option_and_threshold)
 {
     const auto r = run("check --help");
     EXPECT_EQ(r.status, 0);
-    for (const char* opt : {"--json", "--case", "--interpolant", "--integrators", "--compare", "--full-matrix", "--rtol",
+    for (const char* opt : {"--json", "--html", "--junit", "--case", "--interpolant", "--integrators", "--compare",
+                            "--full-matrix", "--rtol",
                             "--atol", "--max-step", "--step-over-nodes", "--samples", "--threshold", "--read-timeout", "--max-nodes",
                             "--reconstruct-costates"})
         EXPECT_NE(r.out.find(opt), std::string::npos) << opt;

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -40,6 +41,48 @@ TEST(reports, json_report_has_verdict_checks_errors_and_provenance)
     EXPECT_NE(text.find("ocpaudit test: flyby.h5"), std::string::npos);
     EXPECT_NE(text.find("Mean-square error"), std::string::npos);
     EXPECT_NE(text.find("Verdict: PASS"), std::string::npos);
+}
+
+TEST(reports, plot_data_are_collected_only_when_asked_and_follow_the_audits_propagations)
+{
+    const solution sol = testing::flyby_extremal(16);
+    const auto m = make_model(sol.model, sol.parameters);
+    audit_settings settings = default_audit_settings();
+    EXPECT_FALSE(audit(sol, *m, nullptr, settings).plots) << "the default audit collects no plot data";
+    settings.collect_plot_data = true;
+    const audit_document doc = audit(sol, *m, nullptr, settings);
+    ASSERT_TRUE(doc.plots);
+    const plot_section& plots = *doc.plots;
+    ASSERT_EQ(plots.phases.size(), 1u);
+    const plot_phase& ph = plots.phases[0];
+    EXPECT_EQ(ph.time.size(), 16u);
+    EXPECT_EQ(ph.hamiltonian.size(), 16u);
+    EXPECT_EQ(ph.steering_controls.size(), 16u);
+    EXPECT_EQ(ph.second_order.size(), 16u);
+    EXPECT_EQ(ph.node_positions.size(), 16u);
+    EXPECT_TRUE(std::isfinite(ph.hamiltonian_scale));
+    std::size_t reference_records = 0;
+    for (const auto& r : doc.propagations) reference_records += r.integrator == "odeint-rkf78";
+    ASSERT_EQ(ph.paths.size(), reference_records) << "one sampled path per propagation of the reference integrator";
+    for (const auto& path : ph.paths) {
+        ASSERT_TRUE(path.success) << path.interpolant << ": " << path.message;
+        EXPECT_LE(path.time.size(), plot_samples_per_phase);
+        EXPECT_GT(path.time.size(), 100u);
+        EXPECT_EQ(path.positions.size(), path.time.size());
+        // NOTE: the sampled run stops at every node too, so at the node times it is the
+        // audit's own propagation up to the integrator's tolerance (rtol 1e-11).
+        for (std::size_t n = 0; n < ph.time.size(); ++n) {
+            const auto at = std::find(path.time.begin(), path.time.end(), ph.time[n]);
+            ASSERT_NE(at, path.time.end()) << "node " << n << " is a sample time";
+            const auto s = static_cast<std::size_t>(at - path.time.begin());
+            for (std::size_t i = 0; i < doc.state_names.size(); ++i)
+                EXPECT_NEAR(path.states[s][i], path.node_states[n][i], 1e-8)
+                    << path.interpolant << ", node " << n << ", " << doc.state_names[i];
+        }
+    }
+    // NOTE: the flyby extremal steers by its own law: the law at the nodes is the file's control.
+    for (std::size_t n = 1; n + 1 < ph.time.size(); ++n)
+        EXPECT_NEAR(ph.steering_controls[n][0], ph.controls[n][0], 1e-6) << "node " << n;
 }
 
 /// A document made by hand: what a renderer must print, with no audit behind it.
