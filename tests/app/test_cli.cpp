@@ -172,9 +172,9 @@ TEST_F(cli, report_option_writes_any_registered_format_from_one_document)
     EXPECT_EQ(slurp(json_path), slurp(copy)) << "--json PATH is --report json=PATH";
     EXPECT_EQ(slurp(text), r.out) << "the text on stdout is the text format";
 
-    const auto unknown = run("check '" + source(flyby16) + "' --report 'html=" + (m_dir / "r.html").string() + "'");
+    const auto unknown = run("check '" + source(flyby16) + "' --report 'pdf=" + (m_dir / "r.pdf").string() + "'");
     EXPECT_EQ(unknown.status, 2);
-    EXPECT_NE(unknown.err.find("html"), std::string::npos) << unknown.err;
+    EXPECT_NE(unknown.err.find("pdf"), std::string::npos) << unknown.err;
     EXPECT_NE(unknown.err.find("json"), std::string::npos) << "names the known formats: " << unknown.err;
     EXPECT_EQ(run("check '" + source(flyby16) + "' --report nonsense").status, 2);
 

@@ -157,9 +157,13 @@ TEST(reports, formats_are_looked_up_by_name)
 {
     EXPECT_EQ(find_renderer("json").format, "json");
     EXPECT_EQ(find_renderer("text").format, "text");
+    EXPECT_EQ(find_renderer("html").format, "html");
+    EXPECT_TRUE(find_renderer("html").draws_plots);
+    EXPECT_EQ(find_renderer("junit").format, "junit");
+    EXPECT_FALSE(find_renderer("junit").draws_plots);
     try {
-        (void)find_renderer("html");
-        FAIL() << "no html renderer yet";
+        (void)find_renderer("pdf");
+        FAIL() << "no pdf renderer";
     } catch (const input_error& e) {
         EXPECT_NE(std::string(e.what()).find("json"), std::string::npos) << "names the known formats: " << e.what();
     }
