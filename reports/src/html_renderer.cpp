@@ -1,15 +1,16 @@
 // The "html" format: one self-contained page (opens offline, fetches nothing),
-// from the document alone: the verdict and the checks with their reasons; the
-// plots of audit_document::plots over the mission's time, every knot a dashed
-// rule on every time axis (node states as points against each interpolant's
-// propagation as lines, the interpolants selectable by clicking the legend;
-// the propagated-minus-node error at the nodes on a log axis with the
-// feasibility threshold; the controls with the steering law at the nodes and
-// the bounds; H with the band the hamiltonian_spread threshold allows; the
-// second-order quantity with its threshold; the trajectory in the ecliptic
-// plane x-y, and its x-z side view when it leaves the plane); the thesis
-// Table 8 (MSE), Table 5 (swingbys), chained, Table 6 (cyclic) and attribution
-// tables; provenance and settings; the text report.
+// from the document alone, in this order: the verdict, the phases, the checks
+// that failed or were inconclusive; the plots of audit_document::plots over the
+// solution's time, every knot a dashed rule on every time axis (node states as
+// points against each interpolant's propagation as lines, the interpolants
+// selectable by clicking the legend; the propagated-minus-node error at the
+// nodes on a log axis with the feasibility threshold; the controls with the
+// steering law at the nodes and the bounds; H with the band the
+// hamiltonian_spread threshold allows; the second-order quantity with its
+// threshold; the trajectory in the ecliptic plane x-y, and its x-z side view
+// when it leaves the plane); every check with its reason; the thesis Table 8
+// (MSE), Table 5 (swingbys), chained, Table 6 (cyclic) and attribution tables;
+// provenance and settings; the text report.
 //
 // Charts are Vega-Lite specifications drawn by vega-embed (SVG), the three
 // libraries inlined (html_assets.hpp). A Content-Security-Policy forbids every
@@ -223,7 +224,7 @@ std::vector<chart> state_charts(const audit_document& doc, const plot_section& p
     return out;
 }
 
-std::vector<chart> control_charts(const audit_document& doc, const plot_section& plots)
+std::vector<chart> control_charts(const plot_section& plots)
 {
     std::vector<chart> out;
     for (std::size_t j = 0; j < plots.control_names.size(); ++j) {
@@ -264,7 +265,6 @@ std::vector<chart> control_charts(const audit_document& doc, const plot_section&
         if (j < plots.control_upper.size()) bounds.push_back({plots.control_upper[j] * scale, "upper bound"});
         add_levels(c, bounds, "#36c");
         add_knots(c, plots);
-        (void)doc;
         out.push_back(std::move(c));
     }
     return out;
@@ -698,7 +698,7 @@ std::string render_html(const audit_document& doc)
     std::vector<chart> charts;
     if (doc.plots && !doc.error) {
         for (auto& c : state_charts(doc, *doc.plots)) charts.push_back(std::move(c));
-        for (auto& c : control_charts(doc, *doc.plots)) charts.push_back(std::move(c));
+        for (auto& c : control_charts(*doc.plots)) charts.push_back(std::move(c));
         for (auto& c : optimality_charts(doc, *doc.plots)) charts.push_back(std::move(c));
         for (auto& c : trajectory_charts(*doc.plots)) charts.push_back(std::move(c));
     }
