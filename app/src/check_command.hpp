@@ -22,6 +22,8 @@ struct check_options {
     std::string jsonl_out;   ///< --jsonl PATH: a batch's reports, one JSON line per file
     int jobs = 0;            ///< -j N: a batch's workers; 0: the cores
     std::string json_out;
+    std::string html_out;  ///< --html: --report html=PATH
+    std::string junit_out; ///< --junit: --report junit=PATH
     std::string case_file;
     std::string interpolant = "auto";
     std::vector<std::string> integrators;
