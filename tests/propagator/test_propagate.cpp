@@ -180,14 +180,15 @@ TEST(propagate, rejects_phases_that_do_not_fit_the_model)
 
 TEST(propagate, integration_failure_is_a_value)
 {
-    // r = 0 is the singularity of the polar equations: the rhs is not finite.
-    const sail2d_polar m(0.17, 1.0);
-    phase ph = ocpaudit::testing::make_sail_flyby_phase(m, 8);
-    ph.states.row(0) << 0.0, 0.0, 0.0, 1.0;
+    // A lightness number of 1e300 makes the sail's acceleration overflow to inf
+    // on the first step: the rhs is not finite. (A node state at the singularity
+    // r = 0 itself is an input error, sail2d_polar::outside_domain.)
+    const sail2d_polar m(0.17, 1.0), overflowing(1e300, 1.0);
+    const phase ph = ocpaudit::testing::make_sail_flyby_phase(m, 8);
     const auto integ = make_integrator(integrator_settings{});
-    const auto u = make_control_interpolant(interpolant_kind::lagrange, ph, m);
+    const auto u = make_control_interpolant(interpolant_kind::lagrange, ph, overflowing);
     phase_propagation p;
-    ASSERT_NO_THROW(p = propagate_states(m, ph, *u, *integ));
+    ASSERT_NO_THROW(p = propagate_states(overflowing, ph, *u, *integ));
     EXPECT_FALSE(p.success);
     EXPECT_FALSE(p.message.empty());
     EXPECT_TRUE(std::isnan(p.states(7, 0)));
