@@ -80,8 +80,6 @@ protected:
             EXPECT_EQ(ja.at("solution").at("phases").dump(), jb.at("solution").at("phases").dump()) << file;
         }
     }
-
-    fs::path m_dir;
 };
 
 struct fixture {
