@@ -45,13 +45,14 @@ set(ocpaudit_corrupted_variants
   "earth_mars_earth_rendezvous_elliptic|ps_double_rendezvous_elliptic_5x20_refined.h5|costate-flip|1|hamiltonian_file,second_order,steering_law|"
   "earth_mars_earth_rendezvous_elliptic|ps_double_rendezvous_elliptic_5x20_refined.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_file,steering_law,adjoint,chained:final_drift,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated,event:earth_phase_cos:propagated,event:earth_phase_sin:propagated|"
   # NOTE: the rate-limited reference fails its own audit (hamiltonian_spread,
-  # hamiltonian_zero, steering_law, continuous:0:hamiltonian: cases/README.md), so a
-  # corruption is caught where it adds a check the reference passes; control-5deg is
+  # hamiltonian_zero, continuous:0:hamiltonian; steering_law inconclusive on its
+  # singular arcs: cases/README.md), so a corruption is caught where it adds a
+  # check the reference passes; control-5deg is
   # +5 deg/TU on the rate alpha_dot (0.087 rad/TU), the model's one control.
-  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,steering_law,adjoint,continuous:0:hamiltonian,chained:final_drift,event:r_f:propagated,event:u_f:propagated|"
-  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,continuous:0:hamiltonian|"
-  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|wrong-beta|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,continuous:0:hamiltonian,chained:final_drift,case_parameters,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
-  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|time-stretch-1pct|1|feasibility,hamiltonian_spread,hamiltonian_zero,steering_law,adjoint,continuous:0:hamiltonian,chained:final_drift,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
+  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,adjoint,continuous:0:hamiltonian,chained:final_drift,event:r_f:propagated,event:u_f:propagated|steering_law"
+  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,continuous:0:hamiltonian|steering_law"
+  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|wrong-beta|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,adjoint,continuous:0:hamiltonian,chained:final_drift,case_parameters,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|steering_law"
+  "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|time-stretch-1pct|1|feasibility,hamiltonian_spread,hamiltonian_zero,adjoint,continuous:0:hamiltonian,chained:final_drift,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|steering_law"
   "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|costate-flip|1|hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,continuous:0:hamiltonian|"
   "earth_mars_rendezvous_rate|ps_rendezvous_rate_3x30.h5|steering-drift|1|feasibility,control_bounds,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,continuous:0:hamiltonian,chained:final_drift,event:r_f:propagated,event:u_f:propagated,event:v_f:propagated|"
 )

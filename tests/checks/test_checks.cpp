@@ -442,6 +442,59 @@ TEST(second_order, is_skipped_with_the_reason_when_the_control_enters_h_linearly
     EXPECT_NE(r.detail.find("Legendre-Clebsch does not apply"), std::string::npos) << r.detail;
 }
 
+// NOTE: sail2d-rate's law is bang-bang on the switching function lambda_alpha:
+// alpha_dot = -alpha_dot_max sign(lambda_alpha). Five nodes at r = 1; the
+// costates (1, 0, 0, 1, lambda_alpha) give max |lambda| = 1, so lambda_alpha is
+// the relative switching value itself.
+TEST(steering_law, a_linear_control_is_judged_where_the_switching_function_decides_it)
+{
+    const auto m = make_model("sail2d-rate", {{"beta", 0.17}, {"mu", 1.0}, {"alpha_dot_max", 1.0}});
+    solution sol;
+    sol.model = m->id();
+    sol.parameters = {{"beta", 0.17}, {"mu", 1.0}, {"alpha_dot_max", 1.0}};
+    phase ph;
+    ph.time = Eigen::VectorXd::LinSpaced(5, 0.0, 1.0);
+    ph.states = Eigen::MatrixXd::Zero(5, 5);
+    ph.states.col(0).setOnes();
+    ph.states.col(3).setOnes();
+    ph.controls = Eigen::MatrixXd::Constant(5, 1, 1.0);
+    ph.costates = Eigen::MatrixXd::Zero(5, 5);
+    ph.costates->col(0).setOnes();
+    ph.costates->col(3).setOnes();
+    ph.costates->col(4).setConstant(-0.01); // a bang: alpha_dot = +1, as flown
+    sol.phases = {ph};
+    auto r = check_steering_law(sol, *m, 1.0);
+    EXPECT_EQ(r.status, check_status::pass) << r.detail;
+    EXPECT_EQ(r.value, 0.0);
+    EXPECT_NE(r.detail.find("the value is in deg/TU"), std::string::npos) << "a rate, not an angle: " << r.detail;
+
+    sol.phases[0].controls(2, 0) = -1.0; // the other bang at a decided node
+    r = check_steering_law(sol, *m, 1.0);
+    EXPECT_EQ(r.status, check_status::fail);
+    EXPECT_DOUBLE_EQ(r.value, units::rad_to_deg(2.0));
+    EXPECT_EQ(r.where, "phase 0, node 2");
+
+    // A singular-arc node: |lambda_alpha| = 5e-5 < 1e-4 with the wrong sign; the
+    // law cannot judge it, the other nodes pass, so the check cannot pass.
+    sol.phases[0].controls(2, 0) = 1.0;
+    (*sol.phases[0].costates)(2, 4) = 5e-5;
+    r = check_steering_law(sol, *m, 1.0);
+    EXPECT_EQ(r.status, check_status::inconclusive) << r.detail;
+    EXPECT_NE(r.detail.find("1 interior node(s) with |dH/du| < 0.0001 max |lambda|"), std::string::npos) << r.detail;
+
+    // Every interior node undecided: nothing judged, inconclusive, never a pass.
+    sol.phases[0].costates->col(4).setConstant(1e-6);
+    r = check_steering_law(sol, *m, 1.0);
+    EXPECT_EQ(r.status, check_status::inconclusive);
+    EXPECT_TRUE(std::isnan(r.value));
+
+    // A decided node off the law still fails beside undecided ones.
+    (*sol.phases[0].costates)(1, 4) = 0.5; // law: alpha_dot = -1; flown +1
+    r = check_steering_law(sol, *m, 1.0);
+    EXPECT_EQ(r.status, check_status::fail);
+    EXPECT_EQ(r.where, "phase 0, node 1");
+}
+
 } // namespace
 } // namespace ocpaudit
 

@@ -412,7 +412,8 @@ TEST(costate_reconstruction_figures, fails_exactly_where_the_files_own_costates_
                     EXPECT_GT(r->determinacy, 1e-3) << label << " phase " << p;
                 }
                 const auto& fails = s.expected.failing_checks;
-                if (std::find(fails.begin(), fails.end(), "steering_law") == fails.end()) {
+                if (std::find(fails.begin(), fails.end(), "steering_law") == fails.end() &&
+                    !m->capabilities().control_enters_linearly) {
                     EXPECT_TRUE(well_posed(*r, 0.1)) << label << " phase " << p << ": uncertainty " << r->uncertainty;
                 }
                 Eigen::MatrixXd own = *sol.phases[p].costates;
@@ -428,7 +429,11 @@ TEST(costate_reconstruction_figures, fails_exactly_where_the_files_own_costates_
                 std::cout << "  " << name << " " << to_string(find(doc, name).status) << " " << find(doc, name).value
                           << "\n";
             const auto& fails = s.expected.failing_checks;
-            const bool law_fails = std::find(fails.begin(), fails.end(), "steering_law") != fails.end();
+            // NOTE: for a control entering H linearly the fit's equations are false on bang
+            // arcs (above), so it fails whatever the file's costates give; the steering law is
+            // inconclusive there (it judges bang arcs only where the switching function decides).
+            const bool law_fails = std::find(fails.begin(), fails.end(), "steering_law") != fails.end() ||
+                                   m->capabilities().control_enters_linearly;
             EXPECT_EQ(find(doc, "costate_reconstruction").status, law_fails ? check_status::fail : check_status::pass)
                 << label << ": the residual is the steering law's miss, seen without the file's costates";
         }
