@@ -26,6 +26,7 @@
 
 #include "html_assets.hpp"
 
+#include "markup_escape.hpp"
 #include "ocpaudit/reports/renderers.hpp"
 
 #include "ocpaudit/core/units.hpp"
@@ -49,21 +50,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string escaped(std::string_view text)
-{
-    std::string out;
-    out.reserve(text.size());
-    for (const char c : text) {
-        switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
-        }
-    }
-    return out;
-}
+std::string escaped(std::string_view text) { return xml_escaped(text); }
 
 std::string figure(double v, const char* format = "{:.3e}")
 {

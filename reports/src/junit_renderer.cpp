@@ -17,6 +17,7 @@
 //     testcase "input" carrying <error type="input_error" message="...">.
 // Times are 0: the document holds none. Non-finite numbers print as nan/inf.
 
+#include "markup_escape.hpp"
 #include "ocpaudit/reports/renderers.hpp"
 
 #include <fmt/format.h>
@@ -28,28 +29,6 @@
 namespace ocpaudit {
 
 namespace {
-
-/// @p text escaped for an XML attribute or text node; characters XML 1.0 cannot
-/// hold (controls other than tab, newline, carriage return) become '?'.
-std::string xml_escaped(std::string_view text)
-{
-    std::string out;
-    out.reserve(text.size());
-    for (const char c : text) {
-        switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&apos;"; break;
-        case '\n': out += "&#10;"; break;
-        case '\r': out += "&#13;"; break;
-        case '\t': out += "&#9;"; break;
-        default: out += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
-        }
-    }
-    return out;
-}
 
 std::string family_of(const std::string& name)
 {

@@ -1,6 +1,8 @@
 // The command line as a CI sees it: exit status 0 / 1 / 2, the JSON report,
 // and a message naming the file on bad input.
 
+#include "cli_support.hpp"
+
 #include "ocpaudit/importers/solution_reader.hpp"
 #include "ocpaudit/importers/solution_writer.hpp"
 
@@ -17,41 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct run_result {
-    int status = -1;
-    std::string out;
-    std::string err;
-};
+using ocpaudit::test::run_result;
+using ocpaudit::test::slurp;
 
-std::string slurp(const fs::path& p)
-{
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-class cli : public ::testing::Test {
-protected:
-    void SetUp() override
-    {
-        m_dir = fs::temp_directory_path() / ("ocpaudit_cli_" + std::to_string(::getpid()) + "_"
-                                             + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
-
-    run_result run(const std::string& args) const
-    {
-        const auto out = m_dir / "stdout.txt", err = m_dir / "stderr.txt";
-        const std::string cmd = std::string("'") + OCPAUDIT_EXE + "' " + args + " >'" + out.string() + "' 2>'"
-                                + err.string() + "'";
-        const int raw = std::system(cmd.c_str());
-        return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-    }
-    static std::string source(const std::string& rel) { return std::string(OCPAUDIT_SOURCE_DIR) + "/" + rel; }
-    fs::path m_dir;
-};
+class cli : public ocpaudit::test::cli_fixture {};
 
 const std::string flyby16 = "cases/earth_mars_flyby/flyby_16.h5";
 
