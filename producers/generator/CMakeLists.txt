@@ -5,7 +5,11 @@ add_library(ocpaudit_generator STATIC
   src/transfer_problem.cpp
   src/shooting.cpp
   src/direction_scan.cpp
-  src/reference_solution.cpp)
+  src/reference_solution.cpp
+  src/newton_solve.cpp
+  src/spherical_extremal.cpp
+  src/orbit_transfer_problem.cpp
+  src/orbit_reference.cpp)
 add_library(ocpaudit::generator ALIAS ocpaudit_generator)
 target_include_directories(ocpaudit_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ocpaudit_generator

@@ -7,25 +7,86 @@
 #include "ocpaudit/core/node_sets.hpp"
 #include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/core/units.hpp"
+#include "ocpaudit/generator/orbit_reference.hpp"
 #include "ocpaudit/generator/reference_solution.hpp"
 #include "ocpaudit/importers/solution_writer.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 
 namespace gen = ocpaudit::generator;
 namespace units = ocpaudit::units;
 
+namespace {
+
+/// The 3-D problems (orbit_transfer_problem.hpp): continuation, then LGL sampling.
+int generate_orbit_transfer(const gen::orbit_transfer_problem& problem, int nodes, const std::string& output,
+                            double integration_tolerance)
+{
+    const auto start = std::chrono::steady_clock::now();
+    gen::reference_settings settings;
+    settings.shooting.integration.abs_tol = integration_tolerance;
+    settings.shooting.integration.rel_tol = integration_tolerance;
+    const gen::orbit_reference_extremal ext = gen::solve_orbit_reference(problem, settings);
+    fmt::print("problem: {} ({})\n", problem.id, problem.description);
+    fmt::print("guess: {}\n", ext.how_guessed);
+    for (const auto& step : ext.steps)
+        fmt::print("  s = {:.4f}: {}/{} seeds converged; chosen: {} after {} iterations, max|residual| = {:.3e}, "
+                   "tf = {:.10f}, nu_dep = {:.8f}, nu_arr = {:.8f}\n",
+                   step.fraction, step.converged_seeds, step.seeds, step.newton.converged ? "converged" : "failed",
+                   step.newton.iterations, step.newton.residual_norm, step.newton.z[gen::z_tf],
+                   step.newton.z[gen::z_nu_departure], step.newton.z[gen::z_nu_arrival]);
+    if (!ext.converged) {
+        fmt::print(stderr, "the continuation did not converge{}\n",
+                   ext.steps.empty() ? std::string() : ": " + ext.steps.back().newton.message);
+        return 1;
+    }
+    const auto& s = ext.solution;
+    const double tf = s.z[gen::z_tf];
+    fmt::print("converged: {} ({} Newton iterations, {} residual evaluations)\n", s.message, s.iterations,
+               s.residual_evaluations);
+    fmt::print("residual: [{:.3e}], max = {:.3e}\n", fmt::join(s.residual, ", "), s.residual_norm);
+    fmt::print("lambda(0): [{:.12f}]\n", fmt::join(s.z.begin(), s.z.begin() + 6, ", "));
+    fmt::print("tf: {:.10f} TU = {:.6f} years = {:.4f} days\n", tf, units::tu_to_years(tf), tf * units::tu_days());
+    const auto& y = ext.final_state;
+    fmt::print("final state: r = {:.8f}, theta = {:.8f}, phi = {:.8f}, v_r = {:.8f}, omega_theta = {:.8f}, "
+               "omega_phi = {:.8f}\n", y[0], y[1], y[2], y[3], y[4], y[5]);
+    if (!output.empty()) {
+        const auto& integ = settings.shooting.integration;
+        const std::string producer = fmt::format(
+            "ocpaudit_generate {} (indirect shooting: Boost.Odeint runge_kutta_fehlberg78 controlled, "
+            "abs_tol = {:g}, rel_tol = {:g}; SUNDIALS KINSOL line-search Newton, central-difference Jacobian, "
+            "{} iterations, max|residual| = {:.2e}; guess: {}), {} LGL nodes sampled by integration",
+            problem.id, integ.abs_tol, integ.rel_tol, s.iterations, s.residual_norm, ext.how_guessed, nodes);
+        auto sampled = gen::sample_orbit_reference(problem, s.z, nodes, producer, integ);
+        if (!sampled.sampled.ok) {
+            fmt::print(stderr, "sampling at {} LGL nodes failed: {}\n", nodes, sampled.sampled.failure);
+            return 1;
+        }
+        fmt::print("static parameters: {} = {:.12f}, {} = {:.12f}\n", problem.departure_anomaly_name,
+                   sampled.anomalies[0], problem.arrival_anomaly_name, sampled.anomalies[1]);
+        ocpaudit::write_solution(output, sampled.sampled.sol);
+        fmt::print("wrote {} ({} LGL nodes)\n", output, nodes);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fmt::print("runtime: {:.2f} s\n", seconds);
+    return 0;
+}
+
+} // namespace
+
 int main(int argc, char** argv)
 {
-    CLI::App app{"Indirect (Pontryagin) reference-solution generator for the sail2d-polar cases"};
+    CLI::App app{"Indirect (Pontryagin) reference-solution generator for the sail2d-polar and sail3d-spherical cases"};
     std::string problem_id;
     int nodes = 40;
     std::string output;
     std::vector<std::string> ids;
     for (const auto& p : gen::transfer_problems()) ids.emplace_back(p.id);
+    for (const auto& p : gen::orbit_transfer_problems()) ids.emplace_back(p.id);
     app.add_option("problem", problem_id, "Transfer to solve")->required()->check(CLI::IsMember(ids));
     app.add_option("--nodes", nodes, "LGL nodes of the written solution")->check(CLI::Range(2, 100000));
     app.add_option("--output", output, "Solution file to write (omit to solve only)");
@@ -44,6 +105,12 @@ int main(int argc, char** argv)
     if (const auto stop = ocpaudit::parse_command_line(app, argc, argv)) return *stop;
 
     return ocpaudit::run_tool([&] {
+        if (const auto* orbit_problem = gen::find_orbit_transfer_problem(problem_id)) {
+            if (intervals > 0)
+                ocpaudit::throw_input_error("--mesh", fmt::format("{} intervals for {}", intervals, problem_id),
+                                            "no --mesh: the 3-D problems are sampled at one LGL set");
+            return generate_orbit_transfer(*orbit_problem, nodes, output, integration_tolerance);
+        }
         const auto start = std::chrono::steady_clock::now();
         const gen::transfer_problem& problem = gen::find_transfer_problem(problem_id);
         gen::reference_settings settings;

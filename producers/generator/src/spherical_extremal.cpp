@@ -1,0 +1,121 @@
+#include "ocpaudit/generator/spherical_extremal.hpp"
+
+// NOTE: Boost.Odeint directly, never ocpaudit's propagator: the references must
+// not depend on the code under audit (as extremal.cpp).
+#include <boost/numeric/odeint.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+namespace ocpaudit::generator {
+
+namespace odeint = boost::numeric::odeint;
+
+namespace {
+
+std::span<const double> state_part(const spherical_extremal_state& y) { return {y.data(), 6}; }
+std::span<const double> costate_part(const spherical_extremal_state& y) { return {y.data() + 6, 6}; }
+
+/// Thrown from inside odeint's loop to abandon a propagation that has left the
+/// model's domain; caught in propagate_spherical_extremal and turned into a result.
+struct left_domain {
+    std::string reason;
+};
+
+} // namespace
+
+void spherical_extremal_system::operator()(const spherical_extremal_state& y, spherical_extremal_state& dydt,
+                                           double /*t*/) const
+{
+    for (double v : y)
+        if (!std::isfinite(v)) throw left_domain{"non-finite state or costate"};
+    if (const auto bad = m_model.outside_domain(state_part(y))) throw left_domain{bad->found};
+    const auto u = spherical_steering(m_model, y);
+    m_model.dynamics(state_part(y), u, std::span<double>(dydt.data(), 6));
+    m_model.costate_dynamics(state_part(y), u, costate_part(y), std::span<double>(dydt.data() + 6, 6));
+}
+
+std::array<double, 2> spherical_steering(const sail3d_spherical& model, const spherical_extremal_state& y)
+{
+    // NOTE: at a flyby's tf the velocity costates vanish (transversality), H does
+    // not depend on the control, and the law fed Newton's ~1e-12 leftovers gives
+    // an arbitrary normal (extremal.cpp has the planar story). Continued by the
+    // left limit lambda_v(t) ~ dH/dv(tf) (tf - t): with lambda_v = 0, dH/dv is
+    // lambda_position plus terms in lambda_v (r' = v_r, theta' = omega_theta,
+    // phi' = omega_phi), so it does not depend on the control. Relative to
+    // max |lambda|, as the planar vanishing_costate.
+    constexpr double vanishing_costate = 1e-9;
+    std::array<double, 2> u{};
+    double scale = 0.0;
+    for (int i = 6; i < 12; ++i) scale = std::max(scale, std::abs(y[static_cast<std::size_t>(i)]));
+    const double velocity_costate = std::hypot(y[9], y[10], y[11]);
+    if (velocity_costate <= vanishing_costate * scale) {
+        std::array<double, 6> dlambda{};
+        model.costate_dynamics(state_part(y), u, costate_part(y), dlambda);
+        const std::array<double, 6> limit{y[6], y[7], y[8], -dlambda[3], -dlambda[4], -dlambda[5]};
+        model.optimal_control(state_part(y), limit, u);
+        return u;
+    }
+    model.optimal_control(state_part(y), costate_part(y), u);
+    return u;
+}
+
+double spherical_hamiltonian(const sail3d_spherical& model, const spherical_extremal_state& y)
+{
+    const auto u = spherical_steering(model, y);
+    return model.hamiltonian(state_part(y), u, costate_part(y), 1.0);
+}
+
+// NOTE: g++ 12 reports -Wmaybe-uninitialized inside odeint's stepper copy
+// constructors (its buffers are resized before first use); silenced here only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+spherical_propagation_result propagate_spherical_extremal(const sail3d_spherical& model,
+                                                          const spherical_extremal_state& y0,
+                                                          std::span<const double> times,
+                                                          const integration_settings& settings)
+{
+    spherical_propagation_result result;
+    if (times.empty()) {
+        result.ok = true;
+        return result;
+    }
+    result.samples.reserve(times.size());
+    spherical_extremal_state y = y0;
+    using error_stepper = odeint::runge_kutta_fehlberg78<spherical_extremal_state>;
+    odeint::controlled_runge_kutta<error_stepper> stepper(
+        odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(settings.abs_tol,
+                                                                                                 settings.rel_tol));
+    try {
+        odeint::integrate_times(stepper, spherical_extremal_system(model), y, times.begin(), times.end(),
+                                settings.initial_step,
+                                [&](const spherical_extremal_state& s, double) { result.samples.push_back(s); },
+                                odeint::max_step_checker(static_cast<int>(settings.max_steps)));
+    } catch (const left_domain& e) {
+        result.samples.clear();
+        result.failure = e.reason;
+        return result;
+    } catch (const std::exception& e) {
+        result.samples.clear();
+        result.failure = std::string("odeint: ") + e.what();
+        return result;
+    }
+    for (const auto& s : result.samples)
+        for (double v : s)
+            if (!std::isfinite(v)) {
+                result.samples.clear();
+                result.failure = "non-finite state or costate";
+                return result;
+            }
+    if (result.samples.size() != times.size()) {
+        result.samples.clear();
+        result.failure = "integration returned fewer samples than requested";
+        return result;
+    }
+    result.ok = true;
+    return result;
+}
+#pragma GCC diagnostic pop
+
+} // namespace ocpaudit::generator
