@@ -25,7 +25,11 @@ set(ocpaudit_references
   "earth-mars-rendezvous|8|earth_mars_rendezvous/rendezvous_hp_10x8_lgl.h5|--mesh 10 --points lgl"
   "earth-mars-rendezvous|8|earth_mars_rendezvous/rendezvous_hp_10x8_lgr.h5|--mesh 10 --points lgr"
   "earth-mars-rendezvous|10|earth_mars_rendezvous/rendezvous_hp_15x10_lgl.h5|--mesh 15 --points lgl"
-  "mars-earth-rendezvous|40|mars_earth_rendezvous/rendezvous_40.h5")
+  "mars-earth-rendezvous|40|mars_earth_rendezvous/rendezvous_40.h5"
+  "earth-mars-rendezvous-3d|20|earth_mars_rendezvous_3d/rendezvous_3d_20.h5"
+  "earth-mars-rendezvous-3d|40|earth_mars_rendezvous_3d/rendezvous_3d_40.h5"
+  "earth-mars-flyby-3d|20|earth_mars_flyby_3d/flyby_3d_20.h5"
+  "earth-mars-flyby-3d|40|earth_mars_flyby_3d/flyby_3d_40.h5")
 
 # The test tag of a committed file: earth_mars_flyby/flyby_16.h5 -> earth_mars_flyby.flyby_16.
 function(ocpaudit_reference_tag out file)

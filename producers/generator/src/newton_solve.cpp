@@ -159,8 +159,12 @@ newton_result solve_newton(const residual_function& f, const std::vector<double>
     }
     result.residual = *r;
     result.residual_norm = max_abs(*r);
+    // NOTE: besides shooting.cpp's stops, a line search that fails at a residual
+    // already below accept_tolerance is at the noise floor: the 9 conditions of
+    // the 3-D transfers carry ~1e-12 of integration noise (costates ~15), so no
+    // step decreases them further (measured: residuals 1.1e-12 to 3.4e-12 there).
     const bool kinsol_ok = solve_flag == KIN_SUCCESS || solve_flag == KIN_INITIAL_GUESS_OK
-                           || solve_flag == KIN_STEP_LT_STPTOL;
+                           || solve_flag == KIN_STEP_LT_STPTOL || solve_flag == KIN_LINESEARCH_NONCONV;
     result.converged = kinsol_ok && result.residual_norm < settings.accept_tolerance;
     return result;
 }

@@ -95,6 +95,7 @@ orbit_reference_extremal solve_orbit_reference(const orbit_transfer_problem& pro
                 const double psi = 2.0 * pi * j / problem.phase_seeds;
                 auto r = solve_at(problem, model, s, embedded_guess(orbits, y0, planar_tf, theta_f, psi),
                                   settings.shooting);
+                step.attempts.push_back(r);
                 if (!r.converged) continue;
                 ++step.converged_seeds;
                 if (!have || r.z[z_tf] < step.newton.z[z_tf] - same_extremal_tf) {
@@ -108,6 +109,7 @@ orbit_reference_extremal solve_orbit_reference(const orbit_transfer_problem& pro
             }
         } else {
             step.newton = solve_at(problem, model, s, z, settings.shooting);
+            step.attempts.push_back(step.newton);
             step.converged_seeds = step.newton.converged ? 1 : 0;
         }
         const bool ok = step.newton.converged;

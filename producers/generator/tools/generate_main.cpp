@@ -39,6 +39,13 @@ int generate_orbit_transfer(const gen::orbit_transfer_problem& problem, int node
                    step.fraction, step.converged_seeds, step.seeds, step.newton.converged ? "converged" : "failed",
                    step.newton.iterations, step.newton.residual_norm, step.newton.z[gen::z_tf],
                    step.newton.z[gen::z_nu_departure], step.newton.z[gen::z_nu_arrival]);
+    if (!ext.steps.empty() && ext.steps.front().attempts.size() > 1)
+        for (std::size_t i = 0; i < ext.steps.front().attempts.size(); ++i) {
+            const auto& a = ext.steps.front().attempts[i];
+            fmt::print("    seed {}: {} after {} iterations, max|residual| = {:.3e}, tf = {:.10f}, nu_dep = {:.8f}, "
+                       "nu_arr = {:.8f}\n", i, a.converged ? "converged" : "failed", a.iterations, a.residual_norm,
+                       a.z[gen::z_tf], a.z[gen::z_nu_departure], a.z[gen::z_nu_arrival]);
+        }
     if (!ext.converged) {
         fmt::print(stderr, "the continuation did not converge{}\n",
                    ext.steps.empty() ? std::string() : ": " + ext.steps.back().newton.message);

@@ -4,7 +4,9 @@
 /// planar shooting (shooting.hpp) runs it: line-search globalisation, dense
 /// linear solver, a central-difference Jacobian re-evaluated at every iteration,
 /// stopping and acceptance by shooting_settings. For residuals of any size (the
-/// 3-D transfers, orbit_transfer_problem.hpp).
+/// 3-D transfers, orbit_transfer_problem.hpp). Converged: KINSOL stopped on its
+/// residual or step test, or its line search failed, and max |residual| <
+/// accept_tolerance (a line search fails at the noise floor too).
 
 #include "ocpaudit/generator/shooting.hpp"
 

@@ -33,6 +33,7 @@ struct continuation_step {
     int seeds = 1;               ///< Newton solves tried at this step
     int converged_seeds = 0;
     newton_result newton;        ///< the chosen one
+    std::vector<newton_result> attempts; ///< every seed's solve, the chosen one included
 };
 
 /// The solved extremal, or why there is none.
