@@ -45,7 +45,8 @@ endif()
 if(OCPAUDIT_BUILD_TESTS)
   add_executable(test_generator
     ${PROJECT_SOURCE_DIR}/tests/generator/test_extremal.cpp
-    ${PROJECT_SOURCE_DIR}/tests/generator/test_reference.cpp)
+    ${PROJECT_SOURCE_DIR}/tests/generator/test_reference.cpp
+    ${PROJECT_SOURCE_DIR}/tests/generator/test_orbit_reference.cpp)
   target_link_libraries(test_generator PRIVATE ocpaudit::generator ocpaudit::case_tools ocpaudit::importers
     GTest::gtest_main)
   target_compile_definitions(test_generator PRIVATE
@@ -53,3 +54,9 @@ if(OCPAUDIT_BUILD_TESTS)
     OCPAUDIT_SHARED_DIR="${OCPAUDIT_SHARED_DIR}")
   gtest_discover_tests(test_generator PROPERTIES LABELS generator TIMEOUT 120)
 endif()
+
+# The measurements behind README.md's "3-D problems" (not built by default):
+# cmake --build build --target ocpaudit_generator_study_3d, then run it with
+# earth-mars-rendezvous-3d and one of variants, nu, thesis, steps, seeds (or all).
+add_executable(ocpaudit_generator_study_3d EXCLUDE_FROM_ALL study/study_3d.cpp)
+target_link_libraries(ocpaudit_generator_study_3d PRIVATE ocpaudit::generator fmt::fmt)
