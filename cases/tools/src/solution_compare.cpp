@@ -80,6 +80,18 @@ solution_difference compare_solutions(const solution& reference, const solution&
                                               Eigen::MatrixXd::Constant(1, 1, it->second)));
     }
     if (reference.parameters.size() != candidate.parameters.size()) note("parameter count differs");
+    for (const auto& [name, value] : reference.static_parameters) {
+        const auto it = candidate.static_parameters.find(name);
+        if (it == candidate.static_parameters.end()) {
+            note(fmt::format("static parameter {} missing", name));
+            continue;
+        }
+        out.datasets.push_back(compare_matrix(fmt::format("/static_parameters@{}", name),
+                                              Eigen::MatrixXd::Constant(1, 1, value),
+                                              Eigen::MatrixXd::Constant(1, 1, it->second)));
+    }
+    if (reference.static_parameters.size() != candidate.static_parameters.size())
+        note("static parameter count differs");
     const std::size_t phases = std::min(reference.phases.size(), candidate.phases.size());
     for (std::size_t k = 0; k < phases; ++k) {
         const phase& a = reference.phases[k];

@@ -163,6 +163,8 @@ orbit_sampled_solution sample_orbit_reference(const orbit_transfer_problem& prob
     sol.parameters = {{"beta", problem.beta}, {"mu", 1.0}};
     sol.phases.push_back(std::move(ph));
     out.anomalies = {reduced_angle(z[z_nu_departure]), reduced_angle(z[z_nu_arrival])};
+    sol.static_parameters = {{std::string(problem.departure_anomaly_name), out.anomalies[0]},
+                             {std::string(problem.arrival_anomaly_name), out.anomalies[1]}};
     out.sampled.ok = true;
     return out;
 }

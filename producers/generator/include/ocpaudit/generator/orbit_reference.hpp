@@ -51,7 +51,8 @@ struct orbit_reference_extremal {
 /// The extremal from z (s = 1) sampled at the @p nodes LGL times of [0, tf],
 /// stepping onto each node. Controls the steering law (spherical_steering),
 /// H = 1 + lambda . f at each node; the anomalies, reduced to [0, 2 pi), are
-/// returned in @p anomalies (departure, arrival) for /static_parameters.
+/// the solution's static parameters (the problem's anomaly names) and @p anomalies
+/// (departure, arrival).
 struct orbit_sampled_solution {
     sampled_solution sampled;
     std::array<double, 2> anomalies{};
