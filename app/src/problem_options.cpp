@@ -23,6 +23,11 @@ void add_problem_options(CLI::App& c, problem_options& o)
                  "For a MAT or CSV file of several phases: the knot kind of each junction, comma-separated "
                  "(continuous, swingby, impulse, stay); default: every knot continuous.")
         ->delimiter(',');
+    c.add_option("--static-names", o.static_names,
+                 "For a MAT file whose static parameters are an unnamed vector (GPOPS-II's "
+                 "output.result.solution.parameter): their names in order, comma-separated (replaces the case's "
+                 "\"static_parameters\"); without either they are parameter_1 ... parameter_n.")
+        ->delimiter(',');
 }
 
 double option_number(const std::string& option, const std::string& value)
@@ -46,11 +51,13 @@ problem_statement make_problem(const problem_options& o, const case_definition* 
         p.cost = the_case->cost;
         origins.push_back("--case " + case_file);
     }
-    const bool given = !o.model.empty() || !o.parameters.empty() || !o.cost.empty();
+    if (the_case != nullptr) p.static_names = the_case->static_parameters;
+    const bool given = !o.model.empty() || !o.parameters.empty() || !o.cost.empty() || !o.static_names.empty();
     if (given) {
         p.from_command_line = true;
-        origins.emplace_back("--model/--parameter/--cost");
+        origins.emplace_back("--model/--parameter/--cost/--static-names");
     }
+    if (!o.static_names.empty()) p.static_names = o.static_names;
     if (!o.model.empty()) p.model = o.model;
     if (!o.parameters.empty()) {
         p.parameters.clear();

@@ -615,8 +615,9 @@ constexpr const char* how_to_state_a_problem =
 void check_problem(const std::string& path, const detail::raw_reader& reader, const problem_statement& problem)
 {
     if (reader.states_problem) {
-        if (problem.from_command_line && (!problem.model.empty() || problem.cost || !problem.parameters.empty()))
-            throw_input_error(fmt::format("{}: --model/--parameter/--cost", path),
+        if (problem.from_command_line &&
+            (!problem.model.empty() || problem.cost || !problem.parameters.empty() || !problem.static_names.empty()))
+            throw_input_error(fmt::format("{}: --model/--parameter/--cost/--static-names", path),
                               "them given for a file that states its own model, parameters and cost (format version 1)",
                               "them only for a MAT or CSV file, which lacks them");
         return;
@@ -652,6 +653,25 @@ void complete(solution& sol, const detail::raw_reader& reader, const problem_sta
                           fmt::format("{}, one per junction of the file's {} phase(s)", junctions, sol.phases.size()));
     sol.knots.assign(junctions, knot{});
     for (std::size_t k = 0; k < problem.knots.size(); ++k) sol.knots[k].kind = problem.knots[k];
+    // NOTE: only an unnamed vector is renamed; a file with no static parameters
+    // keeps none (a case's events that need them say so when they bind).
+    if (problem.static_names.empty() || sol.static_parameters.empty()) return;
+    if (sol.static_parameters.size() != problem.static_names.size())
+        throw_input_error(fmt::format("{}: {}: the static parameter names", sol.source, problem.origin),
+                          fmt::format("{} name(s) ({})", problem.static_names.size(), fmt::join(problem.static_names, ", ")),
+                          fmt::format("{}, one per entry of the file's static parameter vector",
+                                      sol.static_parameters.size()));
+    std::map<std::string, double> named;
+    for (std::size_t i = 0; i < problem.static_names.size(); ++i) {
+        const auto it = sol.static_parameters.find(fmt::format("parameter_{}", i + 1));
+        if (it == sol.static_parameters.end())
+            throw_input_error(fmt::format("{}: the static parameters", sol.source),
+                              "names other than parameter_1 .. parameter_n", "an unnamed vector to name");
+        if (!named.emplace(problem.static_names[i], it->second).second)
+            throw_input_error(fmt::format("{}: {}: the static parameter names", sol.source, problem.origin),
+                              fmt::format("'{}' twice", problem.static_names[i]), "each name once");
+    }
+    sol.static_parameters = std::move(named);
 }
 
 } // namespace

@@ -320,6 +320,16 @@ TEST_P(other_format_input, gpops_static_parameters_are_read_by_their_index)
         write_mat(path, version, {gpops_output(sol).get()});
         EXPECT_EQ(read_solution(path, {}, sail_problem()).static_parameters, sol.static_parameters);
     }
+    // Named in order by the case's "static_parameters" or --static-names.
+    auto named = sail_problem();
+    named.static_names = {"nu_earth", "nu_mars"};
+    write_mat(path, MAT_FT_MAT5, {gpops_output(sol).get()});
+    const auto back = read_solution(path, {}, named);
+    EXPECT_EQ(back.static_parameters, (std::map<std::string, double>{{"nu_earth", 0.25}, {"nu_mars", -1.5}}));
+    named.static_names = {"nu_earth"};
+    EXPECT_THAT(message(path, named),
+                AllOf(StartsWith(path + ": "), HasSubstr("the static parameter names: found 1 name(s) (nu_earth), expected 2, "
+                                                          "one per entry of the file's static parameter vector")));
     sol.static_parameters = {{"parameter_1", std::numeric_limits<double>::quiet_NaN()}};
     write_mat(path, MAT_FT_MAT5, {gpops_output(sol).get()});
     EXPECT_THAT(message(path), StartsWith(path + ": output.result.solution.parameter(1,1): found nan, expected a finite number"));

@@ -47,6 +47,10 @@ struct problem_statement {
     std::map<std::string, double> parameters;
     std::optional<cost_kind> cost;
     std::vector<knot_kind> knots;               ///< empty: every knot continuous
+    /// Names for a file's unnamed static parameters (GPOPS-II's parameter vector,
+    /// read as parameter_1 .. parameter_n), in order: a case's "static_parameters"
+    /// or --static-names. Empty: they keep their index names.
+    std::vector<std::string> static_names;
     /// Where it came from, for messages, e.g. "--case earth_mars_flyby/case.json".
     std::string origin;
     /// Given by --model / --parameter / --cost: then refused for a file that
