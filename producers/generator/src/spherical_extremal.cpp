@@ -1,27 +1,19 @@
 #include "ocpaudit/generator/spherical_extremal.hpp"
 
+#include "sampled_extremal.hpp"
+
 // NOTE: Boost.Odeint directly, never ocpaudit's propagator: the references must
 // not depend on the code under audit (as extremal.cpp).
-#include <boost/numeric/odeint.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 
 namespace ocpaudit::generator {
-
-namespace odeint = boost::numeric::odeint;
 
 namespace {
 
 std::span<const double> state_part(const spherical_extremal_state& y) { return {y.data(), 6}; }
 std::span<const double> costate_part(const spherical_extremal_state& y) { return {y.data() + 6, 6}; }
-
-/// Thrown from inside odeint's loop to abandon a propagation that has left the
-/// model's domain; caught in propagate_spherical_extremal and turned into a result.
-struct left_domain {
-    std::string reason;
-};
 
 } // namespace
 
@@ -29,8 +21,8 @@ void spherical_extremal_system::operator()(const spherical_extremal_state& y, sp
                                            double /*t*/) const
 {
     for (double v : y)
-        if (!std::isfinite(v)) throw left_domain{"non-finite state or costate"};
-    if (const auto bad = m_model.outside_domain(state_part(y))) throw left_domain{bad->found};
+        if (!std::isfinite(v)) throw detail::left_domain{"non-finite state or costate"};
+    if (const auto bad = m_model.outside_domain(state_part(y))) throw detail::left_domain{bad->found};
     const auto u = spherical_steering(m_model, y);
     m_model.dynamics(state_part(y), u, std::span<double>(dydt.data(), 6));
     m_model.costate_dynamics(state_part(y), u, costate_part(y), std::span<double>(dydt.data() + 6, 6));
@@ -67,55 +59,12 @@ double spherical_hamiltonian(const sail3d_spherical& model, const spherical_extr
     return model.hamiltonian(state_part(y), u, costate_part(y), 1.0);
 }
 
-// NOTE: g++ 12 reports -Wmaybe-uninitialized inside odeint's stepper copy
-// constructors (its buffers are resized before first use); silenced here only.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 spherical_propagation_result propagate_spherical_extremal(const sail3d_spherical& model,
                                                           const spherical_extremal_state& y0,
                                                           std::span<const double> times,
                                                           const integration_settings& settings)
 {
-    spherical_propagation_result result;
-    if (times.empty()) {
-        result.ok = true;
-        return result;
-    }
-    result.samples.reserve(times.size());
-    spherical_extremal_state y = y0;
-    using error_stepper = odeint::runge_kutta_fehlberg78<spherical_extremal_state>;
-    odeint::controlled_runge_kutta<error_stepper> stepper(
-        odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(settings.abs_tol,
-                                                                                                 settings.rel_tol));
-    try {
-        odeint::integrate_times(stepper, spherical_extremal_system(model), y, times.begin(), times.end(),
-                                settings.initial_step,
-                                [&](const spherical_extremal_state& s, double) { result.samples.push_back(s); },
-                                odeint::max_step_checker(static_cast<int>(settings.max_steps)));
-    } catch (const left_domain& e) {
-        result.samples.clear();
-        result.failure = e.reason;
-        return result;
-    } catch (const std::exception& e) {
-        result.samples.clear();
-        result.failure = std::string("odeint: ") + e.what();
-        return result;
-    }
-    for (const auto& s : result.samples)
-        for (double v : s)
-            if (!std::isfinite(v)) {
-                result.samples.clear();
-                result.failure = "non-finite state or costate";
-                return result;
-            }
-    if (result.samples.size() != times.size()) {
-        result.samples.clear();
-        result.failure = "integration returned fewer samples than requested";
-        return result;
-    }
-    result.ok = true;
-    return result;
+    return detail::sample_extremal(spherical_extremal_system(model), y0, times, settings);
 }
-#pragma GCC diagnostic pop
 
 } // namespace ocpaudit::generator

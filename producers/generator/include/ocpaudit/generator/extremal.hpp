@@ -38,11 +38,13 @@ private:
 };
 
 /// Outcome of a propagation: either every requested sample, or the reason it failed.
-struct propagation_result {
+template <class State>
+struct sampled_propagation {
     bool ok = false;
-    std::string failure;                 ///< empty when ok
-    std::vector<extremal_state> samples; ///< one per requested time when ok
+    std::string failure;        ///< empty when ok
+    std::vector<State> samples; ///< one per requested time when ok
 };
+using propagation_result = sampled_propagation<extremal_state>;
 
 /// Integrates from times[0] and returns the state at each of @p times (ascending)
 /// by stepping exactly onto each of them, never by interpolation.

@@ -31,11 +31,7 @@ private:
 };
 
 /// Outcome of a propagation: every requested sample, or the reason it failed.
-struct spherical_propagation_result {
-    bool ok = false;
-    std::string failure;                           ///< empty when ok
-    std::vector<spherical_extremal_state> samples; ///< one per requested time when ok
-};
+using spherical_propagation_result = sampled_propagation<spherical_extremal_state>;
 
 /// Integrates from times[0] and returns the state at each of @p times (ascending),
 /// stepping exactly onto each. Leaving the model's domain (r <= 0, |phi| >= pi/2)
