@@ -326,9 +326,9 @@ case_definition parse_case(std::string_view text, const std::string& source, con
     c.model = rd.string(model_j["id"], "/model/id");
     for (const auto& [key, value] : rd.object(model_j["parameters"], "/model/parameters").items())
         c.parameters[key] = rd.number(value, "/model/parameters/" + key);
-    std::vector<std::string> state_names;
+    std::shared_ptr<const model> case_model;
     try {
-        state_names = make_model(c.model, c.parameters)->state_names();
+        case_model = make_model(c.model, c.parameters);
     } catch (const input_error& e) {
         rd.fail("/model", fmt::format("a model make_model refuses ({})", e.what()), "a known model id and its parameters");
     }
@@ -345,6 +345,7 @@ case_definition parse_case(std::string_view text, const std::string& source, con
         c.phases = static_cast<int>(pj.get<long long>());
     }
 
+    const std::vector<std::string>& state_names = case_model->state_names();
     auto vars = event_variables::endpoints(state_names);
     // NOTE: the per-phase names are defined before the parameters, constants and
     // bodies, so a constant cannot shadow one (define() refuses a taken name).
@@ -363,10 +364,7 @@ case_definition parse_case(std::string_view text, const std::string& source, con
     }
     // NOTE: the ecliptic endpoints need the model's geometry, which depends on no
     // parameter a wrong-beta file could change.
-    {
-        std::shared_ptr<const model> geometry = make_model(c.model, c.parameters);
-        if (geometry->capabilities().geometry) vars.add_cartesian_endpoints(std::move(geometry), c.phases.value_or(1));
-    }
+    if (case_model->capabilities().geometry) vars.add_cartesian_endpoints(case_model, c.phases.value_or(1));
     if (doc.contains("static_parameters")) {
         const auto names = rd.strings(doc["static_parameters"], "/static_parameters");
         for (std::size_t i = 0; i < names.size(); ++i) {
