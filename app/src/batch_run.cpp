@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <algorithm>
@@ -65,7 +64,7 @@ void add_list(const std::string& list, std::vector<std::string>& out)
 
 /// The result of one file: its report as a compact JSON line and its summary.
 struct file_result {
-    std::string jsonl;
+    std::string jsonl; ///< ends in a newline
     std::string verdict = "error";
     std::string detail; ///< the failing / inconclusive checks, or the error
     double seconds = 0.0;
@@ -99,7 +98,7 @@ file_result audit_one(const check_options& o, const std::string& file, const cas
         r.status = 2;
     }
     r.verdict = doc.verdict_name();
-    r.jsonl = nlohmann::json::parse(render("json", doc)).dump();
+    r.jsonl = render("jsonl", doc);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
 }
@@ -194,7 +193,7 @@ int run_batch(const check_options& o)
         ++counts[slot];
         std::cout << fmt::format("{:<{}}  {:<12}  {:>8.3f}  {}\n", clipped(files[i], width), width, r.verdict, r.seconds,
                                  clipped(r.detail, 200));
-        if (jsonl.is_open()) jsonl << r.jsonl << '\n';
+        if (jsonl.is_open()) jsonl << r.jsonl;
     }
     std::cout << fmt::format("{} file(s): {} pass, {} fail, {} inconclusive, {} error; {} worker(s)\n", files.size(),
                              counts[0], counts[1], counts[2], counts[3], workers);

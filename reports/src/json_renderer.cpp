@@ -108,14 +108,12 @@ json mission_json(const mission_section& mission)
     return out;
 }
 
-} // namespace
-
-std::string render_json(const audit_document& doc)
+json report_json(const audit_document& doc)
 {
     if (doc.error) {
         const json out{{"verdict", "error"}, {"error", *doc.error}, {"checks", json::array()},
                        {"provenance", provenance(doc)}};
-        return out.dump(2) + "\n";
+        return out;
     }
     json checks = json::array();
     for (const auto& c : doc.checks)
@@ -141,7 +139,15 @@ std::string render_json(const audit_document& doc)
              {"provenance", provenance(doc)}};
     if (doc.solution) out["solution"] = solution_json(*doc.solution);
     if (doc.mission) out["mission"] = mission_json(*doc.mission);
-    return out.dump(2) + "\n";
+    return out;
 }
+
+} // namespace
+
+std::string render_json(const audit_document& doc) { return report_json(doc).dump(2) + "\n"; }
+
+// NOTE: the same document as render_json's, on one line (JSON Lines: a batch's
+// --jsonl writes one per file), so it lives beside it rather than in a file of its own.
+std::string render_jsonl(const audit_document& doc) { return report_json(doc).dump() + "\n"; }
 
 } // namespace ocpaudit

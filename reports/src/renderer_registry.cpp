@@ -13,6 +13,7 @@ namespace ocpaudit {
 #define OCPAUDIT_RENDERERS(RENDERER)                                                                                   \
     RENDERER(text, false, "the table a person reads (checks, errors per state, encounters, chained propagation)")     \
     RENDERER(json, false, "the machine-readable report a CI gates on (README.md, JSON report)")                       \
+    RENDERER(jsonl, false, "the json report on one line (JSON Lines; a batch's --jsonl writes one per file)")        \
     RENDERER(html, true, "one self-contained page: checks, the plots of every phase, the tables, provenance")          \
     RENDERER(junit, false, "JUnit XML, one testcase per check, for a CI's test results")
 

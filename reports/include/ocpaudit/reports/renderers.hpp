@@ -4,6 +4,7 @@
 /// to text, and reads nothing else. Built in: "text" (the table a person reads:
 /// checks, thesis Table 8 errors, Table 5 encounters, chained propagation,
 /// Table 6, attribution), "json" (the report a CI reads, README "JSON report"),
+/// "jsonl" (the same on one line, JSON Lines; beside json in json_renderer.cpp),
 /// "html" (one self-contained page with the plots, html_renderer.cpp) and "junit"
 /// (JUnit XML, one testcase per check, junit_renderer.cpp).
 ///
