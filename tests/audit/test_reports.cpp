@@ -90,7 +90,7 @@ audit_document hand_made()
 {
     audit_document doc;
     doc.provenance = {"1.2.3", "in.h5", "ab", "case.json"};
-    doc.solution = solution_summary{"m", "mayer", "", {{"beta", 0.1}}, {{"leg", 3, 0.0, 1.0, true, false}}};
+    doc.solution = solution_summary{"m", "mayer", "", {{"beta", 0.1}}, {{"leg", 3, 0.0, 1.0, true, false, "file", ""}}, "file", {}};
     doc.solution->static_parameters = {{"nu_mars", 1.25}, {"nu_earth", -0.5}};
     doc.interpolant = "linear";
     doc.state_names = {"a", "b"};
