@@ -72,13 +72,13 @@ struct file_result {
 };
 
 file_result audit_one(const check_options& o, const std::string& file, const case_definition* the_case,
-                      const audit_settings& settings, const settings_summary& ran_with)
+                      const audit_settings& settings, const settings_summary& ran_with, solution_reader_process* reader)
 {
     file_result r;
     const auto start = std::chrono::steady_clock::now();
     audit_document doc;
     try {
-        doc = audit_file(o, file, the_case, settings);
+        doc = audit_file(o, file, the_case, settings, reader);
         r.status = doc.verdict == check_status::pass ? 0 : 1;
         std::vector<std::string> named;
         for (const auto& c : doc.checks)
@@ -135,6 +135,7 @@ int run_batch(const check_options& o)
     std::vector<std::string> files;
     std::optional<case_definition> the_case;
     audit_settings settings;
+    problem_statement problem;
     try {
         if (!o.json_out.empty() || !o.reports.empty())
             throw_input_error(!o.json_out.empty() ? "--json" : "--report", "a report of one file asked for a batch",
@@ -142,6 +143,7 @@ int run_batch(const check_options& o)
         files = batch_files(o);
         if (!o.case_file.empty()) the_case = load_case(o.case_file);
         settings = make_settings(o, the_case ? settings_for_case(*the_case) : default_audit_settings());
+        problem = make_problem(o.problem, the_case ? &*the_case : nullptr, o.case_file);
     } catch (const input_error& e) {
         std::cerr << "ocpaudit: input error: " << e.what() << '\n';
         return 2;
@@ -164,8 +166,13 @@ int run_batch(const check_options& o)
     const bool progress = ::isatty(STDERR_FILENO) == 1;
     std::mutex progress_mutex;
     const auto work = [&] {
+        // NOTE: made by the first file, in the thread that uses it: its reader
+        // process is forked from here.
+        std::optional<solution_reader_process> reader;
         for (std::size_t i = next++; i < files.size(); i = next++) {
-            results[i] = audit_one(o, files[i], the_case ? &*the_case : nullptr, settings, ran_with);
+            if (o.reader_process == "reused" && !reader) reader.emplace(read_limits_of(o), problem);
+            results[i] = audit_one(o, files[i], the_case ? &*the_case : nullptr, settings, ran_with,
+                                   reader ? &*reader : nullptr);
             const auto finished = ++done;
             if (progress) {
                 const std::lock_guard lock(progress_mutex);

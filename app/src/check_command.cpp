@@ -158,6 +158,11 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
                   "A batch's reports as JSON Lines, one line per file in the order given (each line the --json "
                   "report of that file, an error report for a bad file).");
     c->add_option("-j,--jobs", o.jobs, "A batch's parallel workers (default: the cores).")->check(CLI::Range(1, 1024));
+    c->add_option("--reader-process", o.reader_process,
+                  "A batch's file readers: 'reused' (default: one sandboxed reader process per worker, replaced after "
+                  "any file it did not read cleanly; a file that fails in a used one is read again in a fresh one) or "
+                  "'per-file' (a fresh sandboxed child for every file).")
+        ->check(CLI::IsMember({"reused", "per-file"}));
     c->add_option("--json", o.json_out, "Also write the machine-readable report to this file.");
     c->add_option("--html", o.html_out,
                   "Also write the HTML report to this file (--report html=PATH): one self-contained page with the "
@@ -211,14 +216,20 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
     return c;
 }
 
-audit_document audit_file(const check_options& o, const std::string& file, const case_definition* the_case,
-                          const audit_settings& settings)
+read_limits read_limits_of(const check_options& o)
 {
-    report_provenance provenance{std::string(version), file, sha256_file(file), o.case_file};
     read_limits limits;
     limits.timeout_seconds = o.read_timeout;
     limits.max_nodes = o.max_nodes;
-    const solution sol = read_solution(file, limits, make_problem(o.problem, the_case, o.case_file));
+    return limits;
+}
+
+audit_document audit_file(const check_options& o, const std::string& file, const case_definition* the_case,
+                          const audit_settings& settings, solution_reader_process* reader)
+{
+    report_provenance provenance{std::string(version), file, sha256_file(file), o.case_file};
+    const solution sol = reader != nullptr ? reader->read(file)
+                                           : read_solution(file, read_limits_of(o), make_problem(o.problem, the_case, o.case_file));
     const auto m = make_model(sol.model, sol.parameters);
     audit_document doc = audit(sol, *m, the_case, settings);
     doc.provenance = std::move(provenance);

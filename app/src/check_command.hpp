@@ -6,6 +6,7 @@
 #include "ocpaudit/audit/audit_document.hpp"
 #include "ocpaudit/cases/case_definition.hpp"
 #include "ocpaudit/checks/audit_settings.hpp"
+#include "ocpaudit/importers/solution_reader.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -21,6 +22,10 @@ struct check_options {
     std::string files_from;  ///< --files-from LIST: one path per line, '-' for stdin
     std::string jsonl_out;   ///< --jsonl PATH: a batch's reports, one JSON line per file
     int jobs = 0;            ///< -j N: a batch's workers; 0: the cores
+    /// --reader-process: a batch's readers, "reused" (one sandboxed reader
+    /// process per worker, replaced after any file it did not read cleanly) or
+    /// "per-file" (a fresh child for every file, as a single audit has).
+    std::string reader_process = "reused";
     std::string json_out;
     std::string html_out;  ///< --html: --report html=PATH
     std::string junit_out; ///< --junit: --report junit=PATH
@@ -54,10 +59,15 @@ CLI::App* add_check_command(CLI::App& app, check_options& options);
 int run_check(const check_options& options);
 
 /// The audit of @p file with @p settings (and @p the_case, may be null): reads
-/// it in the sandbox and audits it; the document's provenance names the file.
+/// it in the sandbox (a child of its own, or @p reader's process when given)
+/// and audits it; the document's provenance names the file.
 /// @throws input_error on bad input.
 [[nodiscard]] audit_document audit_file(const check_options& options, const std::string& file,
-                                        const case_definition* the_case, const audit_settings& settings);
+                                        const case_definition* the_case, const audit_settings& settings,
+                                        solution_reader_process* reader = nullptr);
+
+/// The bounds a file is read under: --read-timeout, --max-nodes.
+[[nodiscard]] read_limits read_limits_of(const check_options& options);
 
 /// The settings @p options ask for over @p base (the defaults or a case's).
 /// @throws input_error for an unknown name or a malformed NAME=VALUE.

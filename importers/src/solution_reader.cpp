@@ -4,6 +4,7 @@
 
 #include "hdf5_handle.hpp"
 #include "sandbox.hpp"
+#include "sandbox_worker.hpp"
 #include "solution_codec.hpp"
 
 #include "ocpaudit/core/input_error.hpp"
@@ -702,16 +703,18 @@ solution read_solution(const std::string& path, const read_limits& limits)
     return read_solution(path, limits, problem_statement{});
 }
 
-solution read_solution(const std::string& path, const read_limits& limits, const problem_statement& problem)
+namespace {
+
+detail::sandbox_limits sandbox_of(const read_limits& limits)
 {
-    check_readable_file(path);
-    const detail::sandbox_limits sandbox{limits.timeout_seconds, limits.memory_bytes, limits.memory_bytes};
-    // NOTE: the child only reads (HDF5 or matio is what may crash or hang); the
-    // parent validates what it decoded, so the rules are applied by the process
-    // that returns the solution, to the very numbers it returns.
-    const detail::raw_reader& reader = detail::reader_for(path);
-    check_problem(path, reader, problem);
-    auto result = detail::run_sandboxed([&] { return detail::encode_solution(reader.read(path, limits, problem)); }, sandbox);
+    return {limits.timeout_seconds, limits.memory_bytes, limits.memory_bytes};
+}
+
+/// What the reader process sent, as read_solution returns it: decoded,
+/// completed and validated in this process, or the input_error it stands for.
+solution finish_read(const std::string& path, const detail::raw_reader& reader, const problem_statement& problem,
+                     const read_limits& limits, detail::child_result result)
+{
     switch (result.status) {
     case detail::child_result::kind::ok: {
         solution sol;
@@ -736,6 +739,57 @@ solution read_solution(const std::string& path, const read_limits& limits, const
     const char* library = reader.format == "hdf5" ? "HDF5" : reader.format == "mat" ? "matio" : "the CSV reader";
     throw input_error(fmt::format("{}: {} {} while reading the file; expected a well-formed solution file", path,
                                   library, result.payload));
+}
+
+} // namespace
+
+solution read_solution(const std::string& path, const read_limits& limits, const problem_statement& problem)
+{
+    check_readable_file(path);
+    // NOTE: the child only reads (HDF5 or matio is what may crash or hang); the
+    // parent validates what it decoded, so the rules are applied by the process
+    // that returns the solution, to the very numbers it returns.
+    const detail::raw_reader& reader = detail::reader_for(path);
+    check_problem(path, reader, problem);
+    return finish_read(path, reader, problem, limits,
+                       detail::run_sandboxed([&] { return detail::encode_solution(reader.read(path, limits, problem)); },
+                                             sandbox_of(limits)));
+}
+
+struct solution_reader_process::impl {
+    read_limits limits;
+    problem_statement problem;
+    detail::sandbox_worker worker;
+
+    impl(const read_limits& l, const problem_statement& p)
+        : limits(l), problem(p),
+          // NOTE: the child was forked with its own copies of the limits and the
+          // problem; a request is only the path.
+          worker([this](const std::string& path) {
+              return detail::encode_solution(detail::reader_for(path).read(path, limits, problem));
+          }, sandbox_of(l))
+    {
+    }
+};
+
+solution_reader_process::solution_reader_process(const read_limits& limits, const problem_statement& problem)
+    : m_impl(std::make_unique<impl>(limits, problem))
+{
+}
+
+solution_reader_process::~solution_reader_process() = default;
+
+solution solution_reader_process::read(const std::string& path)
+{
+    check_readable_file(path);
+    const detail::raw_reader& reader = detail::reader_for(path);
+    check_problem(path, reader, m_impl->problem);
+    return finish_read(path, reader, m_impl->problem, m_impl->limits, m_impl->worker.run(path));
+}
+
+std::size_t solution_reader_process::processes_started() const
+{
+    return m_impl->worker.children_started();
 }
 
 } // namespace ocpaudit

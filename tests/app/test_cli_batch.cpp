@@ -66,6 +66,34 @@ TEST_F(batch, reports_are_the_single_file_reports_in_the_order_given_and_a_bad_f
     }
 }
 
+// The kept reader process (the default) and a fresh child per file give the
+// same reports, on a mix of good files, a file that is not HDF5, a malformed
+// HDF5 file (the good file truncated) and a file that is missing.
+TEST_F(batch, a_kept_reader_process_gives_the_reports_of_a_child_per_file)
+{
+    const auto not_hdf5 = m_dir / "bad.h5", truncated = m_dir / "truncated.h5", missing = m_dir / "missing.h5";
+    std::ofstream(not_hdf5) << "not a solution";
+    {
+        const std::string bytes = slurp(source(flyby16));
+        std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    }
+    const std::vector<std::string> files{source(flyby16), not_hdf5.string(), source(flyby16), truncated.string(),
+                                         source(rendezvous40), missing.string(), source(flyby16)};
+    std::string args;
+    for (const auto& f : files) args += "'" + f + "' ";
+    const auto kept = m_dir / "kept.jsonl", fresh = m_dir / "fresh.jsonl";
+    const auto a = run("check " + args + "-j 1 --jsonl '" + kept.string() + "'");
+    const auto b = run("check " + args + "-j 1 --reader-process per-file --jsonl '" + fresh.string() + "'");
+    EXPECT_EQ(a.status, 2) << a.err;
+    EXPECT_EQ(b.status, 2) << b.err;
+    const auto x = lines(kept), y = lines(fresh);
+    ASSERT_EQ(x.size(), files.size());
+    ASSERT_EQ(y.size(), files.size());
+    for (std::size_t i = 0; i < files.size(); ++i) EXPECT_EQ(x[i], y[i]) << files[i];
+    for (const std::size_t i : {1u, 3u, 5u}) EXPECT_EQ(x[i].at("verdict"), "error") << files[i];
+    for (const std::size_t i : {0u, 2u, 4u, 6u}) EXPECT_EQ(x[i].at("verdict"), "pass") << files[i];
+}
+
 TEST_F(batch, the_exit_status_is_the_worst_verdict)
 {
     EXPECT_EQ(run("check '" + source(flyby16) + "' '" + source(rendezvous40) + "'").status, 0);

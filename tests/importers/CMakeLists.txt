@@ -12,6 +12,7 @@ add_executable(test_importers
   test_valid_files.cpp
   test_malformed_files.cpp
   test_sandbox.cpp
+  test_sandbox_worker.cpp
   test_hostile_files.cpp
   test_reader_registry.cpp
   test_other_formats.cpp)
@@ -23,10 +24,10 @@ target_link_libraries(test_importers PRIVATE
 target_compile_definitions(test_importers PRIVATE OCPAUDIT_SHARED_DIR="${OCPAUDIT_SHARED_DIR}"
   OCPAUDIT_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 gtest_discover_tests(test_importers
-  TEST_FILTER "-hostile_files.*"
+  TEST_FILTER "-hostile_files.*:solution_reader_process.hostile_*"
   PROPERTIES TIMEOUT 120 LABELS importers)
 # NOTE: a hanging file costs its whole 5 s timeout; the reproducers that hang
 # HDF5 1.10.8 are few, so the suite stays far below this bound.
 gtest_discover_tests(test_importers
-  TEST_FILTER "hostile_files.*"
+  TEST_FILTER "hostile_files.*:solution_reader_process.hostile_*"
   PROPERTIES TIMEOUT 900 LABELS "importers;hostile")

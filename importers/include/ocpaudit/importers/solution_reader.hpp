@@ -21,6 +21,7 @@
 
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,6 +79,32 @@ struct problem_statement {
 ///         --model ID --parameter NAME=VALUE ... --cost minimum-time|mayer").
 [[nodiscard]] solution read_solution(const std::string& path, const read_limits& limits,
                                      const problem_statement& problem);
+
+/// Reads many files against one problem statement and one set of limits, with
+/// read_solution's checks, results and messages, through one sandboxed reader
+/// process kept between files instead of a child per file (a batch's reader:
+/// a fork costs more than reading a small file). The process is kept only
+/// after a file it read cleanly; after any input error, crash, hang or
+/// exhausted limit it is replaced, and a file that fails in a process that had
+/// read others is read again in a fresh one, whose answer stands. So a file's
+/// result never depends on the files read before it. Not thread-safe: one per
+/// thread.
+class solution_reader_process {
+public:
+    solution_reader_process(const read_limits& limits, const problem_statement& problem);
+    solution_reader_process(const solution_reader_process&) = delete;
+    solution_reader_process& operator=(const solution_reader_process&) = delete;
+    ~solution_reader_process();
+    /// @throws input_error as read_solution; std::system_error when no socket
+    ///         or child process can be made.
+    [[nodiscard]] solution read(const std::string& path);
+    /// Reader processes forked so far.
+    [[nodiscard]] std::size_t processes_started() const;
+
+private:
+    struct impl;
+    std::unique_ptr<impl> m_impl;
+};
 
 /// Unguarded read in this process, then validate_solution: same checks and
 /// messages as read_solution,

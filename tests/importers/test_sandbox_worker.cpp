@@ -1,0 +1,242 @@
+// The kept reader process of a batch: one child serves many requests, and no
+// request's result depends on what the child did before (sandbox_worker.hpp).
+
+#include "sandbox_worker.hpp"
+#include "solution_codec.hpp"
+#include "test_files.hpp"
+
+#include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/importers/solution_writer.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+namespace ocpaudit::detail {
+namespace {
+
+using ::testing::HasSubstr;
+using kind = child_result::kind;
+
+sandbox_limits short_limits()
+{
+    sandbox_limits limits;
+    limits.timeout_seconds = 1.0;
+    limits.memory_bytes = std::size_t{1} << 30;
+    return limits;
+}
+
+double cpu_seconds()
+{
+    rusage r{};
+    getrusage(RUSAGE_SELF, &r);
+    return static_cast<double>(r.ru_utime.tv_sec + r.ru_stime.tv_sec)
+           + 1e-6 * static_cast<double>(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+}
+
+// NOTE: a state that lives in the child between requests, as a library's does.
+bool poisoned = false;
+
+std::string serve(const std::string& request)
+{
+    if (request == "crash") std::raise(SIGSEGV);
+    if (request == "input error") throw input_error("f.h5: /x: found a, expected b");
+    if (request == "hang") for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+    if (request == "poison") {
+        poisoned = true; // answers cleanly, yet the next request in this child crashes
+        return "poisoned";
+    }
+    if (poisoned) std::raise(SIGSEGV);
+    if (request == "pid") return std::to_string(::getpid());
+    if (request == "busy") {
+        // NOTE: 0.7 s of CPU per request; nine of them (6.3 s) exceed the 3 s
+        // timeout plus both 1 s margins of the CPU limit, so only a limit
+        // counted per request lets them all pass. 3 s of wall clock leave room
+        // for a machine loaded four times over.
+        const double start = cpu_seconds();
+        volatile double x = 0.0;
+        while (cpu_seconds() - start < 0.7) x = x + 1.0;
+        return "done";
+    }
+    if (request == "big") return std::string(std::size_t{1} << 20, 'x');
+    return "echo " + request;
+}
+
+TEST(sandbox_worker, one_child_answers_many_requests)
+{
+    sandbox_worker worker(serve, short_limits());
+    std::string pid;
+    for (int i = 0; i < 20; ++i) {
+        const auto r = worker.run(std::to_string(i));
+        ASSERT_EQ(r.status, kind::ok) << r.payload;
+        EXPECT_EQ(r.payload, "echo " + std::to_string(i));
+    }
+    const auto p1 = worker.run("pid"), p2 = worker.run("pid");
+    EXPECT_EQ(p1.payload, p2.payload);
+    EXPECT_NE(p1.payload, std::to_string(::getpid())); // a child, not this process
+    EXPECT_EQ(worker.children_started(), 1U);
+}
+
+TEST(sandbox_worker, an_input_error_is_answered_and_the_child_replaced)
+{
+    sandbox_worker worker(serve, short_limits());
+    ASSERT_EQ(worker.run("a").status, kind::ok);
+    const auto r = worker.run("input error");
+    EXPECT_EQ(r.status, kind::input_error);
+    EXPECT_EQ(r.payload, "f.h5: /x: found a, expected b");
+    // NOTE: a used child's error is run again in a fresh one: two children so
+    // far, and a third for the next request.
+    EXPECT_EQ(worker.children_started(), 2U);
+    EXPECT_EQ(worker.run("b").payload, "echo b");
+    EXPECT_EQ(worker.children_started(), 3U);
+}
+
+TEST(sandbox_worker, a_crash_is_the_requests_own_after_a_fresh_child_crashes_too)
+{
+    sandbox_worker worker(serve, short_limits());
+    ASSERT_EQ(worker.run("a").status, kind::ok);
+    const auto r = worker.run("crash");
+    EXPECT_EQ(r.status, kind::failure);
+    EXPECT_EQ(r.payload, "crashed: signal 11 (SIGSEGV)");
+    EXPECT_EQ(worker.run("b").payload, "echo b");
+}
+
+TEST(sandbox_worker, a_fresh_childs_failure_is_not_run_twice)
+{
+    sandbox_worker worker(serve, short_limits());
+    const auto r = worker.run("crash");
+    EXPECT_EQ(r.payload, "crashed: signal 11 (SIGSEGV)");
+    EXPECT_EQ(worker.children_started(), 1U);
+}
+
+TEST(sandbox_worker, a_request_that_follows_damage_left_by_a_clean_answer_gets_its_own_result)
+{
+    sandbox_worker worker(serve, short_limits());
+    ASSERT_EQ(worker.run("poison").payload, "poisoned");
+    const auto r = worker.run("good");
+    ASSERT_EQ(r.status, kind::ok) << r.payload;
+    EXPECT_EQ(r.payload, "echo good");
+}
+
+TEST(sandbox_worker, a_hang_times_out_and_the_next_request_is_served)
+{
+    sandbox_worker worker(serve, short_limits());
+    const auto start = std::chrono::steady_clock::now();
+    const auto r = worker.run("hang");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.status, kind::failure);
+    EXPECT_EQ(r.payload, "did not finish within 1 s");
+    // NOTE: a fresh child's timeout is final: one timeout, not two (the bound
+    // leaves a second for a loaded machine).
+    EXPECT_LT(seconds, 2.0);
+    EXPECT_EQ(worker.run("b").payload, "echo b");
+}
+
+TEST(sandbox_worker, the_cpu_limit_counts_from_each_requests_start)
+{
+    sandbox_limits limits = short_limits();
+    limits.timeout_seconds = 3.0;
+    sandbox_worker worker(serve, limits);
+    for (int i = 0; i < 9; ++i) {
+        const auto r = worker.run("busy");
+        ASSERT_EQ(r.status, kind::ok) << "request " << i << ": " << r.payload;
+    }
+    EXPECT_EQ(worker.children_started(), 1U);
+}
+
+TEST(sandbox_worker, a_result_over_the_limit_is_refused)
+{
+    sandbox_limits limits = short_limits();
+    limits.max_result_bytes = 1000;
+    sandbox_worker worker(serve, limits);
+    const auto r = worker.run("big");
+    EXPECT_EQ(r.status, kind::failure);
+    EXPECT_THAT(r.payload, HasSubstr("larger than the limit of 1000 bytes"));
+    EXPECT_EQ(worker.run("b").payload, "echo b");
+}
+
+TEST(sandbox_worker, a_child_killed_between_requests_is_replaced)
+{
+    sandbox_worker worker(serve, short_limits());
+    const auto pid = std::stoi(worker.run("pid").payload);
+    ASSERT_EQ(::kill(pid, SIGKILL), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto r = worker.run("b");
+    ASSERT_EQ(r.status, kind::ok) << r.payload;
+    EXPECT_EQ(r.payload, "echo b");
+}
+
+} // namespace
+} // namespace ocpaudit::detail
+
+namespace ocpaudit::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// read_solution's answer for @p path: the encoded solution, or the message.
+std::string answer(const std::function<solution()>& read)
+{
+    try {
+        return "ok " + detail::encode_solution(read());
+    } catch (const input_error& e) {
+        return std::string("input error ") + e.what();
+    }
+}
+
+TEST(solution_reader_process, reads_as_read_solution_does_good_and_bad_files_interleaved)
+{
+    const temp_dir dir;
+    const std::string good = dir.file("good.h5"), bad = dir.file("bad.h5"), missing = dir.file("missing.h5");
+    write_solution(good, two_phase_solution());
+    write_solution(bad, two_phase_solution());
+    {
+        h5_edit e(bad);
+        e.put_string("/", "format", "netcdf");
+    }
+    solution_reader_process reader(read_limits{}, problem_statement{});
+    for (const auto& path : {good, bad, good, missing, good, good}) {
+        const std::string expected = answer([&] { return read_solution(path); });
+        EXPECT_EQ(answer([&] { return reader.read(path); }), expected) << path;
+    }
+    // NOTE: good, then bad (a used process: the error is read again in a fresh
+    // one, which leaves), good in a third; missing is refused before any read.
+    EXPECT_EQ(reader.processes_started(), 3U);
+}
+
+// Every public malformed file, each followed by a good one, through one kept
+// reader: each answer is read_solution's, and the good file always reads.
+TEST(solution_reader_process, hostile_files_change_no_other_files_result)
+{
+    const fs::path hostile = fs::path(OCPAUDIT_SHARED_DIR) / "hostile-hdf5";
+    if (!fs::is_directory(hostile)) GTEST_SKIP() << "no hostile files at " << hostile;
+    const temp_dir dir;
+    const std::string good = dir.file("good.h5");
+    write_solution(good, two_phase_solution());
+    const std::string good_answer = answer([&] { return read_solution(good); });
+    read_limits limits;
+    limits.timeout_seconds = 5.0;
+    solution_reader_process reader(limits, problem_statement{});
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(hostile)) {
+        const auto name = entry.path().filename().string();
+        if (!entry.is_regular_file() || name == "README.md" || name == "COPYING") continue;
+        const auto path = entry.path().string();
+        EXPECT_EQ(answer([&] { return reader.read(path); }), answer([&] { return read_solution(path, limits); })) << name;
+        EXPECT_EQ(answer([&] { return reader.read(good); }), good_answer) << "after " << name;
+        ++files;
+    }
+    EXPECT_GT(files, 100U);
+}
+
+} // namespace
+} // namespace ocpaudit::test
