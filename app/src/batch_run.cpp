@@ -112,7 +112,7 @@ std::string clipped(const std::string& text, std::size_t width)
 
 bool is_batch(const check_options& o)
 {
-    if (o.files.size() > 1 || !o.files_from.empty() || !o.jsonl_out.empty()) return true;
+    if (o.files.size() > 1 || !o.files_from.empty() || !o.jsonl_out.empty() || !o.shard.empty()) return true;
     std::error_code ec;
     return o.files.size() == 1 && fs::is_directory(o.files.front(), ec);
 }
@@ -127,7 +127,26 @@ std::vector<std::string> batch_files(const check_options& o)
     }
     if (!o.files_from.empty()) add_list(o.files_from, out);
     if (out.empty()) throw_input_error("the batch", "no solution file", "FILE..., a directory holding solution files, or --files-from LIST");
-    return out;
+    if (o.shard.empty()) return out;
+    const auto [k, n] = parse_shard(o.shard);
+    std::vector<std::string> part;
+    for (std::size_t i = k - 1; i < out.size(); i += n) part.push_back(out[i]);
+    return part;
+}
+
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& text)
+{
+    const auto expected = "K/N with whole numbers 1 <= K <= N, e.g. 3/8";
+    const auto slash = text.find('/');
+    const auto number = [&](const std::string& part) -> std::size_t {
+        if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos)
+            throw_input_error("--shard", fmt::format("'{}'", text), expected);
+        return std::stoul(part);
+    };
+    if (slash == std::string::npos) throw_input_error("--shard", fmt::format("'{}'", text), expected);
+    const std::size_t k = number(text.substr(0, slash)), n = number(text.substr(slash + 1));
+    if (k < 1 || n < 1 || k > n) throw_input_error("--shard", fmt::format("'{}'", text), expected);
+    return {k, n};
 }
 
 int run_batch(const check_options& o)
@@ -159,7 +178,7 @@ int run_batch(const check_options& o)
     }
 
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t workers = std::min<std::size_t>(files.size(), o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores);
+    const std::size_t workers = std::min<std::size_t>(std::max<std::size_t>(files.size(), 1), o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores);
     std::vector<file_result> results(files.size());
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> done{0};
@@ -188,10 +207,9 @@ int run_batch(const check_options& o)
 
     int worst = 0;
     std::size_t counts[4] = {0, 0, 0, 0}; // pass, fail, inconclusive, error
-    const std::size_t width = std::max<std::size_t>(
-        4, std::min<std::size_t>(60, std::max_element(files.begin(), files.end(), [](const auto& a, const auto& b) {
-                                         return a.size() < b.size();
-                                     })->size()));
+    std::size_t longest = 0;
+    for (const auto& f : files) longest = std::max(longest, f.size());
+    const std::size_t width = std::clamp<std::size_t>(longest, 4, 60);
     std::cout << fmt::format("{:<{}}  {:<12}  {:>8}  {}\n", "file", width, "verdict", "seconds", "failing (?: inconclusive) or error");
     for (std::size_t i = 0; i < files.size(); ++i) {
         const auto& r = results[i];

@@ -158,6 +158,10 @@ CLI::App* add_check_command(CLI::App& app, check_options& o)
                   "A batch's reports as JSON Lines, one line per file in the order given (each line the --json "
                   "report of that file, an error report for a bad file).");
     c->add_option("-j,--jobs", o.jobs, "A batch's parallel workers (default: the cores).")->check(CLI::Range(1, 1024));
+    c->add_option("--shard", o.shard,
+                  "K/N: audit only the K-th of N parts of the batch (the files at positions K-1, K-1+N, ... of the "
+                  "list, counted from 0), so N runs on the same list, e.g. a Slurm job array, split it without "
+                  "overlap; `ocpaudit report` merges their --jsonl.");
     c->add_option("--reader-process", o.reader_process,
                   "A batch's file readers: 'reused' (default: one sandboxed reader process per worker, replaced after "
                   "any file it did not read cleanly; a file that fails in a used one is read again in a fresh one) or "

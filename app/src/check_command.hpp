@@ -22,6 +22,7 @@ struct check_options {
     std::string files_from;  ///< --files-from LIST: one path per line, '-' for stdin
     std::string jsonl_out;   ///< --jsonl PATH: a batch's reports, one JSON line per file
     int jobs = 0;            ///< -j N: a batch's workers; 0: the cores
+    std::string shard;       ///< --shard K/N: the K-th of N interleaved parts of the batch
     /// --reader-process: a batch's readers, "reused" (one sandboxed reader
     /// process per worker, replaced after any file it did not read cleanly) or
     /// "per-file" (a fresh child for every file, as a single audit has).

@@ -21,6 +21,10 @@ using ocpaudit::test::slurp;
 
 class batch : public ocpaudit::test::cli_fixture {
 protected:
+    static std::string fmt_shard(std::size_t k, std::size_t n)
+    {
+        return "shard_" + std::to_string(k) + "_of_" + std::to_string(n) + ".jsonl";
+    }
     /// The lines of @p path, each parsed.
     static std::vector<json> lines(const fs::path& path)
     {
@@ -127,6 +131,44 @@ TEST_F(batch, a_directory_and_a_list_give_their_files_in_name_and_list_order)
     const auto from_stdin = run("check --files-from - --jsonl '" + jsonl.string() + "' < '" + list.string() + "'");
     EXPECT_EQ(from_stdin.status, 0);
     EXPECT_EQ(lines(jsonl).size(), 2u);
+}
+
+// --shard K/N (issue 21, item 4): N runs on one list audit each file exactly
+// once, and their lines, put back in list order, are the whole batch's.
+TEST_F(batch, shards_split_a_list_without_overlap_or_gap)
+{
+    const std::vector<std::string> files{source(flyby16), source(rendezvous40), source(cycler), source(flyby16),
+                                         source(rendezvous40)};
+    std::string args;
+    for (const auto& f : files) args += "'" + f + "' ";
+    const auto whole = m_dir / "whole.jsonl";
+    ASSERT_EQ(run("check " + args + "--jsonl '" + whole.string() + "'").status, 1);
+    const auto all = lines(whole);
+    constexpr std::size_t n = 3;
+    std::vector<json> merged(files.size());
+    for (std::size_t k = 1; k <= n; ++k) {
+        const auto part = m_dir / fmt_shard(k, n);
+        const auto r = run("check " + args + "--shard " + std::to_string(k) + "/" + std::to_string(n) + " --jsonl '" +
+                           part.string() + "'");
+        EXPECT_LE(r.status, 1) << r.err;
+        const auto got = lines(part);
+        // NOTE: shard k holds the files at positions k-1, k-1+n, ...
+        ASSERT_EQ(got.size(), (files.size() - (k - 1) + n - 1) / n) << k;
+        for (std::size_t j = 0; j < got.size(); ++j) merged[k - 1 + j * n] = got[j];
+    }
+    for (std::size_t i = 0; i < files.size(); ++i) EXPECT_EQ(merged[i], all[i]) << i;
+
+    // NOTE: more shards than files: the extra shard is empty, not an error.
+    const auto empty = m_dir / "empty.jsonl";
+    const auto r = run("check '" + source(flyby16) + "' --shard 2/2 --jsonl '" + empty.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(lines(empty).empty());
+    EXPECT_NE(r.out.find("0 file(s)"), std::string::npos) << r.out;
+    for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0", "-1/3", "1/3/4"}) {
+        const auto e = run("check '" + source(flyby16) + "' --shard '" + std::string(bad) + "'");
+        EXPECT_EQ(e.status, 2) << bad;
+        EXPECT_NE(e.err.find("--shard: found '" + std::string(bad) + "', expected K/N"), std::string::npos) << e.err;
+    }
 }
 
 TEST_F(batch, a_bad_batch_is_an_input_error_that_says_what_to_give)
