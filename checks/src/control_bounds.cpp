@@ -47,9 +47,10 @@ check_result check_control_bounds(const solution& sol, const model& m, interpola
         for (Eigen::Index i = 0; i + 1 < n; ++i)
             for (int s = 0; s < samples; ++s)
                 t(i * samples + s) = ph.time(i) + (ph.time(i + 1) - ph.time(i)) * (s + 1.0) / (samples + 1.0);
-        const Eigen::MatrixXd x = states.evaluate_many(t);
+        // NOTE: one sample at a time, not evaluate_many: its weight matrix is
+        // samples (n - 1) x n, 3.2 GB for a 5000-node phase at 16 samples.
         for (Eigen::Index j = 0; j < t.size(); ++j) {
-            for (int k = 0; k < nx; ++k) xx[k] = x(j, k);
+            states.evaluate(t(j), xx);
             controls->evaluate(t(j), xx, uu);
             const double e = excess(uu);
             if (e > worst || std::isnan(e)) {
