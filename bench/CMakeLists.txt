@@ -1,4 +1,4 @@
-foreach(part propagator audit)
+foreach(part propagator audit memory)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
