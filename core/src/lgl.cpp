@@ -1,5 +1,6 @@
 #include "ocpaudit/core/lgl.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -77,7 +78,9 @@ Eigen::VectorXd lgl_times(int n, double t0, double tf)
     return (lgl_nodes(n).array() + 1.0) * (0.5 * (tf - t0)) + t0;
 }
 
-Eigen::VectorXd barycentric_weights(const Eigen::VectorXd& nodes)
+namespace {
+
+Eigen::VectorXd compute_barycentric_weights(const Eigen::VectorXd& nodes)
 {
     const Eigen::Index n = nodes.size();
     const double a = nodes(0), b = nodes(n - 1);
@@ -101,6 +104,45 @@ Eigen::VectorXd barycentric_weights(const Eigen::VectorXd& nodes)
     Eigen::VectorXd w(n);
     for (Eigen::Index j = 0; j < n; ++j) w(j) = (negative(j) ? -1.0 : 1.0) * std::exp(log_w(j) - top);
     return w;
+}
+
+/// NOTE: one audit builds a phase's polynomials a dozen times (states, costates
+/// of every propagation's steering law, the checks), each with the same nodes,
+/// and the weights cost n^2 logarithms (30 us at 40 nodes, 0.5 s at 5000):
+/// the last few node sets of this thread and their weights are kept, and a
+/// node set equal to one of them, element for element, gets the same weights.
+struct weights_cache {
+    static constexpr std::size_t entries = 16;
+    struct entry {
+        Eigen::VectorXd nodes;
+        Eigen::VectorXd weights;
+    };
+    std::array<entry, entries> kept;
+    std::size_t next = 0;
+
+    const Eigen::VectorXd* find(const Eigen::VectorXd& nodes) const
+    {
+        for (const auto& e : kept)
+            if (e.nodes.size() == nodes.size() && e.nodes.size() > 0 && e.nodes == nodes) return &e.weights;
+        return nullptr;
+    }
+    const Eigen::VectorXd& add(const Eigen::VectorXd& nodes, Eigen::VectorXd weights)
+    {
+        entry& e = kept[next];
+        next = (next + 1) % entries;
+        e.nodes = nodes;
+        e.weights = std::move(weights);
+        return e.weights;
+    }
+};
+
+} // namespace
+
+Eigen::VectorXd barycentric_weights(const Eigen::VectorXd& nodes)
+{
+    thread_local weights_cache cache;
+    if (const Eigen::VectorXd* w = cache.find(nodes)) return *w;
+    return cache.add(nodes, compute_barycentric_weights(nodes));
 }
 
 } // namespace ocpaudit
