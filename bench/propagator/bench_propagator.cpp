@@ -12,7 +12,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <fmt/format.h>
+
 #include <array>
+#include <cstdlib>
+#include <fstream>
 #include <ctime>
 #include <optional>
 #include <string>
@@ -52,9 +56,29 @@ struct fixture {
     phase ph = ocpaudit::testing::make_sail_flyby_phase(model, 40);
 };
 
+/// NOTE: with OCPAUDIT_BENCH_PHASE_CSV set, the phase is also written there
+/// (t, r, theta, u, v, alpha; %.17g), so that bench/propagator/bench_scipy.py
+/// propagates the very same nodes.
+void write_phase_csv(const phase& ph)
+{
+    const char* path = std::getenv("OCPAUDIT_BENCH_PHASE_CSV");
+    if (path == nullptr || *path == '\0') return;
+    std::ofstream out(path);
+    out << "t,r,theta,u,v,alpha\n";
+    for (Eigen::Index i = 0; i < ph.nodes(); ++i) {
+        out << fmt::format("{:.17g}", ph.time(i));
+        for (Eigen::Index k = 0; k < ph.states.cols(); ++k) out << fmt::format(",{:.17g}", ph.states(i, k));
+        out << fmt::format(",{:.17g}\n", ph.controls(i, 0));
+    }
+}
+
 const fixture& shared_fixture()
 {
-    static const fixture f;
+    static const fixture f = [] {
+        fixture made;
+        write_phase_csv(made.ph);
+        return made;
+    }();
     return f;
 }
 
@@ -103,6 +127,10 @@ void bm_propagate(benchmark::State& state, integrator_kind ikind, std::optional<
                                       / (base.seconds_per_run / static_cast<double>(base.last.stats.rhs_calls));
     state.counters["steps"] = static_cast<double>(last.stats.steps);
     state.counters["rhs_calls"] = static_cast<double>(last.stats.rhs_calls);
+    // NOTE: the largest deviation from the node states over every node and state
+    // (the interpolated control is not the law's, so it measures the propagation
+    // and the reconstruction together, as scipy's run in bench_scipy.py does).
+    state.counters["max_error"] = (last.states - f.ph.states).cwiseAbs().maxCoeff();
     state.counters["base_us"] = base.seconds_per_run * 1e6;
 }
 
