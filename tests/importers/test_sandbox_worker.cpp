@@ -18,6 +18,7 @@
 #include <csignal>
 #include <filesystem>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -58,14 +59,16 @@ std::string serve(const std::string& request)
     if (poisoned) std::raise(SIGSEGV);
     if (request == "pid") return std::to_string(::getpid());
     if (request == "busy") {
-        // NOTE: 0.7 s of CPU per request; nine of them (6.3 s) exceed the 3 s
-        // timeout plus both 1 s margins of the CPU limit, so only a limit
-        // counted per request lets them all pass. 3 s of wall clock leave room
-        // for a machine loaded four times over.
+        // NOTE: 0.3 s of CPU, so that the CPU this child has used grows.
         const double start = cpu_seconds();
         volatile double x = 0.0;
-        while (cpu_seconds() - start < 0.7) x = x + 1.0;
+        while (cpu_seconds() - start < 0.3) x = x + 1.0;
         return "done";
+    }
+    if (request == "rlimit") {
+        rlimit r{};
+        getrlimit(RLIMIT_CPU, &r);
+        return std::to_string(r.rlim_cur) + " " + std::to_string(r.rlim_max) + " " + std::to_string(cpu_seconds());
     }
     if (request == "big") return std::string(std::size_t{1} << 20, 'x');
     return "echo " + request;
@@ -130,26 +133,43 @@ TEST(sandbox_worker, a_request_that_follows_damage_left_by_a_clean_answer_gets_i
 TEST(sandbox_worker, a_hang_times_out_and_the_next_request_is_served)
 {
     sandbox_worker worker(serve, short_limits());
-    const auto start = std::chrono::steady_clock::now();
     const auto r = worker.run("hang");
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(r.status, kind::failure);
     EXPECT_EQ(r.payload, "did not finish within 1 s");
-    // NOTE: a fresh child's timeout is final: one timeout, not two (the bound
-    // leaves a second for a loaded machine).
-    EXPECT_LT(seconds, 2.0);
+    // NOTE: a fresh child's timeout is final: it is not run again.
+    EXPECT_EQ(worker.children_started(), 1U);
     EXPECT_EQ(worker.run("b").payload, "echo b");
+    EXPECT_EQ(worker.children_started(), 2U);
 }
 
+// The CPU limit of a kept child moves with each request: its soft limit is the
+// timeout (and a margin) above the CPU the child had used when the request
+// came, and its hard limit is left as it was, so a long-lived child is never
+// killed for the sum of its requests. Read from inside the child, so that the
+// test does not depend on how loaded the machine is.
 TEST(sandbox_worker, the_cpu_limit_counts_from_each_requests_start)
 {
     sandbox_limits limits = short_limits();
-    limits.timeout_seconds = 3.0;
+    limits.timeout_seconds = 20.0; // NOTE: no request here comes near it
     sandbox_worker worker(serve, limits);
-    for (int i = 0; i < 9; ++i) {
-        const auto r = worker.run("busy");
-        ASSERT_EQ(r.status, kind::ok) << "request " << i << ": " << r.payload;
-    }
+    const auto limit_now = [&] {
+        const auto r = worker.run("rlimit");
+        EXPECT_EQ(r.status, kind::ok) << r.payload;
+        std::istringstream in(r.payload);
+        double soft = 0, hard = 0, used = 0;
+        in >> soft >> hard >> used;
+        return std::array<double, 3>{soft, hard, used};
+    };
+    rlimit parent{};
+    getrlimit(RLIMIT_CPU, &parent);
+    const auto first = limit_now();
+    EXPECT_EQ(first[0], 21.0) << "ceil(20 s) + the 1 s margin, for a fresh child";
+    for (int i = 0; i < 5; ++i) ASSERT_EQ(worker.run("busy").status, kind::ok);
+    const auto later = limit_now();
+    EXPECT_GE(later[2], 1.5) << "the child used the CPU of five busy requests";
+    EXPECT_GE(later[0], later[2] + 20.0) << "the soft limit is counted from this request's start";
+    EXPECT_LE(later[0], later[2] + 22.0);
+    EXPECT_EQ(later[1], static_cast<double>(parent.rlim_max)) << "the hard limit is not lowered";
     EXPECT_EQ(worker.children_started(), 1U);
 }
 
