@@ -1,4 +1,5 @@
 #include "batch_run.hpp"
+#include "output_file.hpp"
 
 #include "ocpaudit/audit/audit.hpp"
 #include "ocpaudit/cases/load_case.hpp"
@@ -163,19 +164,12 @@ int run_batch(const check_options& o)
         if (!o.case_file.empty()) the_case = load_case(o.case_file);
         settings = make_settings(o, the_case ? settings_for_case(*the_case) : default_audit_settings());
         problem = make_problem(o.problem, the_case ? &*the_case : nullptr, o.case_file);
+        if (!o.jsonl_out.empty()) check_writable("--jsonl", o.jsonl_out);
     } catch (const input_error& e) {
         std::cerr << "ocpaudit: input error: " << e.what() << '\n';
         return 2;
     }
     const settings_summary ran_with = summarize(settings);
-    std::ofstream jsonl;
-    if (!o.jsonl_out.empty()) {
-        jsonl.open(o.jsonl_out);
-        if (!jsonl) {
-            std::cerr << "ocpaudit: input error: --jsonl " << o.jsonl_out << ": found a file that cannot be written, expected a writable path\n";
-            return 2;
-        }
-    }
 
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t workers = std::min<std::size_t>(std::max<std::size_t>(files.size(), 1), o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores);
@@ -218,13 +212,22 @@ int run_batch(const check_options& o)
         ++counts[slot];
         std::cout << fmt::format("{:<{}}  {:<12}  {:>8.3f}  {}\n", clipped(files[i], width), width, r.verdict, r.seconds,
                                  clipped(r.detail, 200));
-        if (jsonl.is_open()) jsonl << r.jsonl;
     }
     std::cout << fmt::format("{} file(s): {} pass, {} fail, {} inconclusive, {} error; {} worker(s)\n", files.size(),
                              counts[0], counts[1], counts[2], counts[3], workers);
-    if (jsonl.is_open() && !jsonl.flush()) {
-        std::cerr << "ocpaudit: input error: --jsonl " << o.jsonl_out << ": found a file that cannot be written, expected a writable path\n";
-        return 2;
+    if (!o.jsonl_out.empty()) {
+        // NOTE: written whole through a temporary file once every file is done:
+        // the path holds the batch's lines or what it held before.
+        try {
+            write_output_with("--jsonl", o.jsonl_out, [&](const std::string& temporary) {
+                std::ofstream jsonl(temporary);
+                for (const auto& r : results) jsonl << r.jsonl;
+                if (!jsonl.flush()) throw_input_error(fmt::format("--jsonl {}", o.jsonl_out), "a file that cannot be written", "a writable path");
+            });
+        } catch (const input_error& e) {
+            std::cerr << "ocpaudit: input error: " << e.what() << '\n';
+            return 2;
+        }
     }
     return worst;
 }

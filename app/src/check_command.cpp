@@ -1,4 +1,5 @@
 #include "check_command.hpp"
+#include "output_file.hpp"
 
 #include "batch_run.hpp"
 
@@ -105,9 +106,7 @@ namespace {
 
 void write_file(const std::string& option, const std::string& path, const std::string& text)
 {
-    std::ofstream out(path);
-    out << text;
-    if (!out) throw_input_error(fmt::format("{} {}", option, path), "a file that cannot be written", "a writable path");
+    write_output(option, path, text);
 }
 
 /// A report file to write: the option that asked for it, its format and path.

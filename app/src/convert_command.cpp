@@ -1,4 +1,5 @@
 #include "convert_command.hpp"
+#include "output_file.hpp"
 
 #include "ocpaudit/cases/load_case.hpp"
 #include "ocpaudit/core/input_error.hpp"
@@ -40,7 +41,8 @@ int run_convert(const convert_options& o)
         // docs/solution-format.md is written; the writer adds nothing of its own.
         const solution sol =
             read_solution(o.input, limits, make_problem(o.problem, the_case ? &*the_case : nullptr, o.case_file));
-        write_solution(o.output, sol);
+        // NOTE: through a temporary file: OUT is the whole file or untouched.
+        write_output_with("OUT", o.output, [&](const std::string& temporary) { write_solution(temporary, sol); });
         return 0;
     } catch (const input_error& e) {
         std::cerr << "ocpaudit: input error: " << e.what() << '\n';

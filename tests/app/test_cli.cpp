@@ -10,7 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -245,6 +247,40 @@ TEST_F(cli, case_adds_event_constraints_and_parameter_check)
     }
     EXPECT_GE(events, 5) << "r, theta, u, v at t0 and r at tf";
     EXPECT_TRUE(parameters);
+}
+
+} // namespace
+
+namespace {
+
+// A report is written whole or not at all (app/src/output_file.hpp): through a
+// temporary file beside it, renamed over the path, none left behind; a write
+// that fails (a full device) is an input error naming the option and the path.
+TEST_F(cli, reports_are_written_whole_through_a_temporary_file_left_nowhere)
+{
+    const auto dir = m_dir / "out";
+    fs::create_directories(dir);
+    const auto report = dir / "report.json";
+    std::ofstream(report) << std::string(100000, 'x'); // longer than the report: no tail may survive
+    const auto r = run("check '" + source(flyby16) + "' --json '" + report.string() + "' --junit '" + (dir / "j.xml").string() + "'");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(slurp(report)).at("verdict"), "pass");
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"j.xml", "report.json"})) << "no temporary file left";
+
+    if (fs::exists("/dev/full")) {
+        const auto full = run("check '" + source(flyby16) + "' --json /dev/full");
+        EXPECT_EQ(full.status, 2);
+        EXPECT_NE(full.err.find("--json /dev/full: found a file that cannot be written"), std::string::npos) << full.err;
+    }
+    const auto converted = dir / "c.h5";
+    EXPECT_EQ(run("convert '" + source(flyby16) + "' '" + converted.string() + "'").status, 0);
+    EXPECT_EQ(run("convert '" + source(flyby16) + "' '" + (dir / "no" / "c.h5").string() + "'").status, 2);
+    names.clear();
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    EXPECT_EQ(names.size(), 3u) << "the converted file and the two reports, no temporary";
 }
 
 } // namespace
