@@ -25,6 +25,7 @@
 // the charts (as is a non-positive one on a log axis).
 
 #include "html_assets.hpp"
+#include "html_page.hpp"
 
 #include "markup_escape.hpp"
 #include "ocpaudit/reports/renderers.hpp"
@@ -64,31 +65,7 @@ double rounded(double v) { return std::isfinite(v) ? std::stod(fmt::format("{:.8
 
 bool finite(double v) { return std::isfinite(v); }
 
-/// One Vega-Lite chart: its layers' data are inline, so the marks it must draw
-/// are the rows of those data (expected).
-struct chart {
-    std::string id;
-    std::string title;
-    std::string note;
-    json layers = json::array();
-    std::size_t expected = 0;
-    json extra = json::object(); ///< top-level spec entries (width, height, resolve)
-
-    void layer(json rows, json mark, json encoding, json params = nullptr)
-    {
-        expected += rows.size();
-        json l{{"data", {{"values", std::move(rows)}}}, {"mark", std::move(mark)}, {"encoding", std::move(encoding)}};
-        if (!params.is_null()) l["params"] = std::move(params);
-        layers.push_back(std::move(l));
-    }
-
-    [[nodiscard]] json spec() const
-    {
-        json s{{"width", 450}, {"height", 200}, {"layer", layers}, {"config", {{"view", {{"stroke", "#ccc"}}}}}};
-        for (const auto& [k, v] : extra.items()) s[k] = v;
-        return s;
-    }
-};
+using chart = detail::html_chart;
 
 json time_axis(const std::string& field = "t")
 {
@@ -585,99 +562,6 @@ void write_provenance(std::string& out, const audit_document& doc)
     out += "</tbody></table>\n";
 }
 
-constexpr std::string_view style = R"css(
-:root { font-family: system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; color: #222; }
-body { margin: 0 auto; max-width: 1320px; padding: 0 16px 32px; font-size: 14px; }
-h1 { margin: 0; font-size: 22px; } h2 { font-size: 17px; margin-top: 28px; border-bottom: 1px solid #ddd; }
-header.verdict { padding: 10px 16px; margin: 12px 0; border-radius: 4px; }
-header.verdict p { margin: 4px 0 0; font-family: monospace; }
-.verdict.pass { background: #dfd; } .verdict.fail, .verdict.error { background: #fdd; }
-.verdict.inconclusive { background: #ffc; }
-nav a { margin-right: 12px; }
-table { border-collapse: collapse; margin: 6px 0; font-size: 12.5px; }
-th, td { border: 1px solid #ddd; padding: 2px 6px; text-align: left; vertical-align: top; }
-thead th { background: #f3f3f3; }
-tr.pass td:nth-child(2) { color: #070; } tr.fail { background: #fee; } tr.inconclusive { background: #ffd; }
-tr.skipped { color: #777; }
-table.checks td:last-child { max-width: 520px; }
-.error { color: #b00; font-weight: bold; }
-.note { color: #555; font-size: 12px; }
-.charts { display: grid; grid-template-columns: repeat(auto-fill, minmax(610px, 1fr)); gap: 12px 20px; }
-figure { margin: 0; break-inside: avoid; } figcaption { font-size: 12px; color: #444; }
-figcaption b { color: #222; font-size: 13px; }
-pre { font-size: 11.5px; overflow-x: auto; }
-#render-status { display: none; }
-@media print {
-  body { max-width: none; font-size: 10pt; } nav { display: none; }
-  .charts { display: block; } figure { page-break-inside: avoid; margin-bottom: 8pt; }
-  table { font-size: 8pt; } details { display: none; }
-  header.verdict { -webkit-print-color-adjust: exact; print-color-adjust: exact; }
-}
-)css";
-
-// NOTE: runs first, in <head>, so that an error while a library loads is recorded too.
-constexpr std::string_view monitor = R"js(
-(function () {
-  var status = window.ocpaudit_status = { charts: [], errors: [], warnings: [], resources: [], done: false };
-  window.addEventListener('error', function (e) {
-    var what = e.message || (e.target && (e.target.src || e.target.href)) || 'error';
-    status.errors.push(String(what));
-  }, true);
-  window.addEventListener('unhandledrejection', function (e) { status.errors.push('unhandled: ' + e.reason); });
-  document.addEventListener('securitypolicyviolation', function (e) {
-    status.errors.push('blocked ' + e.blockedURI + ' (' + e.violatedDirective + ')');
-  });
-  var consoleError = console.error, consoleWarn = console.warn;
-  console.error = function () { status.errors.push(Array.prototype.map.call(arguments, String).join(' ')); consoleError.apply(console, arguments); };
-  console.warn = function () { status.warnings.push(Array.prototype.map.call(arguments, String).join(' ')); consoleWarn.apply(console, arguments); };
-})();
-)js";
-
-// NOTE: counts, per chart, the items of every mark the chart's data draw
-// (role "mark": not axes, legends or titles); a line mark has one item per point.
-constexpr std::string_view driver = R"js(
-(function () {
-  var status = window.ocpaudit_status;
-  var out = document.getElementById('render-status');
-  function write() { out.textContent = JSON.stringify(status); }
-  function count(mark) {
-    if (!mark) return 0;
-    if (mark.marktype && mark.marktype !== 'group') return mark.role === 'mark' ? mark.items.length : 0;
-    var n = 0;
-    (mark.items || []).forEach(function (item) { (item.items || []).forEach(function (m) { n += count(m); }); });
-    return n;
-  }
-  var charts = JSON.parse(document.getElementById('ocpaudit-charts').textContent);
-  var started = performance.now();
-  Promise.all(charts.map(function (c) {
-    if (typeof vegaEmbed !== 'function') { status.errors.push(c.id + ': vegaEmbed is not loaded'); return null; }
-    return vegaEmbed('#' + c.id, c.spec, { actions: false, renderer: 'svg' }).then(function (r) {
-      status.charts.push({ id: c.id, expected: c.expected, rendered: count(r.view.scenegraph().root) });
-    }).catch(function (e) { status.errors.push(c.id + ': ' + e); });
-  })).then(function () {
-    status.render_ms = performance.now() - started;
-    status.resources = performance.getEntriesByType('resource').map(function (e) { return e.name; });
-    status.done = true; write();
-  });
-  write();
-})();
-)js";
-
-/// @p code for a <script> element: "</script" (any case) and "<!--" would end or
-/// change the element early; both are escaped as JavaScript reads them the same
-/// inside a string (the minified libraries hold neither today).
-std::string script_safe(std::string_view code)
-{
-    std::string out(code);
-    for (std::size_t at = 0; (at = out.find('<', at)) != std::string::npos; ++at) {
-        std::string ahead = out.substr(at, 8);
-        std::transform(ahead.begin(), ahead.end(), ahead.begin(), [](unsigned char c) { return std::tolower(c); });
-        if (ahead == "</script") out.replace(at, 2, "<\\/");
-        else if (ahead.rfind("<!--", 0) == 0) out.replace(at, 4, "<\\!--");
-    }
-    return out;
-}
-
 } // namespace
 
 std::string render_html(const audit_document& doc)
@@ -689,14 +573,8 @@ std::string render_html(const audit_document& doc)
         for (auto& c : optimality_charts(doc, *doc.plots)) charts.push_back(std::move(c));
         for (auto& c : trajectory_charts(*doc.plots)) charts.push_back(std::move(c));
     }
-    std::string out;
+    std::string out = detail::html_page_begin(fmt::format("ocpaudit {}: {}", doc.verdict_name(), doc.provenance.input_file));
     auto to = std::back_inserter(out);
-    fmt::format_to(to, "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-                       "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src "
-                       "'unsafe-inline' 'unsafe-eval'; style-src 'unsafe-inline'; img-src data:; font-src data:\">\n"
-                       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-                       "<title>ocpaudit {}: {}</title>\n<style>{}</style>\n<script>{}</script></head><body>\n",
-                   escaped(doc.verdict_name()), escaped(doc.provenance.input_file), style, monitor);
     out += "<nav><a href=\"#checks\">checks</a><a href=\"#plots\">plots</a><a href=\"#mse\">Table 8</a>";
     if (doc.mission) out += "<a href=\"#swingbys\">Table 5</a><a href=\"#cyclic\">Table 6</a>";
     out += "<a href=\"#provenance\">provenance</a></nav>\n";
@@ -710,28 +588,14 @@ std::string render_html(const audit_document& doc)
             out += "<p class=\"note\">Time in TU over the whole solution (each phase flown from its own first node, "
                    "the restart mode); click an interpolant in a legend to pick it, shift-click for more; hover for "
                    "values.</p>\n";
-        out += "<div class=\"charts\">\n";
-        for (const auto& c : charts)
-            fmt::format_to(to, "<figure><figcaption><b>{}</b><br>{}</figcaption><div id=\"{}\"></div></figure>\n",
-                           escaped(c.title), escaped(c.note), c.id);
-        out += "</div>\n";
+        out += detail::html_chart_grid(charts);
     }
     write_checks(out, doc);
     write_mse(out, doc);
     if (doc.mission) write_mission(out, *doc.mission);
     write_provenance(out, doc);
     fmt::format_to(to, "<details><summary>Text report</summary><pre>{}</pre></details>\n", escaped(render_text(doc)));
-    out += "<pre id=\"render-status\"></pre>\n";
-    json list = json::array();
-    for (const auto& c : charts) list.push_back({{"id", c.id}, {"expected", c.expected}, {"spec", c.spec()}});
-    // NOTE: '<' occurs in JSON only inside strings, where \u003c is the same character.
-    std::string data = list.dump();
-    for (std::size_t at = data.find('<'); at != std::string::npos; at = data.find('<', at)) data.replace(at, 1, "\\u003c");
-    fmt::format_to(to, "<script type=\"application/json\" id=\"ocpaudit-charts\">{}</script>\n", data);
-    if (!charts.empty())
-        for (const auto& s : detail::html_scripts())
-            fmt::format_to(to, "<script>/* {} {} */\n{}</script>\n", s.name, s.version, script_safe(s.code));
-    fmt::format_to(to, "<script>{}</script>\n</body></html>\n", driver);
+    out += detail::html_page_end(charts);
     return out;
 }
 
