@@ -1,5 +1,9 @@
 # Renderers of the audit document (audit/audit_document.hpp), one file per
-# format and one line each in src/renderer_registry.cpp; the input's SHA-256.
+# format and one line each in src/renderer_registry.cpp; the input's SHA-256;
+# the JSON report read back; the documents of many files (the MSE table of
+# `ocpaudit report`, the convergence study of `ocpaudit converge`) and their
+# renderers, registered the same way (table_renderer_registry.cpp,
+# convergence_renderer_registry.cpp).
 #
 # NOTE: the HTML report inlines Vega, Vega-Lite and vega-embed, pinned by
 # html/package-lock.json and installed into html/node_modules by `npm ci`
@@ -23,7 +27,11 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cpp
   COMMENT "Embedding the HTML report's charting libraries")
 
 add_library(ocpaudit_reports src/renderer_registry.cpp src/text_renderer.cpp src/json_renderer.cpp
-  src/html_renderer.cpp src/junit_renderer.cpp ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cpp src/sha256.cpp)
+  src/html_renderer.cpp src/junit_renderer.cpp ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cpp src/sha256.cpp
+  src/html_page.cpp src/report_reader.cpp src/mse_table.cpp src/table_renderer_registry.cpp src/table_csv_renderer.cpp
+  src/table_markdown_renderer.cpp src/table_html_renderer.cpp src/convergence_study.cpp
+  src/convergence_renderer_registry.cpp src/convergence_text_renderer.cpp src/convergence_json_renderer.cpp
+  src/convergence_html_renderer.cpp)
 add_library(ocpaudit::reports ALIAS ocpaudit_reports)
 target_include_directories(ocpaudit_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,0 +1,166 @@
+#include "ocpaudit/reports/convergence_study.hpp"
+
+#include "ocpaudit/core/input_error.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ocpaudit {
+
+namespace {
+
+/// Least squares y = a + b x; the RMS of the residuals.
+rate_fit line_fit(const std::vector<double>& x, const std::vector<double>& y)
+{
+    const auto m = static_cast<double>(x.size());
+    double sx = 0.0, sy = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        sx += x[i];
+        sy += y[i];
+    }
+    const double mx = sx / m, my = sy / m;
+    double sxx = 0.0, sxy = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        sxx += (x[i] - mx) * (x[i] - mx);
+        sxy += (x[i] - mx) * (y[i] - my);
+    }
+    if (!(sxx > 0.0)) throw std::invalid_argument("a rate fit needs two distinct N");
+    const double b = sxy / sxx, a = my - b * mx;
+    double ss = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) ss += std::pow(y[i] - (a + b * x[i]), 2);
+    return {.rate = -b, .log_constant = a, .rms_residual = std::sqrt(ss / m), .points = x.size()};
+}
+
+std::vector<double> logs(const std::vector<double>& v, const char* what)
+{
+    std::vector<double> out;
+    for (double x : v) {
+        if (!(x > 0.0) || !std::isfinite(x)) throw std::invalid_argument(fmt::format("{}: a non-positive value", what));
+        out.push_back(std::log(x));
+    }
+    return out;
+}
+
+// NOTE: a residual below 1e-12 in log e is rounding (the logs of errors of
+// 1e-16 .. 1 are O(10), their double rounding 1e-15): both fits are then exact.
+constexpr double exact_residual = 1e-12;
+
+convergence_series make_series(std::string quantity, std::string unit, const std::vector<double>& n,
+                               const std::vector<double>& values)
+{
+    convergence_series s{.quantity = std::move(quantity), .unit = std::move(unit)};
+    std::size_t dropped = 0;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+        if (std::isfinite(values[i]) && values[i] > 0.0) {
+            s.nodes.push_back(n[i]);
+            s.values.push_back(values[i]);
+        } else {
+            ++dropped;
+        }
+    }
+    if (dropped) s.note = fmt::format("{} point(s) without a finite positive value left out; ", dropped);
+    if (s.nodes.size() < 2) {
+        s.note += "fewer than two points: no rate";
+        return s;
+    }
+    s.spectral = fit_spectral(s.nodes, s.values);
+    s.algebraic = fit_algebraic(s.nodes, s.values);
+    if (s.nodes.size() == 2) {
+        s.better = "undecided";
+        s.note += "two points: a two-point estimate, both fits exact, the data cannot tell them apart";
+    } else if (s.spectral->rms_residual < exact_residual && s.algebraic->rms_residual < exact_residual) {
+        s.better = "undecided";
+        s.note += "both fits exact";
+    } else {
+        s.better = s.spectral->rms_residual <= s.algebraic->rms_residual ? "spectral" : "algebraic";
+        s.note += fmt::format("{} points; the smaller residual decides", s.nodes.size());
+    }
+    return s;
+}
+
+} // namespace
+
+rate_fit fit_spectral(const std::vector<double>& n, const std::vector<double>& e)
+{
+    if (n.size() != e.size() || n.size() < 2) throw std::invalid_argument("a rate fit needs two points or more");
+    return line_fit(n, logs(e, "fit_spectral"));
+}
+
+rate_fit fit_algebraic(const std::vector<double>& n, const std::vector<double>& e)
+{
+    if (n.size() != e.size() || n.size() < 2) throw std::invalid_argument("a rate fit needs two points or more");
+    return line_fit(logs(n, "fit_algebraic: N"), logs(e, "fit_algebraic"));
+}
+
+convergence_study make_convergence_study(std::vector<convergence_point> points)
+{
+    if (points.size() < 2) throw std::invalid_argument("a convergence study needs two files or more");
+    std::stable_sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.nodes < b.nodes; });
+    for (std::size_t i = 1; i < points.size(); ++i)
+        if (points[i].nodes == points[i - 1].nodes)
+            throw std::invalid_argument(fmt::format("{} and {} have the same N = {}", points[i - 1].input_file,
+                                                    points[i].input_file, points[i].nodes));
+    convergence_study s;
+    s.points = std::move(points);
+    std::vector<double> n, feas, spread, steer;
+    for (const auto& p : s.points) {
+        n.push_back(static_cast<double>(p.nodes));
+        feas.push_back(p.feasibility);
+        spread.push_back(p.hamiltonian_spread);
+        steer.push_back(p.steering_law);
+    }
+    const auto unit = [](const std::string& u) { return u.empty() ? std::string("-") : u; };
+    const auto& first = s.points.front();
+    s.series.push_back(make_series("feasibility", unit(first.feasibility_unit), n, feas));
+    s.series.push_back(make_series("hamiltonian_spread", unit(first.hamiltonian_spread_unit), n, spread));
+    s.series.push_back(make_series("steering_law", unit(first.steering_law_unit), n, steer));
+    const auto& finest = s.points.back();
+    if (s.points.size() >= 3) {
+        std::vector<double> nn(n.begin(), n.end() - 1), dtf, dx;
+        for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
+            dtf.push_back(std::abs(s.points[i].tf - finest.tf));
+            double m = 0.0;
+            for (std::size_t j = 0; j < finest.final_state.size() && j < s.points[i].final_state.size(); ++j)
+                m = std::max(m, std::abs(s.points[i].final_state[j] - finest.final_state[j]));
+            dx.push_back(m);
+        }
+        s.series.push_back(make_series("tf change from the finest", "TU", nn, dtf));
+        s.series.push_back(make_series("final state change from the finest", "canonical, max over states", nn, dx));
+    } else {
+        s.notes.push_back("two files: every rate is a two-point estimate (both fits pass through both points); a "
+                          "third N would tell spectral from algebraic convergence");
+    }
+
+    const auto& primary = s.series.front();
+    const auto& a = s.points[s.points.size() - 2];
+    const auto& b = finest;
+    if (primary.spectral && primary.spectral->rate > 0.0 && primary.algebraic->rate > 0.0) {
+        const auto extrapolate = [&](double r) { return (b.tf - r * a.tf) / (1.0 - r); };
+        const double r_spectral = std::exp(-primary.spectral->rate * static_cast<double>(b.nodes - a.nodes));
+        const double r_algebraic =
+            std::pow(static_cast<double>(a.nodes) / static_cast<double>(b.nodes), primary.algebraic->rate);
+        s.tf_limit.available = true;
+        s.tf_limit.spectral = extrapolate(r_spectral);
+        s.tf_limit.algebraic = extrapolate(r_algebraic);
+        const bool algebraic = primary.better == "algebraic";
+        s.tf_limit.value = algebraic ? s.tf_limit.algebraic : s.tf_limit.spectral;
+        s.tf_limit.method = fmt::format(
+            "{} of the two finest files (N = {}, {}) at the feasibility error's {} rate {} = {:.6g}{}; assumes tf "
+            "converges at that rate",
+            algebraic ? "Richardson extrapolation" : "extrapolation by the spectral fit", a.nodes, b.nodes,
+            algebraic ? "algebraic" : "spectral", algebraic ? "p" : "k",
+            algebraic ? primary.algebraic->rate : primary.spectral->rate,
+            primary.better == "undecided" ? " (the fits are undecided; spectral, what a pseudospectral method on a "
+                                            "smooth problem should show)"
+                                          : "");
+    } else {
+        s.tf_limit.method = "no limit: the feasibility error does not fall with N (no positive rate)";
+    }
+    return s;
+}
+
+} // namespace ocpaudit
