@@ -6,6 +6,7 @@
 #include "ocpaudit/audit/audit_document.hpp"
 #include "ocpaudit/cases/case_definition.hpp"
 #include "ocpaudit/checks/audit_settings.hpp"
+#include "ocpaudit/core/solution.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -48,10 +49,18 @@ struct check_options {
 /// Adds the `check` subcommand and its options to @p app.
 CLI::App* add_check_command(CLI::App& app, check_options& options);
 
+/// Adds the options of an audit (--case through the problem options: what
+/// `check`, `report` and `converge` share) to @p command.
+void add_audit_options(CLI::App& command, check_options& options);
+
 /// Runs the audit: 0 every check passed, 1 a check failed or was inconclusive,
 /// 2 bad input (message on stderr, and the JSON error report when asked for).
 /// A batch (several files, a directory, --files-from) runs run_batch.
 int run_check(const check_options& options);
+
+/// @p file read in the sandbox as `check` reads it (the limits and problem of
+/// @p options, the case @p the_case, may be null). @throws input_error.
+[[nodiscard]] solution read_input(const check_options& options, const std::string& file, const case_definition* the_case);
 
 /// The audit of @p file with @p settings (and @p the_case, may be null): reads
 /// it in the sandbox and audits it; the document's provenance names the file.
