@@ -1,3 +1,9 @@
+# NOTE: script (util-linux) gives a command a pseudo-terminal: the progress meter's terminal test.
+find_program(OCPAUDIT_SCRIPT NAMES script DOC "util-linux script, a pty for the progress test")
+if(NOT OCPAUDIT_SCRIPT)
+  set(OCPAUDIT_SCRIPT "")
+endif()
+
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE ocpaudit::importers nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE OCPAUDIT_EXE="$<TARGET_FILE:ocpaudit>"
@@ -25,3 +31,17 @@ target_compile_definitions(test_cli_batch PRIVATE OCPAUDIT_EXE="$<TARGET_FILE:oc
   OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_batch ocpaudit)
 gtest_discover_tests(test_cli_batch PROPERTIES TIMEOUT 120)
+
+add_executable(test_cli_report test_cli_report.cpp)
+target_link_libraries(test_cli_report PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_cli_report PRIVATE OCPAUDIT_EXE="$<TARGET_FILE:ocpaudit>"
+  OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_report ocpaudit)
+gtest_discover_tests(test_cli_report PROPERTIES TIMEOUT 120)
+
+add_executable(test_cli_converge test_cli_converge.cpp)
+target_link_libraries(test_cli_converge PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_cli_converge PRIVATE OCPAUDIT_EXE="$<TARGET_FILE:ocpaudit>"
+  OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCPAUDIT_SCRIPT="${OCPAUDIT_SCRIPT}")
+add_dependencies(test_cli_converge ocpaudit)
+gtest_discover_tests(test_cli_converge PROPERTIES TIMEOUT 120)

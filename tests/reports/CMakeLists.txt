@@ -17,3 +17,9 @@ target_compile_definitions(test_report_files PRIVATE OCPAUDIT_EXE="$<TARGET_FILE
   OCPAUDIT_CHROMIUM="${OCPAUDIT_CHROMIUM}" OCPAUDIT_XMLLINT="${OCPAUDIT_XMLLINT}")
 add_dependencies(test_report_files ocpaudit)
 gtest_discover_tests(test_report_files PROPERTIES TIMEOUT 240 LABELS reports)
+
+# The documents of many files (reports/mse_table.hpp, reports/convergence_study.hpp)
+# as data: the rate fits on synthetic sequences, the table read back.
+add_executable(test_study_documents test_convergence_study.cpp test_mse_table.cpp)
+target_link_libraries(test_study_documents PRIVATE ocpaudit::reports fmt::fmt nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(test_study_documents PROPERTIES LABELS reports)

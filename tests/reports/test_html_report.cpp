@@ -83,9 +83,16 @@ protected:
     /// Writes the HTML report of @p args, opens it in Chromium and checks what it rendered.
     page_figures audit_and_open(const std::string& args, const std::string& stem)
     {
+        return write_and_open("check " + args, stem);
+    }
+
+    /// Runs `ocpaudit COMMAND --html PAGE` (check, report or converge), opens
+    /// the page in Chromium and checks what it rendered.
+    page_figures write_and_open(const std::string& command, const std::string& stem)
+    {
         page_figures figures;
         const fs::path page = m_dir / (stem + ".html");
-        const auto r = run_ocpaudit("check " + args + " --html '" + page.string() + "'", m_dir);
+        const auto r = run_ocpaudit(command + " --html '" + page.string() + "'", m_dir);
         EXPECT_TRUE(r.status == 0 || r.status == 1) << r.err;
         const std::string html = slurp(page);
         figures.bytes = html.size();
@@ -213,6 +220,29 @@ TEST_F(html_report, a_three_dimensional_path_gets_its_side_view)
     // (no costates: no H and no d2H/du2).
     EXPECT_EQ(f.charts, 6u * 2 + 2 + 2);
     EXPECT_NE(slurp(m_dir / "inclined_orbit.html").find("trajectory-xz"), std::string::npos);
+}
+
+TEST_F(html_report, the_mse_report_of_many_files_renders_one_chart_per_state)
+{
+    const auto f = write_and_open("report " + source("cases/earth_mars_flyby/flyby_16.h5") + " " +
+                                      source("cases/earth_mars_flyby/flyby_40.h5") + " " +
+                                      source("cases/synodic_cycler/ps_cycler_primer_bracket.h5"),
+                                  "report_flyby_cycler");
+    // 4 states of sail2d-polar, each its MSE across the files.
+    EXPECT_EQ(f.charts, 4u);
+    const std::string html = slurp(m_dir / "report_flyby_cycler.html");
+    EXPECT_NE(html.find("thesis Table 8 form"), std::string::npos);
+    EXPECT_NE(html.find("ps_cycler_primer_bracket.h5"), std::string::npos);
+}
+
+TEST_F(html_report, the_convergence_study_renders_its_errors_and_tf)
+{
+    const auto f = write_and_open("converge " + source("cases/earth_mars_flyby/ps_flyby_16.h5") + " " +
+                                      source("cases/earth_mars_flyby/ps_flyby_40.h5") + " --case " +
+                                      source("cases/earth_mars_flyby/case.json"),
+                                  "converge_ps_flyby");
+    EXPECT_EQ(f.charts, 2u) << "errors against N, tf against N";
+    EXPECT_NE(slurp(m_dir / "converge_ps_flyby.html").find("two-point estimate"), std::string::npos);
 }
 
 } // namespace

@@ -1,0 +1,144 @@
+// The rate fits and the extrapolated limit of a convergence study
+// (reports/convergence_study.hpp) on synthetic error sequences whose rate and
+// limit are known in closed form:
+//   e_N = C exp(-k N)  =>  log e = log C - k N     : fit_spectral must give k back
+//   e_N = C N^-p       =>  log e = log C - p log N : fit_algebraic must give p back
+//   tf_N = L + D exp(-k N) with the primary error at the same k: the limit is L.
+
+#include "ocpaudit/reports/convergence_study.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ocpaudit {
+namespace {
+
+// NOTE: the fits are least squares on log e of exact sequences: the rate comes
+// back to the rounding of the logs (|log e| < 60, each rounded to 1e-16 relative,
+// so ~1e-14 absolute, divided by the spread of N or log N, >= 1). 1e-10 leaves
+// four orders of room and still fails any wrong formula.
+constexpr double rate_tolerance = 1e-10;
+
+std::vector<double> nodes() { return {10, 16, 24, 40, 60}; }
+
+convergence_point point(long n, double feasibility, double tf = 2.0)
+{
+    convergence_point p;
+    p.input_file = "N" + std::to_string(n) + ".h5";
+    p.nodes = n;
+    p.verdict = "pass";
+    p.tf = tf;
+    p.final_state = {1.5, 2.0};
+    p.feasibility = feasibility;
+    p.hamiltonian_spread = 1e-3 * feasibility;
+    p.steering_law = std::nan("");
+    return p;
+}
+
+TEST(convergence_fit, a_spectral_sequence_gives_its_k_back)
+{
+    const double c = 3.0, k = 0.35;
+    std::vector<double> e;
+    for (double n : nodes()) e.push_back(c * std::exp(-k * n));
+    const rate_fit f = fit_spectral(nodes(), e);
+    EXPECT_NEAR(f.rate, k, rate_tolerance) << "e_N = C exp(-k N)";
+    EXPECT_NEAR(f.log_constant, std::log(c), rate_tolerance);
+    EXPECT_LT(f.rms_residual, rate_tolerance) << "an exact sequence fits exactly";
+    EXPECT_GT(fit_algebraic(nodes(), e).rms_residual, 0.1) << "exp(-kN) is no power of N over N = 10..60";
+}
+
+TEST(convergence_fit, an_algebraic_sequence_gives_its_p_back)
+{
+    const double c = 0.7, p = 3.5;
+    std::vector<double> e;
+    for (double n : nodes()) e.push_back(c * std::pow(n, -p));
+    const rate_fit f = fit_algebraic(nodes(), e);
+    EXPECT_NEAR(f.rate, p, rate_tolerance) << "e_N = C N^-p";
+    EXPECT_NEAR(f.log_constant, std::log(c), rate_tolerance);
+    EXPECT_LT(f.rms_residual, rate_tolerance);
+    EXPECT_GT(fit_spectral(nodes(), e).rms_residual, 0.1);
+}
+
+TEST(convergence_fit, too_few_or_repeated_points_or_a_non_positive_error_are_refused)
+{
+    EXPECT_THROW((void)fit_spectral({10}, {1e-3}), std::invalid_argument);
+    EXPECT_THROW((void)fit_spectral({10, 10}, {1e-3, 1e-4}), std::invalid_argument);
+    EXPECT_THROW((void)fit_algebraic({10, 20}, {1e-3, 0.0}), std::invalid_argument);
+}
+
+TEST(convergence_study, the_better_fit_is_named_and_the_limit_of_tf_comes_back)
+{
+    const double k = 0.3, limit = 2.849379217, d = 0.01;
+    std::vector<convergence_point> points;
+    // NOTE: given out of order; the study sorts them by N.
+    for (const double n : {40.0, 10.0, 24.0, 16.0})
+        points.push_back(point(static_cast<long>(n), 1e-2 * std::exp(-k * n), limit + d * std::exp(-k * n)));
+    const convergence_study s = make_convergence_study(points);
+    ASSERT_EQ(s.points.size(), 4u);
+    EXPECT_EQ(s.points.front().nodes, 10);
+    const auto& feasibility = s.series.front();
+    EXPECT_EQ(feasibility.quantity, "feasibility");
+    ASSERT_TRUE(feasibility.spectral);
+    EXPECT_NEAR(feasibility.spectral->rate, k, rate_tolerance);
+    EXPECT_EQ(feasibility.better, "spectral");
+    ASSERT_TRUE(s.tf_limit.available);
+    // NOTE: tf - L = 1e-2 exp(-0.3 N) shares the rate, so the extrapolation of the
+    // two finest is exact but for rounding: (tf2 - r tf1) / (1 - r) with 1 - r =
+    // 0.99 loses nothing; 1e-12 TU is ~ 2 ulp of 2.85 times 2.
+    EXPECT_NEAR(s.tf_limit.value, limit, 1e-12) << s.tf_limit.method;
+    EXPECT_NE(s.tf_limit.method.find("spectral"), std::string::npos);
+    // With 3 files or more the changes from the finest file are series too.
+    EXPECT_EQ(s.series.size(), 5u);
+}
+
+TEST(convergence_study, an_algebraic_study_extrapolates_by_richardson)
+{
+    const double p = 4.0, limit = 7.0;
+    std::vector<convergence_point> points;
+    for (const double n : {10.0, 20.0, 40.0}) points.push_back(point(static_cast<long>(n), std::pow(n, -p), limit + std::pow(n, -p)));
+    const convergence_study s = make_convergence_study(points);
+    EXPECT_EQ(s.series.front().better, "algebraic");
+    EXPECT_NEAR(s.series.front().algebraic->rate, p, rate_tolerance);
+    // NOTE: tf - 7 = N^-4 exactly, the Richardson formula's own model; 1e-12 TU as above.
+    EXPECT_NEAR(s.tf_limit.value, limit, 1e-12);
+    EXPECT_NE(s.tf_limit.method.find("Richardson"), std::string::npos);
+}
+
+TEST(convergence_study, two_files_are_a_two_point_estimate_and_say_so)
+{
+    const convergence_study s = make_convergence_study({point(16, 2e-10), point(40, 2.6e-11)});
+    const auto& f = s.series.front();
+    EXPECT_EQ(f.better, "undecided");
+    EXPECT_NE(f.note.find("two-point estimate"), std::string::npos);
+    ASSERT_FALSE(s.notes.empty());
+    EXPECT_NE(s.notes.front().find("two-point estimate"), std::string::npos);
+    // The steering errors are all NaN here (skipped checks): no rate, said so.
+    EXPECT_FALSE(s.series.at(2).spectral);
+    EXPECT_NE(s.series.at(2).note.find("fewer than two points"), std::string::npos);
+    EXPECT_DOUBLE_EQ(s.tf_limit.value, 2.0) << "equal tf extrapolate to themselves";
+}
+
+TEST(convergence_study, a_repeated_n_is_refused)
+{
+    EXPECT_THROW((void)make_convergence_study({point(16, 1e-3), point(16, 1e-4)}), std::invalid_argument);
+    EXPECT_THROW((void)make_convergence_study({point(16, 1e-3)}), std::invalid_argument);
+}
+
+TEST(convergence_study, the_json_format_carries_the_fits_and_the_limit)
+{
+    convergence_study s = make_convergence_study({point(16, 2e-10), point(40, 2.6e-11)});
+    s.state_names = {"a", "b"};
+    s.state_units = {"DU", "rad"};
+    const auto j = nlohmann::json::parse(render_convergence("json", s));
+    EXPECT_EQ(j.at("points").size(), 2u);
+    EXPECT_EQ(j.at("points")[0].at("final_state").at("b"), 2.0);
+    EXPECT_EQ(j.at("series")[0].at("spectral").at("rate"), s.series[0].spectral->rate) << "bit for bit";
+    EXPECT_TRUE(j.at("tf_limit").at("available").get<bool>());
+    EXPECT_TRUE(j.at("series")[2].at("spectral").is_null());
+}
+
+} // namespace
+} // namespace ocpaudit
