@@ -94,11 +94,10 @@ void progress_meter::run()
 {
     std::unique_lock lock(m_mutex);
     const auto shown = m_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(m_delay);
-    if (m_wake.wait_until(lock, shown, [this] { return m_stop; })) return;
-    while (!m_stop) {
-        draw();
-        m_wake.wait_for(lock, redraw_interval, [this] { return m_stop; });
-    }
+    // NOTE: with no delay (the tests' OCPAUDIT_PROGRESS_DELAY=0) it draws at least once, however short the run.
+    if (m_wake.wait_until(lock, shown, [this] { return m_stop; }) && m_delay.count() > 0.0) return;
+    draw();
+    while (!m_wake.wait_for(lock, redraw_interval, [this] { return m_stop; })) draw();
 }
 
 void for_each_with_progress(std::size_t count, std::size_t workers, const std::string& label,
