@@ -43,7 +43,7 @@ std::vector<detail::html_chart> charts_of(const convergence_study& s)
     }
     const json x{{"field", "n"}, {"type", "quantitative"}, {"title", "N (nodes)"}, {"scale", {{"zero", false}}}};
     const json y{{"field", "v"}, {"type", "quantitative"}, {"title", "error"}, {"scale", {{"type", "log"}}}};
-    const json color{{"field", "q"}, {"type", "nominal"}, {"title", "quantity"}};
+    const json color{{"field", "q"}, {"type", "nominal"}, {"title", "quantity"}, {"legend", {{"labelLimit", 240}}}};
     json points = rows;
     errors.layer(std::move(rows), {{"type", "line"}, {"strokeWidth", 1.3}}, {{"x", x}, {"y", y}, {"color", color}});
     errors.layer(std::move(points), {{"type", "point"}, {"filled", true}, {"size", 50}},
@@ -53,7 +53,7 @@ std::vector<detail::html_chart> charts_of(const convergence_study& s)
     if (!fits.empty())
         errors.layer(std::move(fits), {{"type", "line"}, {"strokeDash", {5, 4}}, {"strokeWidth", 1}},
                      {{"x", x}, {"y", y}, {"color", color}});
-    errors.extra = {{"width", 520}, {"height", 280}};
+    errors.extra = {{"width", 400}, {"height", 280}};
     out.push_back(std::move(errors));
 
     detail::html_chart tf{"tf", "Final time against N",
@@ -72,7 +72,7 @@ std::vector<detail::html_chart> charts_of(const convergence_study& s)
     if (s.tf_limit.available && std::isfinite(s.tf_limit.value))
         tf.layer(json::array({{{"v", s.tf_limit.value}}}), {{"type", "rule"}, {"color", "#c00"}},
                  {{"y", {{"field", "v"}, {"type", "quantitative"}}}});
-    tf.extra = {{"width", 520}, {"height", 280}};
+    tf.extra = {{"width", 400}, {"height", 280}};
     out.push_back(std::move(tf));
     return out;
 }

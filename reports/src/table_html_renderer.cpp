@@ -3,13 +3,15 @@
 // counts, per state a chart of its MSE across the files (one point per file x
 // phase x integrator x interpolant with a finite, positive MSE, log axis, the
 // files in the order given; click a legend entry to pick one combination), the
-// verdicts table and the Table 8 rows.
+// verdicts table and the Table 8 rows (4 significant digits; the csv and markdown
+// formats carry every digit).
 
 #include "html_page.hpp"
 #include "markup_escape.hpp"
 #include "table_rows.hpp"
 
 #include <cmath>
+#include <cstdlib>
 
 namespace ocpaudit {
 
@@ -43,7 +45,9 @@ std::vector<detail::html_chart> mse_charts(const mse_table& t)
                              "pick it, shift-click for more"};
         c.layer(std::move(rows), {{"type", "point"}, {"filled", true}, {"size", 40}},
                 {{"x", {{"field", "file"}, {"type", "ordinal"}, {"sort", order}, {"title", "file"},
-                        {"axis", {{"labelAngle", -30}, {"labelLimit", 260}}}}},
+                        {"axis", {{"labelAngle", -30}, {"labelLimit", 200},
+                                  // NOTE: a path's end tells the files of a sweep apart; its start rarely does.
+                                  {"labelExpr", "length(datum.label) > 36 ? '...' + slice(datum.label, -33) : datum.label"}}}}},
                  {"y", {{"field", "v"}, {"type", "quantitative"}, {"title", fmt::format("MSE {} ({}^2)", name, unit)},
                         {"scale", {{"type", "log"}}}}},
                  {"color", {{"field", "k"}, {"type", "nominal"}, {"title", "integrator/interpolant"}}},
@@ -55,7 +59,8 @@ std::vector<detail::html_chart> mse_charts(const mse_table& t)
                                           {{"field", "v"}, {"type", "quantitative"}, {"format", ".6e"}}})}},
                 json::array({{{"name", "pick"}, {"select", {{"type", "point"}, {"fields", json::array({"k"})}}},
                               {"bind", "legend"}}}));
-        c.extra = {{"width", 560}, {"height", 240}};
+        // NOTE: 380 px leaves the legend room in a grid column of a laptop screen.
+        c.extra = {{"width", 380}, {"height", 240}};
         out.push_back(std::move(c));
     }
     return out;
@@ -104,8 +109,12 @@ std::string render_table_html(const mse_table& t)
     for (auto& c : detail::state_columns(t)) header.push_back(std::move(c));
     rows.clear();
     classes.clear();
+    const std::size_t first_number = detail::row_head_columns().size();
     for (const auto& f : t.files)
         for (auto& row : detail::file_rows(t, f)) {
+            // NOTE: 4 digits on the page; the csv and markdown formats carry every digit.
+            for (std::size_t i = first_number; i < row.size(); ++i)
+                if (!row[i].empty()) row[i] = fmt::format("{:.4e}", std::strtod(row[i].c_str(), nullptr));
             rows.push_back(std::move(row));
             classes.push_back(f.verdict == "pass" ? "" : f.verdict == "error" ? "fail" : f.verdict);
         }
