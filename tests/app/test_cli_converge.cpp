@@ -48,6 +48,14 @@ protected:
 };
 
 const std::string flyby_case = "cases/earth_mars_flyby/case.json";
+
+// NOTE: 1e-9 TU (5e-3 s of a 2.85 TU = 166-day flight). The extremal samples'
+// final times agree to rounding (the generator writes one tf); the optimizer's at 16
+// and 40 nodes are within 2e-10 and 1e-12 TU of the extremal's (its NLP tolerance).
+// So the limit must land within 1e-9 TU of the extremal's tf; these differences are
+// too small to test the extrapolation formula itself, which
+// tests/reports/test_convergence_study.cpp does on exact sequences.
+constexpr double tf_tolerance = 1e-9;
 const std::string rendezvous_case = "cases/earth_mars_rendezvous/case.json";
 
 TEST_F(converge, flyby_16_and_40_converge_to_the_extremals_tf_a_two_point_estimate)
@@ -66,11 +74,9 @@ TEST_F(converge, flyby_16_and_40_converge_to_the_extremals_tf_a_two_point_estima
     EXPECT_NE(feasibility.at("note").get<std::string>().find("two-point estimate"), std::string::npos);
     EXPECT_NE(r.out.find("two-point estimate"), std::string::npos) << "said on stdout too";
     const double tf16 = s.at("points")[0].at("tf"), tf40 = s.at("points")[1].at("tf");
-    // NOTE: both files sample one extremal; the generator writes its tf to rounding
-    // (1e-12 TU = 5e-6 s: a few ulp of 2.85 and the integrator's own tolerance 1e-11 is far above).
-    EXPECT_NEAR(tf16, tf40, 1e-9);
+    EXPECT_NEAR(tf16, tf40, tf_tolerance) << "both files sample one extremal";
     ASSERT_TRUE(s.at("tf_limit").at("available").get<bool>());
-    EXPECT_NEAR(s.at("tf_limit").at("value").get<double>(), tf40, 1e-9) << s.at("tf_limit").at("method");
+    EXPECT_NEAR(s.at("tf_limit").at("value").get<double>(), tf40, tf_tolerance) << s.at("tf_limit").at("method");
     EXPECT_NE(s.at("tf_limit").at("method").get<std::string>().find("spectral"), std::string::npos);
     EXPECT_EQ(s.at("problem").at("model"), "sail2d-polar");
 }
@@ -81,7 +87,7 @@ TEST_F(converge, rendezvous_40_and_60_converge_too)
                          rendezvous_case);
     const auto& feasibility = s.at("series")[0];
     EXPECT_GT(feasibility.at("spectral").at("rate").get<double>(), 0.0);
-    EXPECT_NEAR(s.at("tf_limit").at("value").get<double>(), s.at("points")[1].at("tf").get<double>(), 1e-9);
+    EXPECT_NEAR(s.at("tf_limit").at("value").get<double>(), s.at("points")[1].at("tf").get<double>(), tf_tolerance);
 }
 
 TEST_F(converge, optimizer_runs_at_16_and_40_nodes_give_a_limit_near_the_extremals_tf)
@@ -89,10 +95,7 @@ TEST_F(converge, optimizer_runs_at_16_and_40_nodes_give_a_limit_near_the_extrema
     const json s = study(pair("cases/earth_mars_flyby/ps_flyby_16.h5", "cases/earth_mars_flyby/ps_flyby_40.h5"), flyby_case);
     const json reference = study(pair("cases/earth_mars_flyby/flyby_16.h5", "cases/earth_mars_flyby/flyby_40.h5"), flyby_case);
     const double tf_reference = reference.at("points")[1].at("tf");
-    // NOTE: the optimizer's tf at 16 nodes is off the extremal's by ~2e-10 TU (its
-    // NLP tolerance); at 40 by ~1e-12. The extrapolation must land at least as near
-    // as the finer file: 1e-9 TU (0.005 s) bounds both.
-    EXPECT_NEAR(s.at("tf_limit").at("value").get<double>(), tf_reference, 1e-9);
+    EXPECT_NEAR(s.at("tf_limit").at("value").get<double>(), tf_reference, tf_tolerance);
     for (const std::size_t i : {0u, 1u, 2u})
         EXPECT_GT(s.at("series")[i].at("spectral").at("rate").get<double>(), 0.0) << s.at("series")[i].at("quantity");
 }

@@ -21,6 +21,12 @@ namespace {
 // so ~1e-14 absolute, divided by the spread of N or log N, >= 1). 1e-10 leaves
 // four orders of room and still fails any wrong formula.
 constexpr double rate_tolerance = 1e-10;
+// NOTE: the extrapolated limit of an exact sequence: (tf2 - r tf1) / (1 - r) with
+// 1 - r ~ 1 costs a few ulp of tf ~ 3-7 TU (ulp ~ 1e-15): 1e-12 TU is a thousand of them.
+constexpr double limit_tolerance = 1e-12;
+// NOTE: the wrong model's residual over N = 10..60: exp(-kN) against a power of N
+// (or the reverse) misses by O(1) in log e; 0.1 says "clearly not exact".
+constexpr double wrong_model_residual = 0.1;
 
 std::vector<double> nodes() { return {10, 16, 24, 40, 60}; }
 
@@ -47,7 +53,7 @@ TEST(convergence_fit, a_spectral_sequence_gives_its_k_back)
     EXPECT_NEAR(f.rate, k, rate_tolerance) << "e_N = C exp(-k N)";
     EXPECT_NEAR(f.log_constant, std::log(c), rate_tolerance);
     EXPECT_LT(f.rms_residual, rate_tolerance) << "an exact sequence fits exactly";
-    EXPECT_GT(fit_algebraic(nodes(), e).rms_residual, 0.1) << "exp(-kN) is no power of N over N = 10..60";
+    EXPECT_GT(fit_algebraic(nodes(), e).rms_residual, wrong_model_residual) << "exp(-kN) is no power of N over N = 10..60";
 }
 
 TEST(convergence_fit, an_algebraic_sequence_gives_its_p_back)
@@ -59,7 +65,7 @@ TEST(convergence_fit, an_algebraic_sequence_gives_its_p_back)
     EXPECT_NEAR(f.rate, p, rate_tolerance) << "e_N = C N^-p";
     EXPECT_NEAR(f.log_constant, std::log(c), rate_tolerance);
     EXPECT_LT(f.rms_residual, rate_tolerance);
-    EXPECT_GT(fit_spectral(nodes(), e).rms_residual, 0.1);
+    EXPECT_GT(fit_spectral(nodes(), e).rms_residual, wrong_model_residual);
 }
 
 TEST(convergence_fit, too_few_or_repeated_points_or_a_non_positive_error_are_refused)
@@ -85,10 +91,8 @@ TEST(convergence_study, the_better_fit_is_named_and_the_limit_of_tf_comes_back)
     EXPECT_NEAR(feasibility.spectral->rate, k, rate_tolerance);
     EXPECT_EQ(feasibility.better, "spectral");
     ASSERT_TRUE(s.tf_limit.available);
-    // NOTE: tf - L = 1e-2 exp(-0.3 N) shares the rate, so the extrapolation of the
-    // two finest is exact but for rounding: (tf2 - r tf1) / (1 - r) with 1 - r =
-    // 0.99 loses nothing; 1e-12 TU is ~ 2 ulp of 2.85 times 2.
-    EXPECT_NEAR(s.tf_limit.value, limit, 1e-12) << s.tf_limit.method;
+    // tf - L = 1e-2 exp(-0.3 N) shares the rate: the extrapolation is exact but for rounding.
+    EXPECT_NEAR(s.tf_limit.value, limit, limit_tolerance) << s.tf_limit.method;
     EXPECT_NE(s.tf_limit.method.find("spectral"), std::string::npos);
     // With 3 files or more the changes from the finest file are series too.
     EXPECT_EQ(s.series.size(), 5u);
@@ -102,8 +106,8 @@ TEST(convergence_study, an_algebraic_study_extrapolates_by_richardson)
     const convergence_study s = make_convergence_study(points);
     EXPECT_EQ(s.series.front().better, "algebraic");
     EXPECT_NEAR(s.series.front().algebraic->rate, p, rate_tolerance);
-    // NOTE: tf - 7 = N^-4 exactly, the Richardson formula's own model; 1e-12 TU as above.
-    EXPECT_NEAR(s.tf_limit.value, limit, 1e-12);
+    // tf - 7 = N^-4 exactly, the Richardson formula's own model.
+    EXPECT_NEAR(s.tf_limit.value, limit, limit_tolerance);
     EXPECT_NE(s.tf_limit.method.find("Richardson"), std::string::npos);
 }
 
