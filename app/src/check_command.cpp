@@ -147,45 +147,45 @@ std::vector<report_output> report_outputs(const check_options& o, bool strict)
 void add_audit_options(CLI::App& c, check_options& o)
 {
     c.add_option("--case", o.case_file,
-                  "Case file (JSON, cases/README.md): adds its event constraints, checked on the solution's "
-                  "first and last nodes and on the propagated final state, and a check that the file's model "
-                  "and parameters are the case's; its thresholds replace the defaults (--threshold still wins).");
+                 "Case file (JSON, cases/README.md): adds its event constraints, checked on the solution's "
+                 "first and last nodes and on the propagated final state, and a check that the file's model "
+                 "and parameters are the case's; its thresholds replace the defaults (--threshold still wins).");
     c.add_option("--interpolant", o.interpolant,
-                  fmt::format("Control reconstruction used for the verdict: auto (steering when the file has "
-                              "costates, else lagrange) or one of {}.",
-                              names_of_interpolants()))
+                 fmt::format("Control reconstruction used for the verdict: auto (steering when the file has "
+                             "costates, else lagrange) or one of {}.",
+                             names_of_interpolants()))
         ->capture_default_str();
     c.add_option("--integrators", o.integrators,
-                  fmt::format("Comma-separated integrators, the first being the reference (default: all, "
-                              "odeint-rkf78 first). Known: {}.",
-                              names_of_integrators()))
+                 fmt::format("Comma-separated integrators, the first being the reference (default: all, "
+                             "odeint-rkf78 first). Known: {}.",
+                             names_of_integrators()))
         ->delimiter(',');
     c.add_option("--compare", o.compared_interpolants,
-                  "Comma-separated interpolants tabulated with the reference integrator (default: all).")
+                 "Comma-separated interpolants tabulated with the reference integrator (default: all).")
         ->delimiter(',');
     c.add_flag("--full-matrix", o.full_matrix, "Propagate every interpolant with every integrator.");
     c.add_flag("--reconstruct-costates", o.reconstruct_costates,
-                "For phases without costates: fit the costates of the nearest extremal (lambda' = -dH/dx along the "
-                "file's trajectory, dH/du = 0 at the nodes with the controls off their bounds, H = 0 for minimum "
-                "time; a Mayer cost: |lambda(t0)| = 1, the sign under which the controls minimise H), report the "
-                "fit as costate_reconstruction and run the optimality checks on them. The verdict's interpolant "
-                "stays lagrange unless --interpolant says otherwise.");
+               "For phases without costates: fit the costates of the nearest extremal (lambda' = -dH/dx along the "
+               "file's trajectory, dH/du = 0 at the nodes with the controls off their bounds, H = 0 for minimum "
+               "time; a Mayer cost: |lambda(t0)| = 1, the sign under which the controls minimise H), report the "
+               "fit as costate_reconstruction and run the optimality checks on them. The verdict's interpolant "
+               "stays lagrange unless --interpolant says otherwise.");
     c.add_option("--rtol", o.rel_tol, "Relative tolerance of every integrator.")->capture_default_str()->check(CLI::PositiveNumber);
     c.add_option("--atol", o.abs_tol, "Absolute tolerance of every integrator.")->capture_default_str()->check(CLI::PositiveNumber);
     c.add_option("--max-step", o.max_step, "Largest step, TU (0: no limit).")->capture_default_str()->check(CLI::NonNegativeNumber);
     c.add_flag("--step-over-nodes", o.step_over_nodes,
-                "Let the integrators step past node times and interpolate (default: stop at every node).");
+               "Let the integrators step past node times and interpolate (default: stop at every node).");
     c.add_option("--samples", o.samples_per_interval, "Points checked inside each node interval for control bounds.")
         ->capture_default_str()
         ->check(CLI::Range(0, 10000));
     c.add_option("--threshold", o.thresholds, threshold_help());
     c.add_option("--read-timeout", o.read_timeout,
-                  "Seconds the sandboxed reader (HDF5, matio, CSV) may take before the file is refused.")
+                 "Seconds the sandboxed reader (HDF5, matio, CSV) may take before the file is refused.")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     c.add_option("--max-nodes", o.max_nodes,
-                  "Largest number of nodes per phase; a larger file is refused as an input error (the audit's "
-                  "global interpolants cost O(N) per evaluation and O(N^2) to build).")
+                 "Largest number of nodes per phase; a larger file is refused as an input error (the audit's "
+                 "global interpolants cost O(N) per evaluation and O(N^2) to build).")
         ->capture_default_str()
         ->check(CLI::Range(2L, 1'000'000L));
     add_problem_options(c, o.problem);

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <thread>
 
@@ -133,7 +134,8 @@ int run_converge(const converge_options& o)
 {
     try {
         if (o.files.size() < 2)
-            throw_input_error("converge", fmt::format("{} file", o.files.size()), "two files or more of one problem at different N");
+            throw_input_error("converge", fmt::format("{} file", o.files.size()),
+                              "two files or more of one problem at different N");
         std::optional<case_definition> the_case;
         if (!o.audit.case_file.empty()) the_case = load_case(o.audit.case_file);
         const audit_settings settings =
@@ -147,15 +149,19 @@ int run_converge(const converge_options& o)
         std::vector<convergence_point> points;
         for (const auto& a : audited) {
             require_same_problem(*audited.front(), *a);
-            if (a->has_case_check && a->case_check.status == check_status::fail)
-                throw_input_error(a->point.input_file, fmt::format("a problem other than the case's ({})", a->case_check.where.empty() ? a->case_check.detail : a->case_check.where),
+            if (a->has_case_check && a->case_check.status == check_status::fail) {
+                const auto& c = a->case_check;
+                throw_input_error(a->point.input_file,
+                                  fmt::format("a problem other than the case's ({})", c.where.empty() ? c.detail : c.where),
                                   fmt::format("the problem of {}", o.audit.case_file));
+            }
             points.push_back(a->point);
         }
         for (std::size_t i = 0; i < points.size(); ++i)
             for (std::size_t j = 0; j < i; ++j)
                 if (points[i].nodes == points[j].nodes)
-                    throw_input_error(points[i].input_file, fmt::format("N = {} nodes, as {}", points[i].nodes, points[j].input_file),
+                    throw_input_error(points[i].input_file,
+                                      fmt::format("N = {} nodes, as {}", points[i].nodes, points[j].input_file),
                                       "files at different node counts");
         convergence_study study = make_convergence_study(std::move(points));
         const auto& first = *audited.front();
