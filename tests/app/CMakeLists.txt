@@ -45,3 +45,9 @@ target_compile_definitions(test_cli_converge PRIVATE OCPAUDIT_EXE="$<TARGET_FILE
   OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCPAUDIT_SCRIPT="${OCPAUDIT_SCRIPT}")
 add_dependencies(test_cli_converge ocpaudit)
 gtest_discover_tests(test_cli_converge PROPERTIES TIMEOUT 120)
+
+# NOTE: the meter is part of the executable, not of a library: its source is compiled in.
+add_executable(test_progress_meter test_progress_meter.cpp ${PROJECT_SOURCE_DIR}/app/src/progress_meter.cpp)
+target_include_directories(test_progress_meter PRIVATE ${PROJECT_SOURCE_DIR}/app/src)
+target_link_libraries(test_progress_meter PRIVATE fmt::fmt Threads::Threads GTest::gtest_main)
+gtest_discover_tests(test_progress_meter PROPERTIES TIMEOUT 60)
