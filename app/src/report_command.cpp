@@ -42,7 +42,8 @@ audit_document input_error_document(const std::string& message, const std::strin
 
 input_item classify(const std::string& path, const std::string& case_file, const settings_summary& ran_with)
 {
-    input_item item{.path = path};
+    input_item item;
+    item.path = path;
     try {
         if (!holds_json(path)) {
             item.audit = true;
@@ -139,6 +140,10 @@ int run_report(const report_options& o)
     std::cout << fmt::format("{} file(s): {} pass, {} fail, {} inconclusive, {} error; {} duplicate(s) left out\n",
                              table.files.size(), table.count("pass"), table.count("fail"), table.count("inconclusive"),
                              table.count("error"), duplicates);
+    if (const auto settings = table.distinct_settings(); settings.size() > 1)
+        std::cout << fmt::format("warning: the files ran with {} different settings; their rows are not comparable "
+                                 "(the outputs list them)\n",
+                                 settings.size());
     try {
         for (const auto& [format, path] : outputs) write_output("--" + format, path, render_table(format, table));
     } catch (const input_error& e) {

@@ -34,6 +34,22 @@ std::vector<std::string> units_of(const solution_summary& sol, std::size_t count
     }
 }
 
+std::string settings_text(const std::optional<settings_summary>& s)
+{
+    if (!s) return "";
+    std::vector<std::string> integrators, thresholds;
+    for (const auto& i : s->integrators)
+        integrators.push_back(fmt::format("{} (rtol {}, atol {}, max step {}{})", i.kind, i.rel_tol, i.abs_tol, i.max_step,
+                                          i.node_to_node ? "" : ", steps over nodes"));
+    // NOTE: by name: a JSON report read back holds them in its object's (sorted) order, an audit in the registry's.
+    auto sorted = s->thresholds;
+    std::sort(sorted.begin(), sorted.end());
+    for (const auto& [name, value] : sorted) thresholds.push_back(fmt::format("{} = {}", name, value));
+    return fmt::format("integrators {}; interpolant {}; compared {}; full matrix {}; samples {}; thresholds {}",
+                       fmt::join(integrators, ", "), s->interpolant, fmt::join(s->compared_interpolants, ", "),
+                       s->full_matrix ? "yes" : "no", s->samples_per_interval, fmt::join(thresholds, ", "));
+}
+
 } // namespace
 
 bool mse_table::add(const audit_document& doc, std::string source)
@@ -53,6 +69,7 @@ bool mse_table::add(const audit_document& doc, std::string source)
     f.source = std::move(source);
     f.verdict = doc.verdict_name();
     f.failing = failing_checks(doc);
+    f.settings = settings_text(doc.settings);
     if (doc.solution && !doc.error) {
         f.model = doc.solution->model;
         f.state_names = doc.state_names;
@@ -78,6 +95,21 @@ int mse_table::worst_status() const
 std::size_t mse_table::count(std::string_view verdict) const
 {
     return static_cast<std::size_t>(std::count_if(files.begin(), files.end(), [&](const auto& f) { return f.verdict == verdict; }));
+}
+
+std::vector<std::string> mse_table::distinct_settings() const
+{
+    std::vector<std::string> out;
+    for (const auto& f : files)
+        if (!f.settings.empty() && std::find(out.begin(), out.end(), f.settings) == out.end()) out.push_back(f.settings);
+    return out;
+}
+
+std::size_t mse_table::settings_number(const mse_table_file& file) const
+{
+    if (file.settings.empty()) return 0;
+    const auto all = distinct_settings();
+    return static_cast<std::size_t>(std::find(all.begin(), all.end(), file.settings) - all.begin()) + 1;
 }
 
 std::string exact_figure(double v)

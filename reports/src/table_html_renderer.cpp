@@ -94,16 +94,26 @@ std::string render_table_html(const mse_table& t)
                    verdict, t.files.size(), t.count("pass"), t.count("fail"), t.count("inconclusive"), t.count("error"));
     fmt::format_to(to, "<p>States in canonical units ({}); each MSE in its state's unit squared.</p>\n",
                    xml_escaped(detail::units_sentence(t)));
+    const auto settings = t.distinct_settings();
+    if (settings.size() > 1)
+        fmt::format_to(to, "<p class=\"error\">The files ran with {} different settings (column settings of the "
+                           "verdicts): their rows are not comparable.</p>\n",
+                       settings.size());
     out += "<h2 id=\"plots\">Mean-square error across the files</h2>\n";
     out += detail::html_chart_grid(charts);
     out += "<h2 id=\"verdicts\">Verdicts</h2>\n";
     std::vector<std::vector<std::string>> rows;
     std::vector<std::string> classes;
     for (const auto& f : t.files) {
-        rows.push_back({f.input_file, f.verdict, f.failing, f.source, fmt::format("{}", fmt::join(f.duplicates, "; "))});
+        const std::size_t n = t.settings_number(f);
+        rows.push_back({f.input_file, f.verdict, f.failing, f.source, fmt::format("{}", fmt::join(f.duplicates, "; ")),
+                        n ? fmt::format("{}", n) : ""});
         classes.push_back(f.verdict == "pass" ? "" : f.verdict == "error" ? "fail" : f.verdict);
     }
-    write_table(out, {"file", "verdict", "failing checks or error", "source", "duplicates"}, rows, classes);
+    write_table(out, {"file", "verdict", "failing checks or error", "source", "duplicates", "settings"}, rows, classes);
+    out += "<h3>Settings</h3><ol>\n";
+    for (const auto& s : settings) out += "<li>" + xml_escaped(s) + "</li>\n";
+    out += "</ol>\n";
     out += "<h2 id=\"mse\">Mean-square error, propagated versus node states (thesis Table 8 form)</h2>\n";
     auto header = detail::row_head_columns();
     for (auto& c : detail::state_columns(t)) header.push_back(std::move(c));

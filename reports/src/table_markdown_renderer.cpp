@@ -1,5 +1,6 @@
 // The "markdown" table format: a heading with the counts and the units, the
-// verdicts table (file, verdict, failing checks or error, source, duplicates),
+// verdicts table (file, verdict, failing checks or error, source, duplicates,
+// the number of its settings), the settings the files ran with (numbered),
 // then the thesis Table 8 rows (file x phase x integrator x interpolant: success,
 // steps, right-hand side calls, MSE and max error per state). A cell's '|' is
 // written '\|' and a line break a space, so every row stays one line of the
@@ -26,7 +27,12 @@ std::string cell(const std::string& text)
 void write_row(std::string& out, const std::vector<std::string>& cells)
 {
     out += "|";
-    for (const auto& c : cells) out += " " + cell(c) + " |";
+    // NOTE: appended piece by piece: g++ 12 -O3 warns (-Wrestrict, a false positive) on a literal + string.
+    for (const auto& c : cells) {
+        out += ' ';
+        out += cell(c);
+        out += " |";
+    }
     out += "\n";
 }
 
@@ -46,11 +52,21 @@ std::string render_table_markdown(const mse_table& t)
     fmt::format_to(to, "# ocpaudit report: {} file(s)\n\n{} pass, {} fail, {} inconclusive, {} error.\n\n",
                    t.files.size(), t.count("pass"), t.count("fail"), t.count("inconclusive"), t.count("error"));
     fmt::format_to(to, "States in canonical units ({}); each MSE in its state's unit squared.\n\n", detail::units_sentence(t));
+    const auto settings = t.distinct_settings();
+    if (settings.size() > 1)
+        fmt::format_to(to, "**The files ran with {} different settings** (column `settings` of the verdicts): their rows "
+                           "are not comparable.\n\n",
+                       settings.size());
     out += "## Verdicts\n\n";
-    write_row(out, {"file", "verdict", "failing checks or error", "source", "duplicates"});
-    write_rule(out, 5);
-    for (const auto& f : t.files)
-        write_row(out, {f.input_file, f.verdict, f.failing, f.source, fmt::format("{}", fmt::join(f.duplicates, "; "))});
+    write_row(out, {"file", "verdict", "failing checks or error", "source", "duplicates", "settings"});
+    write_rule(out, 6);
+    for (const auto& f : t.files) {
+        const std::size_t n = t.settings_number(f);
+        write_row(out, {f.input_file, f.verdict, f.failing, f.source, fmt::format("{}", fmt::join(f.duplicates, "; ")),
+                        n ? fmt::format("{}", n) : ""});
+    }
+    out += "\n## Settings\n\n";
+    for (std::size_t i = 0; i < settings.size(); ++i) fmt::format_to(to, "{}. {}\n", i + 1, cell(settings[i]));
     out += "\n## Mean-square error, propagated versus node states (thesis Table 8 form)\n\n";
     auto header = detail::row_head_columns();
     for (auto& c : detail::state_columns(t)) header.push_back(std::move(c));

@@ -205,6 +205,27 @@ TEST_F(report, one_bad_input_is_its_own_row_and_the_status_is_the_worst)
     EXPECT_TRUE(fs::file_size(html) > 0);
 }
 
+TEST_F(report, reports_of_runs_with_other_settings_are_flagged_as_not_comparable)
+{
+    const auto shard = m_dir / "shard.jsonl", md = m_dir / "r.md";
+    // NOTE: --samples changes what control_bounds samples, not these files' verdicts.
+    ASSERT_EQ(run("check '" + source(flyby16) + "' '" + source(rendezvous40) + "' --samples 8 --jsonl '" + shard.string() + "'")
+                  .status,
+              0);
+    const auto r = run("report '" + shard.string() + "' '" + source(flyby40) + "' --markdown '" + md.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("warning: the files ran with 2 different settings"), std::string::npos) << r.out;
+    const std::string text = slurp(md);
+    EXPECT_NE(text.find("**The files ran with 2 different settings**"), std::string::npos);
+    const auto verdicts = parse_markdown(text, "## Verdicts");
+    ASSERT_EQ(verdicts.size(), 4u);
+    EXPECT_EQ(verdicts[1][column(verdicts, "settings")], "1");
+    EXPECT_EQ(verdicts[3][column(verdicts, "settings")], "2") << "the audited file, the default samples";
+    EXPECT_NE(text.find("samples 8;"), std::string::npos);
+    EXPECT_EQ(run("report '" + shard.string() + "' --markdown '" + md.string() + "'").out.find("warning"), std::string::npos)
+        << "one run's shards: one settings";
+}
+
 TEST_F(report, a_failing_file_names_its_checks_and_sets_status_1)
 {
     const auto md = m_dir / "r.md";

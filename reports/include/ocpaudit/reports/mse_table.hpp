@@ -32,6 +32,9 @@ struct mse_table_file {
     std::vector<std::string> state_names;     ///< this file's, in the model's order
     std::vector<propagation_entry> propagations;
     std::vector<std::string> duplicates;      ///< the sources of the same file left out
+    /// What the audit ran with (integrators and tolerances, interpolants,
+    /// samples, thresholds) in words; empty when the report does not say.
+    std::string settings;
 };
 
 struct mse_table {
@@ -50,6 +53,12 @@ struct mse_table {
     [[nodiscard]] int worst_status() const;
     /// How many files have @p verdict.
     [[nodiscard]] std::size_t count(std::string_view verdict) const;
+    /// The distinct settings of the files, first seen first: rows of reports
+    /// merged from runs with other settings are not comparable, so every
+    /// format says when there is more than one.
+    [[nodiscard]] std::vector<std::string> distinct_settings() const;
+    /// 1 + the index of @p file's settings in distinct_settings() (0: none given).
+    [[nodiscard]] std::size_t settings_number(const mse_table_file& file) const;
 };
 
 using table_renderer_function = std::string (*)(const mse_table&);
