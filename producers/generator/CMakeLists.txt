@@ -9,7 +9,8 @@ add_library(ocpaudit_generator STATIC
   src/newton_solve.cpp
   src/spherical_extremal.cpp
   src/orbit_transfer_problem.cpp
-  src/orbit_reference.cpp)
+  src/orbit_reference.cpp
+  src/double_rendezvous.cpp)
 add_library(ocpaudit::generator ALIAS ocpaudit_generator)
 target_include_directories(ocpaudit_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ocpaudit_generator
@@ -46,7 +47,8 @@ if(OCPAUDIT_BUILD_TESTS)
   add_executable(test_generator
     ${PROJECT_SOURCE_DIR}/tests/generator/test_extremal.cpp
     ${PROJECT_SOURCE_DIR}/tests/generator/test_reference.cpp
-    ${PROJECT_SOURCE_DIR}/tests/generator/test_orbit_reference.cpp)
+    ${PROJECT_SOURCE_DIR}/tests/generator/test_orbit_reference.cpp
+    ${PROJECT_SOURCE_DIR}/tests/generator/test_double_rendezvous.cpp)
   target_link_libraries(test_generator PRIVATE ocpaudit::generator ocpaudit::case_tools ocpaudit::importers
     GTest::gtest_main)
   target_compile_definitions(test_generator PRIVATE
@@ -60,3 +62,7 @@ endif()
 # earth-mars-rendezvous-3d and one of variants, nu, thesis, steps, seeds (or all).
 add_executable(ocpaudit_generator_study_3d EXCLUDE_FROM_ALL study/study_3d.cpp)
 target_link_libraries(ocpaudit_generator_study_3d PRIVATE ocpaudit::generator fmt::fmt)
+
+# The measurements behind README.md's "3-D double rendezvous" (not built by default).
+add_executable(ocpaudit_generator_study_double_rendezvous EXCLUDE_FROM_ALL study/study_double_rendezvous.cpp)
+target_link_libraries(ocpaudit_generator_study_double_rendezvous PRIVATE ocpaudit::generator fmt::fmt)

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ocpaudit::generator {
@@ -17,14 +18,9 @@ constexpr double pi = 3.14159265358979323846;
 std::vector<double> embedded_guess(const orbit_pair& orbits, const extremal_state& y0, double tf, double theta_f,
                                    double psi)
 {
-    const double r = y0[0], omega_theta = y0[3] / r;
+    const auto lambda = embedded_costates(y0);
     std::vector<double> z(orbit_unknowns);
-    z[0] = y0[4] + y0[7] * omega_theta;
-    z[1] = y0[5];
-    z[2] = 0.0;
-    z[3] = y0[6];
-    z[4] = y0[7] * r;
-    z[5] = 0.0;
+    std::copy(lambda.begin(), lambda.end(), z.begin());
     z[z_tf] = tf;
     z[z_nu_departure] = psi + y0[1] - (orbits.departure.raan + orbits.departure.arg_periapsis);
     z[z_nu_arrival] = psi + theta_f - (orbits.arrival.raan + orbits.arrival.arg_periapsis);
@@ -58,6 +54,12 @@ double reduced_angle(double a)
 }
 
 } // namespace
+
+std::array<double, 6> embedded_costates(const extremal_state& y)
+{
+    const double r = y[0], omega_theta = y[3] / r;
+    return {y[4] + y[7] * omega_theta, y[5], 0.0, y[6], y[7] * r, 0.0};
+}
 
 orbit_reference_extremal solve_orbit_reference(const orbit_transfer_problem& problem,
                                                const reference_settings& settings)

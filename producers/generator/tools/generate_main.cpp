@@ -7,6 +7,7 @@
 #include "ocpaudit/core/node_sets.hpp"
 #include "ocpaudit/core/run_tool.hpp"
 #include "ocpaudit/core/units.hpp"
+#include "ocpaudit/generator/double_rendezvous.hpp"
 #include "ocpaudit/generator/orbit_reference.hpp"
 #include "ocpaudit/generator/reference_solution.hpp"
 #include "ocpaudit/importers/solution_writer.hpp"
@@ -83,6 +84,80 @@ int generate_orbit_transfer(const gen::orbit_transfer_problem& problem, int node
     return 0;
 }
 
+/// The 3-D Earth-Mars-Earth double rendezvous (double_rendezvous.hpp): two
+/// continuations, then LGL sampling of each phase.
+constexpr std::string_view double_rendezvous_id = "earth-mars-earth-rendezvous-3d";
+
+void print_step(const gen::continuation_step& step, const char* what)
+{
+    const auto& z = step.newton.z;
+    fmt::print("  {} = {:.4f}: {}/{} seeds converged; chosen: {} after {} iterations, max|residual| = {:.3e}, "
+               "T1 = {:.10f}, T2 = {:.10f}, nu_earth = {:.8f}, nu_mars = {:.8f}\n",
+               what, step.fraction, step.converged_seeds, step.seeds, step.newton.converged ? "converged" : "failed",
+               step.newton.iterations, step.newton.residual_norm, z[gen::dr::t1], z[gen::dr::t2],
+               z[gen::dr::nu_earth], z[gen::dr::nu_mars]);
+    if (step.attempts.size() > 1)
+        for (std::size_t i = 0; i < step.attempts.size(); ++i) {
+            const auto& a = step.attempts[i];
+            fmt::print("    seed {}: {} after {} iterations, max|residual| = {:.3e}, tf = {:.10f}, nu_earth = {:.8f}, "
+                       "nu_mars = {:.8f}\n", i, a.converged ? "converged" : "failed", a.iterations, a.residual_norm,
+                       a.z[gen::dr::t1] + a.z[gen::dr::t2], a.z[gen::dr::nu_earth], a.z[gen::dr::nu_mars]);
+        }
+}
+
+int generate_double_rendezvous(int nodes, const std::string& output, double integration_tolerance)
+{
+    const auto start = std::chrono::steady_clock::now();
+    gen::double_rendezvous_settings settings;
+    settings.reference.shooting.integration.abs_tol = integration_tolerance;
+    settings.reference.shooting.integration.rel_tol = integration_tolerance;
+    const auto ext = gen::solve_double_rendezvous(settings);
+    fmt::print("problem: {} (3-D Earth-Mars-Earth minimum-time double rendezvous, no stay, Kepler phasing at Earth, "
+               "beta = 0.17, Table 9 orbits)\n", double_rendezvous_id);
+    fmt::print("guess: {}\n", ext.how_guessed);
+    for (const auto& step : ext.phasing_steps) print_step(step, "delta");
+    for (const auto& step : ext.orbit_steps) print_step(step, "s");
+    if (!ext.converged) {
+        fmt::print(stderr, "the continuation did not converge\n");
+        return 1;
+    }
+    const auto& s = ext.solution;
+    const double t1 = s.z[gen::dr::t1], t2 = s.z[gen::dr::t2], tf = t1 + t2;
+    fmt::print("converged: {} ({} Newton iterations, {} residual evaluations)\n", s.message, s.iterations,
+               s.residual_evaluations);
+    fmt::print("residual: [{:.3e}], max = {:.3e}\n", fmt::join(s.residual, ", "), s.residual_norm);
+    fmt::print("lambda(0): [{:.12f}]\n", fmt::join(s.z.begin(), s.z.begin() + 6, ", "));
+    fmt::print("lambda(T1+): [{:.12f}]\n", fmt::join(s.z.begin() + gen::dr::lambda1, s.z.begin() + gen::dr::lambda1 + 6, ", "));
+    fmt::print("tf: {:.10f} TU = {:.6f} years (outbound {:.10f} TU = {:.6f} years, inbound {:.10f} TU = {:.6f} years)\n",
+               tf, units::tu_to_years(tf), t1, units::tu_to_years(t1), t2, units::tu_to_years(t2));
+    const ocpaudit::sail3d_spherical model(gen::double_rendezvous_beta, 1.0);
+    fmt::print("H: {:.12f} (0), {:.12f} (T1-), {:.12f} (T1+), {:.12f} (tf)\n",
+               gen::spherical_hamiltonian(model, gen::initial_double_rendezvous_state(s.z)),
+               gen::spherical_hamiltonian(model, ext.evaluation.junction_before),
+               gen::spherical_hamiltonian(model, ext.evaluation.junction_after),
+               gen::spherical_hamiltonian(model, ext.evaluation.final_state));
+    if (!output.empty()) {
+        const auto& integ = settings.reference.shooting.integration;
+        const std::string producer = fmt::format(
+            "ocpaudit_generate {} (indirect shooting: Boost.Odeint runge_kutta_fehlberg78 controlled, "
+            "abs_tol = {:g}, rel_tol = {:g}; SUNDIALS KINSOL line-search Newton, central-difference Jacobian, "
+            "{} iterations, max|residual| = {:.2e}; guess: {}), {} LGL nodes per phase sampled by integration",
+            double_rendezvous_id, integ.abs_tol, integ.rel_tol, s.iterations, s.residual_norm, ext.how_guessed, nodes);
+        auto sampled = gen::sample_double_rendezvous(s.z, nodes, producer, integ);
+        if (!sampled.sampled.ok) {
+            fmt::print(stderr, "sampling at {} LGL nodes per phase failed: {}\n", nodes, sampled.sampled.failure);
+            return 1;
+        }
+        fmt::print("static parameters: nu_earth = {:.12f}, nu_mars = {:.12f}\n", sampled.anomalies[0],
+                   sampled.anomalies[1]);
+        ocpaudit::write_solution(output, sampled.sampled.sol);
+        fmt::print("wrote {} (2 phases x {} LGL nodes)\n", output, nodes);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fmt::print("runtime: {:.2f} s\n", seconds);
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -94,6 +169,7 @@ int main(int argc, char** argv)
     std::vector<std::string> ids;
     for (const auto& p : gen::transfer_problems()) ids.emplace_back(p.id);
     for (const auto& p : gen::orbit_transfer_problems()) ids.emplace_back(p.id);
+    ids.emplace_back(double_rendezvous_id);
     app.add_option("problem", problem_id, "Transfer to solve")->required()->check(CLI::IsMember(ids));
     app.add_option("--nodes", nodes, "LGL nodes of the written solution")->check(CLI::Range(2, 100000));
     app.add_option("--output", output, "Solution file to write (omit to solve only)");
@@ -112,6 +188,12 @@ int main(int argc, char** argv)
     if (const auto stop = ocpaudit::parse_command_line(app, argc, argv)) return *stop;
 
     return ocpaudit::run_tool([&] {
+        if (problem_id == double_rendezvous_id) {
+            if (intervals > 0)
+                ocpaudit::throw_input_error("--mesh", fmt::format("{} intervals for {}", intervals, problem_id),
+                                            "no --mesh: the 3-D problems are sampled at one LGL set per phase");
+            return generate_double_rendezvous(nodes, output, integration_tolerance);
+        }
         if (const auto* orbit_problem = gen::find_orbit_transfer_problem(problem_id)) {
             if (intervals > 0)
                 ocpaudit::throw_input_error("--mesh", fmt::format("{} intervals for {}", intervals, problem_id),

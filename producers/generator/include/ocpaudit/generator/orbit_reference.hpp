@@ -45,6 +45,11 @@ struct orbit_reference_extremal {
     spherical_extremal_state final_state{};
 };
 
+/// The costates of the planar extremal state @p y embedded in 3-D (file
+/// comment: lambda_r + lambda_v omega_theta, lambda_theta, 0, lambda_u,
+/// lambda_v r, 0), for lambda(0) of a guess.
+[[nodiscard]] std::array<double, 6> embedded_costates(const extremal_state& y);
+
 [[nodiscard]] orbit_reference_extremal solve_orbit_reference(const orbit_transfer_problem& problem,
                                                              const reference_settings& settings = {});
 
