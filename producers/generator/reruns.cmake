@@ -29,7 +29,9 @@ set(ocpaudit_references
   "earth-mars-rendezvous-3d|20|earth_mars_rendezvous_3d/rendezvous_3d_20.h5"
   "earth-mars-rendezvous-3d|40|earth_mars_rendezvous_3d/rendezvous_3d_40.h5"
   "earth-mars-flyby-3d|20|earth_mars_flyby_3d/flyby_3d_20.h5"
-  "earth-mars-flyby-3d|40|earth_mars_flyby_3d/flyby_3d_40.h5")
+  "earth-mars-flyby-3d|40|earth_mars_flyby_3d/flyby_3d_40.h5"
+  "earth-mars-earth-rendezvous-3d|20|earth_mars_earth_rendezvous_3d/double_rendezvous_3d_20.h5"
+  "earth-mars-earth-rendezvous-3d|40|earth_mars_earth_rendezvous_3d/double_rendezvous_3d_40.h5")
 
 # The test tag of a committed file: earth_mars_flyby/flyby_16.h5 -> earth_mars_flyby.flyby_16.
 function(ocpaudit_reference_tag out file)
