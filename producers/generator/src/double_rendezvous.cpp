@@ -58,7 +58,7 @@ spherical_extremal_state initial_state(const body& earth, const std::vector<doub
 } // namespace
 
 /// One KINSOL solve of solve_double_rendezvous_at (which restarts it).
-newton_result solve_double_rendezvous_once(const sail3d_spherical& model, double fraction,
+newton_result solve_double_rendezvous_once(const sail3d_spherical& model, const orbit_pair& orbits,
                                            const std::vector<double>& guess, const double_rendezvous_options& options,
                                            bool fixed_nu_earth, const shooting_settings& settings);
 
@@ -115,8 +115,10 @@ double_rendezvous_evaluation evaluate_double_rendezvous(const sail3d_spherical& 
 
     const auto xm = spherical_state_on_orbit(mars, z[dr::nu_mars], y1[1]);
     spherical_extremal_state y2{};
-    if (options.separate_junction) {
-        const auto xm2 = spherical_state_on_orbit(mars, z[dr::nu_mars_depart], y1[1]);
+    if (options.separate_junction || options.junction_offset != 0.0) {
+        const double nu_depart = options.separate_junction ? z[dr::nu_mars_depart]
+                                                           : z[dr::nu_mars] + options.junction_offset;
+        const auto xm2 = spherical_state_on_orbit(mars, nu_depart, y1[1]);
         std::copy(xm2.begin(), xm2.end(), y2.begin());
     } else {
         std::copy(y1.begin(), y1.begin() + 6, y2.begin());
@@ -158,6 +160,9 @@ double_rendezvous_evaluation evaluate_double_rendezvous(const sail3d_spherical& 
         const auto xm2 = state_part(y2);
         r[dr::nu_mars_depart] = dot6(orbit_tangent(mars, xm2), y2.data() + 6);
         r[14] = h1_before;
+    } else if (options.junction_offset != 0.0) {
+        r[12] = dot6(mars_tangent, y1.data() + 6) - dot6(orbit_tangent(mars, state_part(y2)), y2.data() + 6);
+        r[14] = h1_before - h1_after;
     } else {
         double jump[6];
         for (std::size_t i = 0; i < 6; ++i) jump[i] = y1[6 + i] - y2[6 + i];
@@ -172,14 +177,22 @@ newton_result solve_double_rendezvous_at(const sail3d_spherical& model, double f
                                          const std::vector<double>& guess, const double_rendezvous_options& options,
                                          bool fixed_nu_earth, const shooting_settings& settings)
 {
+    return solve_double_rendezvous_on(model, double_rendezvous_orbits(fraction), guess, options, fixed_nu_earth,
+                                      settings);
+}
+
+newton_result solve_double_rendezvous_on(const sail3d_spherical& model, const orbit_pair& orbits,
+                                         const std::vector<double>& guess, const double_rendezvous_options& options,
+                                         bool fixed_nu_earth, const shooting_settings& settings)
+{
     // NOTE: KINSOL's line search stalls on these noisy, ill-conditioned
     // conditions (double_rendezvous_shooting); a fresh solve from the stalled
     // iterate (new Jacobian, new line search) goes on from there. At most
     // restarts more solves, and only while each lowers the residual.
     constexpr int restarts = 4;
-    newton_result best = solve_double_rendezvous_once(model, fraction, guess, options, fixed_nu_earth, settings);
+    newton_result best = solve_double_rendezvous_once(model, orbits, guess, options, fixed_nu_earth, settings);
     for (int k = 0; k < restarts && !best.converged && !best.residual.empty(); ++k) {
-        newton_result next = solve_double_rendezvous_once(model, fraction, best.z, options, fixed_nu_earth, settings);
+        newton_result next = solve_double_rendezvous_once(model, orbits, best.z, options, fixed_nu_earth, settings);
         if (next.residual.empty() || !(next.residual_norm < best.residual_norm)) break;
         next.iterations += best.iterations;
         next.residual_evaluations += best.residual_evaluations;
@@ -188,11 +201,10 @@ newton_result solve_double_rendezvous_at(const sail3d_spherical& model, double f
     return best;
 }
 
-newton_result solve_double_rendezvous_once(const sail3d_spherical& model, double fraction,
+newton_result solve_double_rendezvous_once(const sail3d_spherical& model, const orbit_pair& orbits,
                                            const std::vector<double>& guess, const double_rendezvous_options& options,
                                            bool fixed_nu_earth, const shooting_settings& settings)
 {
-    const orbit_pair orbits = double_rendezvous_orbits(fraction);
     if (!fixed_nu_earth) {
         const residual_function f = [&](const std::vector<double>& z) -> std::optional<std::vector<double>> {
             auto e = evaluate_double_rendezvous(model, orbits, z, options, settings.integration);
@@ -227,6 +239,49 @@ newton_result solve_double_rendezvous_once(const sail3d_spherical& model, double
         if (e.ok) out.residual = std::move(e.residual);
     }
     return out;
+}
+
+namespace {
+
+orbit_pair blend(const orbit_pair& a, const orbit_pair& b, double w)
+{
+    orbit_pair o = a;
+    o.departure.e = (1 - w) * a.departure.e + w * b.departure.e;
+    o.departure.inclination = (1 - w) * a.departure.inclination + w * b.departure.inclination;
+    o.arrival.e = (1 - w) * a.arrival.e + w * b.arrival.e;
+    o.arrival.inclination = (1 - w) * a.arrival.inclination + w * b.arrival.inclination;
+    return o;
+}
+
+} // namespace
+
+newton_result continue_double_rendezvous(const sail3d_spherical& model, const orbit_pair& from, const orbit_pair& to,
+                                         std::vector<double> z, int steps, const double_rendezvous_options& options)
+{
+    const auto shooting = double_rendezvous_shooting();
+    double done = 0.0, dw = 1.0 / steps, w_before = 0.0;
+    std::vector<double> before;
+    newton_result last;
+    last.z = z;
+    last.converged = true;
+    while (done < 1.0 - 1e-12) {
+        const double w = std::min(1.0, done + dw);
+        std::vector<double> guess = z;
+        if (!before.empty())
+            for (std::size_t i = 0; i < z.size(); ++i) guess[i] = z[i] + (w - done) / (done - w_before) * (z[i] - before[i]);
+        auto r = solve_double_rendezvous_on(model, blend(from, to, w), guess, options, false, shooting);
+        if (!r.converged) {
+            if (dw < 1.0 / (64.0 * steps)) return r;
+            dw /= 2.0;
+            continue;
+        }
+        before = z;
+        w_before = done;
+        z = r.z;
+        done = w;
+        last = std::move(r);
+    }
+    return last;
 }
 
 double_rendezvous_seed planar_double_rendezvous_seed(const reference_settings& settings)

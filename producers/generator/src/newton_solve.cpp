@@ -125,7 +125,7 @@ newton_result solve_newton(const residual_function& f, const std::vector<double>
         return result;
     }
 
-    const int solve_flag = KINSol(mem, z.get(), settings.line_search ? KIN_LINESEARCH : KIN_NONE, scale.get(), scale.get());
+    const int solve_flag = KINSol(mem, z.get(), KIN_LINESEARCH, scale.get(), scale.get());
     KINGetNumNonlinSolvIters(mem, &result.iterations);
     result.z = to_vector(z.get(), n);
     result.residual_evaluations = data.evaluations;

@@ -24,6 +24,18 @@ std::vector<orbit_transfer_problem> make_table()
         .arrival_anomaly_name = "nu_mars",
     });
     table.push_back({
+        .id = "mars-earth-rendezvous-3d",
+        .description = "3-D Mars-Earth minimum-time rendezvous, beta = 0.17, Table 9 orbits, free departure and "
+                       "arrival anomalies (the double rendezvous's inbound leg alone, its oracle)",
+        .thesis_reference = "Stevens 2002, chapter IV (the 3-D double rendezvous's inbound leg, 1.39 years there)",
+        .departure = "mars",
+        .arrival = "earth",
+        .terminal = terminal_kind::rendezvous,
+        .planar_seed = "mars-earth-rendezvous",
+        .departure_anomaly_name = "nu_mars",
+        .arrival_anomaly_name = "nu_earth",
+    });
+    table.push_back({
         .id = "earth-mars-flyby-3d",
         .description = "3-D Earth-Mars minimum-time flyby, beta = 0.17, Table 9 orbits, free departure and "
                        "arrival anomalies, arrival velocity free",

@@ -65,6 +65,10 @@ struct double_rendezvous_options {
     double return_offset = 0.0;  ///< delta (rad): 0 is Kepler phasing at Earth
     bool free_return = false;
     bool separate_junction = false;
+    /// sigma (rad, an oracle's homotopy): phase 2 starts at Mars's state at
+    /// nu_M + sigma (a stay of fixed anomaly); the nu_M condition becomes
+    /// lambda(T1-) . dX_M/dnu(nu_M) - lambda(T1+) . dX_M/dnu(nu_M + sigma) = 0.
+    double junction_offset = 0.0;
 
     [[nodiscard]] std::size_t unknowns() const
     {
@@ -112,6 +116,19 @@ struct double_rendezvous_evaluation {
                                                        const std::vector<double>& guess,
                                                        const double_rendezvous_options& options,
                                                        bool fixed_nu_earth, const shooting_settings& settings);
+/// The same on any orbits (the studies: Earth circular, Mars coplanar, ...).
+[[nodiscard]] newton_result solve_double_rendezvous_on(const sail3d_spherical& model, const orbit_pair& orbits,
+                                                       const std::vector<double>& guess,
+                                                       const double_rendezvous_options& options,
+                                                       bool fixed_nu_earth, const shooting_settings& settings);
+
+/// From the solution @p z on @p from to the one on @p to: e and i of each
+/// body blended linearly in @p steps equal steps, a secant predictor from the
+/// two previous solutions, a failed step retried at half the step (down to
+/// 1 / (64 steps)). The last solve (converged or the failure).
+[[nodiscard]] newton_result continue_double_rendezvous(const sail3d_spherical& model, const orbit_pair& from,
+                                                       const orbit_pair& to, std::vector<double> z, int steps,
+                                                       const double_rendezvous_options& options);
 
 /// z of the two planar single-leg extremals (earth-mars-rendezvous,
 /// mars-earth-rendezvous), embedded in 3-D and concatenated, at nu_E =

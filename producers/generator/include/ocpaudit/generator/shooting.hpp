@@ -24,9 +24,6 @@ struct shooting_settings {
     /// integration noise / h ~ 1e-13 / 1e-5 ~ 1e-8, both far below what Newton needs.
     double jacobian_step = 1e-5;
     long max_iterations = 60;
-    /// KINSOL's line-search globalisation (solve_newton only); false is the full
-    /// Newton step, for a continuation whose guess is already in the basin.
-    bool line_search = true;
 };
 
 /// Outcome of the Newton solve (a failure is a value with a message, never thrown).
