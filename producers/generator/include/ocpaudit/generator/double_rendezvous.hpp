@@ -154,12 +154,14 @@ struct double_rendezvous_extremal {
 /// The shooting settings of the double rendezvous: the planar ones but for
 /// the Jacobian step and the acceptance.
 /// NOTE: over 14 to 15 TU and two phases the Earth-arrival conditions carry
-/// about 1e-10 of integration noise (the single-leg planar and 3-D integrations
-/// of one extremal differ by 1e-9 after 7 TU), and the conditions are
-/// ill-conditioned (least singular value of the Jacobian 1e-4): KINSOL's line
-/// search stalls between 1e-12 and 7e-10 (measured), so acceptance is 1e-9.
-/// Central differences of relative step 1e-5 mislead Newton on these
-/// conditions (it stalls at 1e-7 from a 1e-9 guess); 1e-6 converges.
+/// about 1e-10 to 1e-9 of integration noise (the planar and the 3-D
+/// integrations of one single-leg extremal differ by 1e-9 after 7 TU), and on
+/// circular orbits the conditions are ill-conditioned (least singular value of
+/// the Jacobian 1.6e-5 beside the rotation's null direction): KINSOL's line
+/// search stalls between 1e-12 and 9.4e-9 along the circular path (measured),
+/// so acceptance is 1e-8; at Table 9 it converges to 4.4e-13. Central
+/// differences of relative step 1e-5 mislead Newton there (it stalled at
+/// 1.8e-7 from a 1e-9 guess); 1e-6 converges.
 [[nodiscard]] shooting_settings double_rendezvous_shooting();
 
 struct double_rendezvous_settings {
