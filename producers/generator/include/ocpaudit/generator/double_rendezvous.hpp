@@ -22,8 +22,9 @@
 ///  - H(T1-) - H(T1+) = 0 (T1 free, the interior condition independent of time);
 ///  - H(tf) - lambda(tf) . dX_E/dnu(N) dN/dtf = 0 (tf free, the target moving:
 ///    H(tf) + dPhi/dtf = 0 with Phi = lambda(tf) . (x(tf) - X_E(N(tf)))).
-/// Kepler (M = M0 + n t, dM/dnu = n r^2 / h): dN/dnu_E = r(nu_E)^2 / r(N)^2,
-/// dN/dtf = h / r(N)^2, h = sqrt(mu a (1 - e^2)). dX/dnu is orbit_tangent
+/// Kepler (M = M0 + n t, dM/dnu = n r^2 / h): dN/dnu_E = r(nu_E)^2 / r(K)^2,
+/// dN/dtf = h / r(K)^2, h = sqrt(mu a (1 - e^2)), K the Kepler anomaly (N
+/// itself but for the homotopy's offset below). dX/dnu is orbit_tangent
 /// (orbit_transfer_problem.hpp). H is constant on each phase but not zero.
 ///
 /// Homotopy (double_rendezvous_options::return_offset): Earth's return anomaly
