@@ -1,9 +1,11 @@
 #include "batch_run.hpp"
 #include "output_file.hpp"
+#include "progress_meter.hpp"
 
 #include "ocpaudit/audit/audit.hpp"
 #include "ocpaudit/cases/load_case.hpp"
 #include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/reports/mse_table.hpp"
 #include "ocpaudit/reports/renderers.hpp"
 #include "ocpaudit/version.hpp"
 
@@ -70,10 +72,12 @@ struct file_result {
     std::string detail; ///< the failing / inconclusive checks, or the error
     double seconds = 0.0;
     int status = 2;
+    std::optional<audit_document> doc; ///< kept when the batch writes --html or --junit
 };
 
 file_result audit_one(const check_options& o, const std::string& file, const case_definition* the_case,
-                      const audit_settings& settings, const settings_summary& ran_with, solution_reader_process* reader)
+                      const audit_settings& settings, const settings_summary& ran_with, solution_reader_process* reader,
+                      bool keep_document)
 {
     file_result r;
     const auto start = std::chrono::steady_clock::now();
@@ -100,6 +104,7 @@ file_result audit_one(const check_options& o, const std::string& file, const cas
     }
     r.verdict = doc.verdict_name();
     r.jsonl = render("jsonl", doc);
+    if (keep_document) r.doc = std::move(doc);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
 }
@@ -165,6 +170,8 @@ int run_batch(const check_options& o)
         settings = make_settings(o, the_case ? settings_for_case(*the_case) : default_audit_settings());
         problem = make_problem(o.problem, the_case ? &*the_case : nullptr, o.case_file);
         if (!o.jsonl_out.empty()) check_writable("--jsonl", o.jsonl_out);
+        if (!o.html_out.empty()) check_writable("--html", o.html_out);
+        if (!o.junit_out.empty()) check_writable("--junit", o.junit_out);
     } catch (const input_error& e) {
         std::cerr << "ocpaudit: input error: " << e.what() << '\n';
         return 2;
@@ -175,9 +182,8 @@ int run_batch(const check_options& o)
     const std::size_t workers = std::min<std::size_t>(std::max<std::size_t>(files.size(), 1), o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores);
     std::vector<file_result> results(files.size());
     std::atomic<std::size_t> next{0};
-    std::atomic<std::size_t> done{0};
-    const bool progress = ::isatty(STDERR_FILENO) == 1;
-    std::mutex progress_mutex;
+    const bool keep_documents = !o.html_out.empty() || !o.junit_out.empty();
+    progress_meter progress("files audited", files.size());
     const auto work = [&] {
         // NOTE: made by the first file, in the thread that uses it: its reader
         // process is forked from here.
@@ -185,19 +191,15 @@ int run_batch(const check_options& o)
         for (std::size_t i = next++; i < files.size(); i = next++) {
             if (o.reader_process == "reused" && !reader) reader.emplace(read_limits_of(o), problem);
             results[i] = audit_one(o, files[i], the_case ? &*the_case : nullptr, settings, ran_with,
-                                   reader ? &*reader : nullptr);
-            const auto finished = ++done;
-            if (progress) {
-                const std::lock_guard lock(progress_mutex);
-                std::cerr << fmt::format("\rocpaudit: {}/{} files audited", finished, files.size()) << std::flush;
-            }
+                                   reader ? &*reader : nullptr, keep_documents);
+            progress.advance();
         }
     };
     std::vector<std::thread> pool;
     for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
     work();
     for (auto& t : pool) t.join();
-    if (progress) std::cerr << "\r\033[K" << std::flush;
+    progress.finish();
 
     int worst = 0;
     std::size_t counts[4] = {0, 0, 0, 0}; // pass, fail, inconclusive, error
@@ -215,6 +217,21 @@ int run_batch(const check_options& o)
     }
     std::cout << fmt::format("{} file(s): {} pass, {} fail, {} inconclusive, {} error; {} worker(s)\n", files.size(),
                              counts[0], counts[1], counts[2], counts[3], workers);
+    try {
+        if (!o.html_out.empty()) {
+            mse_table table;
+            for (const auto& r : results) table.add(*r.doc, "audited");
+            write_output("--html", o.html_out, render_table("html", table));
+        }
+        if (!o.junit_out.empty()) {
+            std::vector<const audit_document*> docs;
+            for (const auto& r : results) docs.push_back(&*r.doc);
+            write_output("--junit", o.junit_out, render_junit_suites(docs));
+        }
+    } catch (const input_error& e) {
+        std::cerr << "ocpaudit: input error: " << e.what() << '\n';
+        return 2;
+    }
     if (!o.jsonl_out.empty()) {
         // NOTE: written whole through a temporary file once every file is done:
         // the path holds the batch's lines or what it held before.

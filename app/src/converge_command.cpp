@@ -1,4 +1,5 @@
 #include "converge_command.hpp"
+#include "output_file.hpp"
 
 #include "progress_meter.hpp"
 
@@ -105,12 +106,6 @@ void require_same_problem(const audited_file& a, const audited_file& b)
                           fmt::format("parameters {}, as {} (the same problem)", parameters_text(a.parameters), first));
 }
 
-void write_output(const std::string& option, const std::string& path, const std::string& text)
-{
-    std::ofstream out(path);
-    out << text;
-    if (!out) throw_input_error(fmt::format("{} {}", option, path), "a file that cannot be written", "a writable path");
-}
 
 } // namespace
 

@@ -1,4 +1,5 @@
 #include "report_command.hpp"
+#include "output_file.hpp"
 
 #include "progress_meter.hpp"
 
@@ -58,12 +59,6 @@ input_item classify(const std::string& path, const std::string& case_file, const
     return item;
 }
 
-void write_output(const std::string& option, const std::string& path, const std::string& text)
-{
-    std::ofstream out(path);
-    out << text;
-    if (!out) throw_input_error(fmt::format("{} {}", option, path), "a file that cannot be written", "a writable path");
-}
 
 } // namespace
 

@@ -1,7 +1,7 @@
 // The "junit" format: JUnit XML (the Jenkins/Ant schema, tests/reports/junit.xsd
 // holds the subset written here), from the document alone, so a CI shows an
 // audit among its test results:
-//   <testsuites> with one <testsuite name="ocpaudit <input>">, one <testcase>
+//   <testsuites> with one <testsuite name="ocpaudit <input>"> per audited file (a batch has several), one <testcase>
 //   per check (classname "ocpaudit.<check family>", the name before the first ':'),
 //   in the document's order;
 //   fail: <failure message="value V, threshold T UNIT, at WHERE" type="fail"> with
@@ -25,6 +25,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ocpaudit {
 
@@ -46,16 +47,24 @@ std::string failure_message(const check_result& c)
 
 } // namespace
 
-std::string render_junit(const audit_document& doc)
+namespace {
+
+/// One <testsuite> element of @p doc and its counts.
+struct junit_suite {
+    std::string xml;
+    std::size_t tests = 0, failures = 0, errors = 0, skipped = 0;
+};
+
+junit_suite suite_of(const audit_document& doc)
 {
+    junit_suite out;
     const std::string suite = "ocpaudit " + doc.provenance.input_file;
-    std::size_t failures = 0, skipped = 0;
     for (const auto& c : doc.checks) {
-        if (c.status == check_status::fail) ++failures;
-        if (c.status == check_status::inconclusive || c.status == check_status::skipped) ++skipped;
+        if (c.status == check_status::fail) ++out.failures;
+        if (c.status == check_status::inconclusive || c.status == check_status::skipped) ++out.skipped;
     }
-    const std::size_t errors = doc.error ? 1 : 0;
-    const std::size_t tests = doc.checks.size() + errors;
+    out.errors = doc.error ? 1 : 0;
+    out.tests = doc.checks.size() + out.errors;
 
     std::string cases;
     if (doc.error)
@@ -86,16 +95,41 @@ std::string render_junit(const audit_document& doc)
         doc.interpolant, doc.provenance.ocpaudit_version, doc.provenance.input_file,
         doc.provenance.input_sha256.empty() ? "not read" : doc.provenance.input_sha256,
         doc.provenance.case_file.empty() ? "none" : doc.provenance.case_file);
+    out.xml = fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"{}\" "
+                          "time=\"0\">\n"
+                          "{}"
+                          "    <system-out>{}</system-out>\n"
+                          "  </testsuite>\n",
+                          xml_escaped(suite), out.tests, out.failures, out.errors, out.skipped, cases,
+                          xml_escaped(out_text));
+    return out;
+}
+
+} // namespace
+
+std::string render_junit(const audit_document& doc)
+{
+    return render_junit_suites({&doc});
+}
+
+std::string render_junit_suites(const std::vector<const audit_document*>& docs)
+{
+    std::size_t tests = 0, failures = 0, errors = 0, skipped = 0;
+    std::string suites;
+    for (const audit_document* doc : docs) {
+        const junit_suite s = suite_of(*doc);
+        tests += s.tests;
+        failures += s.failures;
+        errors += s.errors;
+        skipped += s.skipped;
+        suites += s.xml;
+    }
     return fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                       "<testsuites name=\"ocpaudit\" tests=\"{0}\" failures=\"{1}\" errors=\"{2}\" skipped=\"{3}\" "
+                       "<testsuites name=\"ocpaudit\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"{}\" "
                        "time=\"0\">\n"
-                       "  <testsuite name=\"{4}\" tests=\"{0}\" failures=\"{1}\" errors=\"{2}\" skipped=\"{3}\" "
-                       "time=\"0\">\n"
-                       "{5}"
-                       "    <system-out>{6}</system-out>\n"
-                       "  </testsuite>\n"
+                       "{}"
                        "</testsuites>\n",
-                       tests, failures, errors, skipped, xml_escaped(suite), cases, xml_escaped(out_text));
+                       tests, failures, errors, skipped, suites);
 }
 
 } // namespace ocpaudit

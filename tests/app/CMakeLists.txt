@@ -27,8 +27,9 @@ gtest_discover_tests(test_cli_formats PROPERTIES TIMEOUT 120 LABELS formats)
 
 add_executable(test_cli_batch test_cli_batch.cpp)
 target_link_libraries(test_cli_batch PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+# NOTE: OCPAUDIT_XMLLINT is found by tests/reports (configured before app).
 target_compile_definitions(test_cli_batch PRIVATE OCPAUDIT_EXE="$<TARGET_FILE:ocpaudit>"
-  OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCPAUDIT_XMLLINT="${OCPAUDIT_XMLLINT}")
 add_dependencies(test_cli_batch ocpaudit)
 gtest_discover_tests(test_cli_batch PROPERTIES TIMEOUT 120)
 

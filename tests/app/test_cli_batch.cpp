@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -169,6 +172,37 @@ TEST_F(batch, shards_split_a_list_without_overlap_or_gap)
         EXPECT_EQ(e.status, 2) << bad;
         EXPECT_NE(e.err.find("--shard: found '" + std::string(bad) + "', expected K/N"), std::string::npos) << e.err;
     }
+}
+
+// A batch's --html is the page `ocpaudit report` makes of the same files, and
+// its --junit one <testsuite> per file under one <testsuites>, valid against the
+// JUnit schema (tests/reports/junit.xsd), the bad file's suite an <error>.
+TEST_F(batch, html_and_junit_of_the_whole_batch)
+{
+    const auto bad = m_dir / "bad.h5";
+    std::ofstream(bad) << "not a solution";
+    const std::vector<std::string> files{source(flyby16), bad.string(), source(cycler)};
+    std::string args;
+    for (const auto& f : files) args += "'" + f + "' ";
+    const auto html = m_dir / "batch.html", junit = m_dir / "batch.xml", report_html = m_dir / "report.html";
+    const auto r = run("check " + args + "--html '" + html.string() + "' --junit '" + junit.string() + "'");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_LE(run("report " + args + "--html '" + report_html.string() + "'").status, 2);
+    EXPECT_EQ(slurp(html), slurp(report_html)) << "the batch page is the report page of the same files";
+
+    const std::string xml = slurp(junit);
+    std::size_t suites = 0;
+    for (auto at = xml.find("<testsuite "); at != std::string::npos; at = xml.find("<testsuite ", at + 1)) ++suites;
+    EXPECT_EQ(suites, files.size());
+    for (const auto& f : files) EXPECT_NE(xml.find("name=\"ocpaudit " + f + "\""), std::string::npos) << f;
+    EXPECT_NE(xml.find("<error type=\"input_error\""), std::string::npos);
+    EXPECT_NE(xml.find("<failure type=\"fail\""), std::string::npos) << "the cycler reference fails its audit";
+    const std::string xmllint = OCPAUDIT_XMLLINT;
+    if (xmllint.empty()) GTEST_SKIP() << "no xmllint (Debian libxml2-utils): the schema check is skipped";
+    const std::string validate = "'" + xmllint + "' --noout --schema '" + source("tests/reports/junit.xsd") + "' '" +
+                                 junit.string() + "' 2>'" + (m_dir / "xmllint.txt").string() + "'";
+    const int raw = std::system(validate.c_str());
+    EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << slurp(m_dir / "xmllint.txt");
 }
 
 TEST_F(batch, a_bad_batch_is_an_input_error_that_says_what_to_give)

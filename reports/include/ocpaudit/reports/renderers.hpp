@@ -43,4 +43,9 @@ struct renderer {
 /// find_renderer(@p format).render(@p document).
 [[nodiscard]] std::string render(std::string_view format, const audit_document& document);
 
+/// JUnit XML of several audits, one <testsuite> each in the order given, under
+/// one <testsuites> with the totals (the "junit" format of one document is the
+/// same with one suite): a batch's --junit.
+[[nodiscard]] std::string render_junit_suites(const std::vector<const audit_document*>& documents);
+
 } // namespace ocpaudit
