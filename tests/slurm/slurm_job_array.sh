@@ -130,6 +130,25 @@ verdicts = [json.loads(l)["verdict"] for l in whole]
 assert verdicts.count("error") == 1 and "pass" in verdicts and "fail" in verdicts, verdicts
 print(f"{len(whole)} reports from {n} array tasks, equal to the one-machine batch's: {verdicts}")
 PY
+# The shards merged into one report by `ocpaudit report` (issue 21, item 4): the same
+# table as the one-machine batch's reports give, every file once.
+"$ocpaudit" report "$d"/shards/shard_*_of_${shards}.jsonl --csv "$d/merged.csv" > /dev/null || true
+"$ocpaudit" report "$d/whole.jsonl" --csv "$d/whole.csv" > /dev/null || true
+# NOTE: every column but where each row was read from (source, duplicates).
+python3 - "$d" <<'PY'
+import csv, pathlib, sys
+d = pathlib.Path(sys.argv[1])
+def table(name):
+    rows = list(csv.DictReader(open(d / name, newline="")))
+    return [{k: v for k, v in r.items() if k not in ("source", "duplicates")} for r in rows]
+# NOTE: a table lists files in the order first seen, which is shard order for the
+# merge: compared as sets of rows (each row is one file x phase x integrator x interpolant).
+key = lambda r: (r["file"], r["phase"], r["integrator"], r["interpolant"])
+merged, whole = sorted(table("merged.csv"), key=key), sorted(table("whole.csv"), key=key)
+assert merged == whole, "the merged shards' table differs from the one-machine batch's"
+files = {r["file"] for r in merged}
+print(f"ocpaudit report of the shards: the one-machine batch's table, {len(merged)} rows, {len(files)} distinct files")
+PY
 # NOTE: shard K holds positions K-1 and K+3 (and K+7): the failing cycler
 # (position 1) is in shard 2, which exits 1; the bad file (position 6) in shard 3,
 # which exits 2; shards 1 and 4 pass (0).
