@@ -1,5 +1,6 @@
 add_library(ocpaudit_propagator
   src/barycentric_lagrange.cpp
+  src/time_budget.cpp
   src/phase_polynomial.cpp
   src/interpolant_factory.cpp
   src/lagrange_interpolant.cpp

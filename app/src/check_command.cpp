@@ -92,6 +92,7 @@ audit_settings make_settings(const check_options& o, audit_settings base)
     s.full_matrix = o.full_matrix;
     s.reconstruct_costates = o.reconstruct_costates;
     s.samples_per_interval = o.samples_per_interval;
+    s.time_budget_seconds = o.time_budget;
     for (const auto& item : o.thresholds) {
         const auto eq = item.find('=');
         if (eq == std::string::npos)
@@ -174,6 +175,10 @@ void add_audit_options(CLI::App& c, check_options& o)
     c.add_option("--max-step", o.max_step, "Largest step, TU (0: no limit).")->capture_default_str()->check(CLI::NonNegativeNumber);
     c.add_flag("--step-over-nodes", o.step_over_nodes,
                "Let the integrators step past node times and interpolate (default: stop at every node).");
+    c.add_option("--time-budget", o.time_budget,
+                 "Seconds of wall clock for one file's audit (default 300); once spent, the propagations stop and the "
+                 "audit is inconclusive (check time_budget). 0: no budget.")
+        ->check(CLI::NonNegativeNumber);
     c.add_option("--samples", o.samples_per_interval, "Points checked inside each node interval for control bounds.")
         ->capture_default_str()
         ->check(CLI::Range(0, 10000));

@@ -44,6 +44,7 @@ struct check_options {
     bool full_matrix = false;
     bool reconstruct_costates = false;
     int samples_per_interval = 16;
+    double time_budget = 300.0; ///< --time-budget S: the audit's wall clock (audit_settings::time_budget_seconds)
     double read_timeout = 20.0;
     /// NOTE: a phase's global Lagrange interpolant costs O(N) per evaluation and
     /// O(N^2) to set up, so a file of 10^6 nodes would not hang the reader but the

@@ -6,9 +6,13 @@
 #include "ocpaudit/checks/audit.hpp"
 #include "ocpaudit/core/node_sets.hpp"
 #include "ocpaudit/mission/mission_audit.hpp"
+#include "ocpaudit/propagator/time_budget.hpp"
+
+#include <fmt/format.h>
 
 #include <Eigen/Core>
 
+#include <chrono>
 #include <optional>
 #include <utility>
 
@@ -95,9 +99,33 @@ audit_settings settings_for_case(const case_definition& the_case, audit_settings
     return base;
 }
 
+namespace {
+
+/// An audit whose time budget ran out: every check it made is inconclusive,
+/// whatever it found (a propagation cut short proves nothing, and a node check
+/// is not reported apart from the rest), and the check time_budget says why.
+void budget_spent(std::vector<check_result>& checks, double budget, double elapsed)
+{
+    for (auto& c : checks) {
+        if (c.status == check_status::skipped) continue;
+        c.detail = fmt::format("not judged: the audit's time budget ran out ({} would have been {}); {}", c.name,
+                               to_string(c.status), c.detail);
+        c.status = check_status::inconclusive;
+    }
+    checks.insert(checks.begin(),
+                  {"time_budget", check_status::inconclusive, elapsed, budget, "s", "the audit",
+                   fmt::format("the propagations were stopped when the audit had run {:.3g} s of its {:g} s budget "
+                               "(--time-budget); every check is inconclusive",
+                               elapsed, budget)});
+}
+
+} // namespace
+
 audit_document audit(const solution& sol, const model& m, const case_definition* the_case,
                      const audit_settings& settings)
 {
+    const auto start = std::chrono::steady_clock::now();
+    const time_budget_scope budget(settings.time_budget_seconds);
     audit_report report = run_audit(sol, m, settings);
     std::vector<check_result> checks = std::move(report.checks);
     // NOTE: the mission audit reconstructs each phase's controls with the
@@ -137,6 +165,9 @@ audit_document audit(const solution& sol, const model& m, const case_definition*
     if (mission) doc.mission = section_of(*mission);
     if (settings.collect_plot_data)
         doc.plots = detail::collect_plot_data(checked, m, report, settings.integrators.front());
+    if (budget.ran_out())
+        budget_spent(checks, settings.time_budget_seconds,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     doc.verdict = overall_verdict(checks);
     doc.checks = std::move(checks);
     return doc;

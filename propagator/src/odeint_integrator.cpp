@@ -1,5 +1,7 @@
 #include "odeint_integrator.hpp"
 
+#include "ocpaudit/propagator/time_budget.hpp"
+
 #include "integration_support.hpp"
 
 #include <boost/numeric/odeint.hpp>
@@ -53,6 +55,10 @@ double first_step(const integrator_settings& s, std::span<const double> times)
     return dt;
 }
 
+/// NOTE: the time budget is looked at every 1024 steps (a clock read costs about
+/// as much as a right-hand side), and at every output time.
+constexpr long budget_check_mask = 1023;
+
 /// Steps a controlled stepper to every output time, never over one: the step
 /// before an output is shortened to land on it exactly.
 template <class Controlled>
@@ -64,7 +70,15 @@ void run_node_to_node(Controlled& stepper, system_adapter sys, const integrator_
     for (std::size_t i = 1; i < times.size(); ++i) {
         const double t_end = times[i];
         long steps_here = 0;
+        if (time_budget_ran_out()) {
+            fail(result, i, fmt::format("odeint {}: {} at t = {:.17g}", name, time_budget_message(), t));
+            return;
+        }
         while (t < t_end) {
+            if ((steps_here & budget_check_mask) == budget_check_mask && time_budget_ran_out()) {
+                fail(result, i, fmt::format("odeint {}: {} at t = {:.17g}", name, time_budget_message(), t));
+                return;
+            }
             if (steps_here >= max_steps_per_interval) {
                 fail(result, i, fmt::format("odeint {}: more than {} steps before output {} at t = {:.17g}", name,
                                             max_steps_per_interval, i, t));
@@ -120,6 +134,11 @@ void run_dense(Dense& stepper, system_adapter sys, const integrator_settings& s,
             steps_here = 0;
         }
         if (i == times.size()) break;
+        if ((steps_here & budget_check_mask) == 0 && time_budget_ran_out()) {
+            fail(result, i, fmt::format("odeint {}: {} at t = {:.17g}", name, time_budget_message(),
+                                        stepper.current_time()));
+            return;
+        }
         if (steps_here >= max_steps_per_interval) {
             fail(result, i, fmt::format("odeint {}: more than {} steps before output {} at t = {:.17g}", name,
                                         max_steps_per_interval, i, stepper.current_time()));

@@ -2,6 +2,7 @@
 // RAII owners of the SUNDIALS C handles and the rhs trampoline shared by the
 // CVODE and ARKODE integrators.
 
+#include "ocpaudit/propagator/time_budget.hpp"
 #include "integration_support.hpp"
 
 #include <nvector/nvector_serial.h>
@@ -99,6 +100,10 @@ void step_to_outputs(const char* family, const char* stop_name, integration_resu
     const std::span<const double> y_view(N_VGetArrayPointer(y), static_cast<std::size_t>(data.n));
     realtype t = times[0];
     for (std::size_t i = 1; i < times.size(); ++i) {
+        if (time_budget_ran_out()) {
+            fail(result, i, fmt::format("{}: {} at t = {:.17g}", family, time_budget_message(), t));
+            return;
+        }
         if (node_to_node) {
             if (const int flag = set_stop(times[i]); flag < 0) {
                 fail(result, i, fmt::format("{}: {} failed with flag {} ({})", family, stop_name, flag, data.last_error));

@@ -3,6 +3,7 @@
 
 #include "cli_support.hpp"
 
+#include "ocpaudit/core/lgl.hpp"
 #include "ocpaudit/importers/solution_reader.hpp"
 #include "ocpaudit/importers/solution_writer.hpp"
 
@@ -11,6 +12,8 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 #include <filesystem>
@@ -281,6 +284,63 @@ TEST_F(cli, reports_are_written_whole_through_a_temporary_file_left_nowhere)
     names.clear();
     for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
     EXPECT_EQ(names.size(), 3u) << "the converted file and the two reports, no temporary";
+}
+
+} // namespace
+
+namespace {
+
+// Issue 22, item 4: a valid file whose dynamics make every integrator grind (an
+// eccentric orbit of radius 1e-3 DU: 14 000 revolutions in the phase, each
+// integrator up to its step caps, seconds of work) stops at --time-budget, and
+// the audit says so: every check inconclusive, the check time_budget first.
+TEST_F(cli, a_file_that_grinds_the_integrators_stops_at_the_time_budget_as_inconclusive)
+{
+    ocpaudit::solution sol;
+    sol.model = "sail2d-polar";
+    sol.cost = ocpaudit::cost_kind::mayer;
+    sol.parameters = {{"beta", 0.0}, {"mu", 1.0}};
+    ocpaudit::phase ph;
+    constexpr int n = 16;
+    constexpr double a = 1e-3;
+    ph.time = ocpaudit::lgl_times(n, 0.0, 2.85);
+    ph.states.resize(n, 4);
+    const double v = 1.0 / std::sqrt(a);
+    for (int i = 0; i < n; ++i) ph.states.row(i) << a, ph.time(i) * v / a, 0.3 * v, v;
+    ph.controls = Eigen::MatrixXd::Constant(n, 1, 0.3);
+    sol.phases.push_back(ph);
+    const auto file = m_dir / "grind.h5";
+    ocpaudit::write_solution(file.string(), sol);
+
+    const auto json = m_dir / "grind.json";
+    const auto start = std::chrono::steady_clock::now();
+    const auto r = run("check '" + file.string() + "' --time-budget 0.3 --json '" + json.string() + "'");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.status, 1) << r.err;
+    const auto j = nlohmann::json::parse(slurp(json));
+    EXPECT_EQ(j.at("verdict"), "inconclusive");
+    const auto& checks = j.at("checks");
+    ASSERT_FALSE(checks.empty());
+    EXPECT_EQ(checks.front().at("name"), "time_budget");
+    EXPECT_EQ(checks.front().at("threshold"), 0.3);
+    for (const auto& c : checks) {
+        const auto status = c.at("status").get<std::string>();
+        EXPECT_TRUE(status == "inconclusive" || status == "skipped") << c.at("name") << ": " << status;
+    }
+    // NOTE: the integrators look at the clock every 1024 steps and at every
+    // output; SUNDIALS's worst interval is its 100 000-step cap (about 0.2 s
+    // here). 10 s leaves room for process start, the read and a loaded machine,
+    // and is far below the unbounded audit this file would otherwise get.
+    EXPECT_LT(seconds, 10.0);
+    bool stopped = false;
+    for (const auto& p : j.at("propagations"))
+        stopped = stopped || p.at("message").get<std::string>().find("time budget of 0.3 s ran out") != std::string::npos;
+    EXPECT_TRUE(stopped);
+}
+
+TEST_F(cli, a_negative_time_budget_is_a_usage_error)
+{
+    EXPECT_EQ(run("check '" + source(flyby16) + "' --time-budget -1").status, 2);
 }
 
 } // namespace

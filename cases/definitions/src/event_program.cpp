@@ -35,6 +35,13 @@ bool is_identifier(const std::string& s)
     return true;
 }
 
+/// NOTE: the longest expression of the repository's cases has 253 characters.
+/// muparser's byte code grows with the text, and each expression is evaluated
+/// once per variable for its gradient, so a case of megabyte expressions would
+/// cost the audit seconds for nothing a mission needs: 4096 characters is 16
+/// times the longest in use.
+constexpr std::size_t max_expression_chars = 4096;
+
 } // namespace
 
 event_program::event_program(event_variables variables, event_functions functions,
@@ -57,6 +64,9 @@ event_program::event_program(event_variables variables, event_functions function
                 ? fmt::format("an expression over {}", fmt::join(names, ", "))
                 : fmt::format("an expression over {} calling {}", fmt::join(names, ", "),
                               fmt::join(p.functions.names(), ", "));
+        if (c.expression.size() > max_expression_chars)
+            throw_input_error(where, fmt::format("an expression of {} characters", c.expression.size()),
+                              fmt::format("at most {} characters", max_expression_chars));
         auto parser = std::make_unique<mu::Parser>();
         try {
             for (std::size_t k = 0; k < n; ++k) parser->DefineVar(names[k], &p.slots[k]);

@@ -132,6 +132,8 @@ std::vector<malformed> malformed_cases()
          {"/events/constraints/0/expression (constraint 'r_f')", "unknown variable 'r_ff' at position 4"}},
         {"two_values", replaced(good, R"("expression": "r_f")", R"("expression": "r_f, u_f")"),
          {"/events/constraints/0/expression", "2 comma-separated values", "expected a single value"}},
+        {"long_expression", replaced(good, R"("expression": "r_f")", "\"expression\": \"r_f" + std::string(2100, ' ') + "+ 0 * r_f" + std::string(2100, ' ') + "\""),
+         {"/events/constraints/0/expression (constraint 'r_f'): found an expression of 4212 characters, expected at most 4096 characters"}},
         {"empty_expression", replaced(good, R"("expression": "r_f")", R"("expression": "")"),
          {"/events/constraints/0/expression", "muparser"}},
         {"bad_bound", replaced(good, R"("upper": "a_mars")", R"("upper": "a_venus")"),

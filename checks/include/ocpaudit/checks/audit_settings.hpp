@@ -86,6 +86,12 @@ struct audit_settings {
     /// paths for a renderer that draws them (the HTML report). Off by default, so
     /// the default audit does not pay for the extra propagations.
     bool collect_plot_data = false;
+    /// Wall clock for the whole audit (`--time-budget`, propagator/time_budget.hpp);
+    /// once spent, the propagations stop and the audit is inconclusive. NOTE: 300 s
+    /// is 50 times the longest audit of the repository's files (a 5000-node phase,
+    /// 6 s); a valid file whose dynamics make every integrator grind to its step
+    /// caps could otherwise take hours. 0: no budget.
+    double time_budget_seconds = 300.0;
     audit_thresholds thresholds;
 };
 
