@@ -105,7 +105,7 @@ const std::vector<check_definition>& registered_checks()
         for (const auto* part : {&mission_check_definitions(), &case_check_definitions()})
             out.insert(out.end(), part->begin(), part->end());
         // NOTE: made by audit() itself (audit/src/audit.cpp), only when spent.
-        out.push_back(produced_elsewhere("time_budget", "s", std::nullopt,
+        out.push_back(produced_elsewhere("time_budget", "s", audit_settings{}.time_budget_seconds,
                                          "the audit's wall clock against --time-budget (300 s): when spent, the "
                                          "propagations stop and every check is inconclusive"));
         return out;
