@@ -1,6 +1,7 @@
 #include "plot_collection.hpp"
 
 #include "ocpaudit/checks/checks.hpp"
+#include "ocpaudit/propagator/interpolant.hpp"
 #include "ocpaudit/propagator/propagate.hpp"
 
 #include <algorithm>
@@ -65,6 +66,7 @@ plot_section collect_plot_data(const solution& checked, const model& m, const au
     const auto& caps = m.capabilities();
     plot_section out;
     out.control_names = m.control_names();
+    out.costate_names = m.costate_names();
     out.state_units = caps.state_units;
     out.control_units = caps.control_units;
     out.control_lower.resize(static_cast<std::size_t>(m.nu()));
@@ -101,6 +103,16 @@ plot_section collect_plot_data(const solution& checked, const model& m, const au
                 }
             }
             pp.hamiltonian_scale = hamiltonian_scale(ph, m, F);
+            pp.costates = rows_of(*ph.costates);
+            // NOTE: the polynomial the steering interpolant reads (per interval
+            // of the phase's representation), between the nodes.
+            const phase_polynomial lambda(ph, *ph.costates);
+            pp.costate_times = sample_times(ph);
+            std::vector<double> row(static_cast<std::size_t>(ph.costates->cols()));
+            for (const double t : pp.costate_times) {
+                lambda.evaluate(t, row);
+                pp.costate_curve.push_back(row);
+            }
             for (const auto& s : second)
                 pp.second_order.push_back(s.interior ? s.smallest / std::max(largest, std::numeric_limits<double>::min())
                                                      : std::nan(""));

@@ -234,6 +234,42 @@ std::vector<chart> control_charts(const plot_section& plots)
     return out;
 }
 
+/// The costates the checks read (thesis Fig. 49): points at the nodes, lines
+/// through the phase's polynomial of them between the nodes (what the steering
+/// interpolant feeds the law), one colour per costate; none without costates.
+std::vector<chart> costate_charts(const plot_section& plots)
+{
+    chart c{"costates", "Costates: the nodes and the polynomial the steering law reads",
+            "points: the costates at the nodes (the file's or the reconstructed ones); lines: their polynomial between "
+            "the nodes, per phase; dashed: knots"};
+    json nodes = json::array(), curve = json::array();
+    for (const auto& ph : plots.phases) {
+        for (std::size_t n = 0; n < ph.costates.size(); ++n)
+            for (std::size_t k = 0; k < ph.costates[n].size() && k < plots.costate_names.size(); ++k)
+                if (finite(ph.costates[n][k]))
+                    nodes.push_back({{"t", ph.time[n]}, {"v", ph.costates[n][k]}, {"p", ph.phase},
+                                     {"k", plots.costate_names[k]}});
+        for (std::size_t n = 0; n < ph.costate_curve.size(); ++n)
+            for (std::size_t k = 0; k < ph.costate_curve[n].size() && k < plots.costate_names.size(); ++k)
+                if (finite(ph.costate_curve[n][k]))
+                    curve.push_back({{"t", ph.costate_times[n]}, {"v", ph.costate_curve[n][k]},
+                                     {"s", fmt::format("{}:{}", ph.phase, plots.costate_names[k])},
+                                     {"k", plots.costate_names[k]}});
+    }
+    if (nodes.empty()) return {};
+    const json color{{"field", "k"}, {"type", "nominal"}, {"title", "costate"}};
+    c.layer(std::move(curve), {{"type", "line"}, {"strokeWidth", 1}},
+            {{"x", time_axis()}, {"y", value_axis("lambda")}, {"color", color},
+             {"detail", {{"field", "s"}, {"type", "nominal"}}}});
+    c.layer(std::move(nodes), {{"type", "point"}, {"filled", true}, {"size", 16}},
+            {{"x", time_axis()}, {"y", {{"field", "v"}, {"type", "quantitative"}}}, {"color", color},
+             {"tooltip", json::array({{{"field", "k"}, {"type", "nominal"}},
+                                      {{"field", "t"}, {"type", "quantitative"}, {"format", ".6g"}},
+                                      {{"field", "v"}, {"type", "quantitative"}, {"format", ".12g"}}})}});
+    add_knots(c, plots);
+    return {std::move(c)};
+}
+
 std::vector<chart> optimality_charts(const audit_document& doc, const plot_section& plots)
 {
     std::vector<chart> out;
@@ -571,6 +607,7 @@ std::string render_html(const audit_document& doc)
         for (auto& c : state_charts(doc, *doc.plots)) charts.push_back(std::move(c));
         for (auto& c : control_charts(*doc.plots)) charts.push_back(std::move(c));
         for (auto& c : optimality_charts(doc, *doc.plots)) charts.push_back(std::move(c));
+        for (auto& c : costate_charts(*doc.plots)) charts.push_back(std::move(c));
         for (auto& c : trajectory_charts(*doc.plots)) charts.push_back(std::move(c));
     }
     std::string out = detail::html_page_begin(fmt::format("ocpaudit {}: {}", doc.verdict_name(), doc.provenance.input_file));

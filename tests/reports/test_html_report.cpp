@@ -144,8 +144,8 @@ TEST_F(html_report, single_phase_flyby_renders_every_chart)
     const auto f = audit_and_open(source("cases/earth_mars_flyby/flyby_16.h5") + " --case "
                                       + source("cases/earth_mars_flyby/case.json"),
                                   "flyby_16");
-    // 4 states x (states, errors), 1 control, H, d2H/du2, the ecliptic plane.
-    EXPECT_EQ(f.charts, 4u * 2 + 1 + 2 + 1);
+    // 4 states x (states, errors), 1 control, H, d2H/du2, the costates, the ecliptic plane.
+    EXPECT_EQ(f.charts, 4u * 2 + 1 + 2 + 1 + 1);
 }
 
 TEST_F(html_report, multi_phase_cycler_renders_every_chart_with_its_knots)

@@ -38,6 +38,12 @@ struct plot_phase {
     /// file's or the reconstructed ones); empty when the phase has none.
     std::string costates_source = "none";
     plot_matrix steering_controls;    ///< model::optimal_control at each node's state and costates
+    plot_matrix costates;             ///< those costates at the nodes (thesis Fig. 49); empty without
+    /// The phase's polynomial of those costates (the one the steering
+    /// interpolant reads) at costate_times: the node times merged with a
+    /// uniform grid, as a path's; empty without costates.
+    std::vector<double> costate_times;
+    plot_matrix costate_curve;
     std::vector<double> hamiltonian;  ///< H = F + lambda . f at each node
     double hamiltonian_scale = std::numeric_limits<double>::quiet_NaN(); ///< checks' hamiltonian_scale()
     /// d2H/du2's smallest eigenvalue as second_order judges it (checks.hpp
@@ -58,6 +64,7 @@ struct plot_knot {
 
 struct plot_section {
     std::vector<std::string> control_names;
+    std::vector<std::string> costate_names;
     std::vector<std::string> state_units;
     std::vector<std::string> control_units;
     std::vector<double> control_lower;
