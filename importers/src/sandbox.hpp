@@ -13,7 +13,7 @@ namespace ocpaudit::detail {
 
 struct sandbox_limits {
     double timeout_seconds = 20.0;                    ///< wall clock, then SIGKILL
-    std::size_t memory_bytes = std::size_t{2} << 30;  ///< RLIMIT_AS of the child
+    std::size_t memory_bytes = std::size_t{2} << 30;  ///< RLIMIT_AS of the child, above its address space at fork
     std::size_t max_result_bytes = std::size_t{2} << 30; ///< a longer result is refused
 };
 

@@ -53,6 +53,22 @@ void restore_default_signals()
         ::sigaction(sig, &dfl, nullptr);
 }
 
+/// This process's address space in bytes (/proc/self/statm, its first field in
+/// pages), read without allocating: it runs in a freshly forked child. 0 when
+/// it cannot be read.
+rlim_t address_space_bytes()
+{
+    const int fd = ::open("/proc/self/statm", O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return 0;
+    std::array<char, 64> text{};
+    const ssize_t n = ::read(fd, text.data(), text.size() - 1);
+    ::close(fd);
+    rlim_t pages = 0;
+    for (ssize_t i = 0; i < n && text[static_cast<std::size_t>(i)] >= '0' && text[static_cast<std::size_t>(i)] <= '9'; ++i)
+        pages = 10 * pages + static_cast<rlim_t>(text[static_cast<std::size_t>(i)] - '0');
+    return pages * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+}
+
 bool is_socket(int fd)
 {
     struct stat st {};
@@ -141,7 +157,21 @@ void prepare_child(int keep_fd, const sandbox_limits& limits)
     restore_default_signals();
     set_limit(RLIMIT_CORE, 0, 0);
     set_limit(RLIMIT_FSIZE, 0, 0);
-    set_limit(RLIMIT_AS, limits.memory_bytes, limits.memory_bytes);
+    // NOTE: RLIMIT_AS is memory_bytes above the address space the child has at
+    // fork, not memory_bytes in all. An absolute limit measured the parent too:
+    // its mappings (a batch's worker threads' stacks, its audits' heaps) are the
+    // child's, so the child's own budget shrank as the parent grew; and under
+    // AddressSanitizer, which reserves terabytes of shadow memory at start-up,
+    // no absolute limit of a few GiB leaves the child room to run at all. What
+    // the child maps beyond the fork is what the limit bounds, as before. (Under
+    // ASan only its large allocations are new mappings; its small ones come from
+    // a region reserved at start-up, which no RLIMIT_AS sees. And a refused
+    // operator new ends the child with ASan's report, not std::bad_alloc: it is
+    // stopped all the same, as "exited with status 1 without a complete result".)
+    const rlim_t at_fork = address_space_bytes();
+    const rlim_t budget = static_cast<rlim_t>(limits.memory_bytes);
+    const rlim_t limit = at_fork > RLIM_INFINITY - 1 - budget ? RLIM_INFINITY - 1 : at_fork + budget;
+    set_limit(RLIMIT_AS, limit, limit);
 }
 
 void limit_cpu_from_now(double seconds, cpu_hard_limit hard_limit)

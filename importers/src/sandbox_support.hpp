@@ -75,7 +75,8 @@ bool send_framed(int fd, child_result::kind status, const char* data, std::size_
 
 /// In a freshly forked child: stdout to /dev/null (a report may be going to the
 /// parent's), every descriptor but stdio and @p keep_fd closed, default signal
-/// dispositions, and RLIMIT_CORE = RLIMIT_FSIZE = 0, RLIMIT_AS = memory_bytes.
+/// dispositions, and RLIMIT_CORE = RLIMIT_FSIZE = 0, RLIMIT_AS = memory_bytes
+/// above the child's address space at this call.
 /// RLIMIT_CPU is the caller's: one piece of work or one request at a time.
 /// @throws std::system_error when a limit cannot be set.
 void prepare_child(int keep_fd, const sandbox_limits& limits);

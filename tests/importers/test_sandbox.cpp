@@ -13,11 +13,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <new>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -78,18 +84,40 @@ TEST(sandbox, kills_a_child_that_hangs)
     EXPECT_EQ(result.payload, "did not finish within 0.5 s");
 }
 
+/// Allocates and touches @p bytes, as a std::vector<char> would, but through
+/// malloc: std::bad_alloc when the allocation is refused.
+/// NOTE: under AddressSanitizer a throwing operator new never throws: ASan
+/// reports "out of memory" and ends the process. malloc returns null under
+/// ASAN_OPTIONS=allocator_may_return_null=1 (tools/sanitize.sh), so the limit
+/// itself is tested the same way with and without ASan.
+char allocate_and_touch(std::size_t bytes)
+{
+    auto* p = static_cast<char*>(std::malloc(bytes));
+    if (p == nullptr) throw std::bad_alloc();
+    std::memset(p, 'x', bytes);
+    const char last = p[bytes - 1];
+    std::free(p);
+    return last;
+}
+
 TEST(sandbox, reports_an_exhausted_memory_limit)
 {
     auto limits = short_limits();
     limits.memory_bytes = std::size_t{512} << 20;
     const auto result = run_sandboxed(
-        [] {
-            std::vector<char> too_much(std::size_t{4} << 30, 'x');
-            return std::string(1, too_much.back());
-        },
+        [] { return std::string(1, allocate_and_touch(std::size_t{4} << 30)); },
         limits);
     EXPECT_EQ(result.status, kind::failure);
     EXPECT_EQ(result.payload, "ran out of memory (limit 512 MiB)");
+}
+
+/// This process's address space in bytes (/proc/self/statm, first field in pages).
+std::size_t address_space_bytes()
+{
+    std::ifstream statm("/proc/self/statm");
+    std::size_t pages = 0;
+    statm >> pages;
+    return pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
 }
 
 TEST(sandbox, sets_the_resource_limits_in_the_child)
@@ -105,16 +133,53 @@ TEST(sandbox, sets_the_resource_limits_in_the_child)
                 getrlimit(resource, &r);
                 return std::to_string(r.rlim_cur);
             };
-            return current(RLIMIT_AS) + " " + current(RLIMIT_CORE) + " " + current(RLIMIT_FSIZE) + " " +
-                   current(RLIMIT_CPU);
+            return current(RLIMIT_AS) + " " + std::to_string(address_space_bytes()) + " " + current(RLIMIT_CORE) + " " +
+                   current(RLIMIT_FSIZE) + " " + current(RLIMIT_CPU);
         },
         limits);
     ASSERT_EQ(result.status, kind::ok);
-    EXPECT_EQ(result.payload, std::to_string(std::size_t{768} << 20) + " 0 0 2")
-        << "CPU: the 1 s timeout rounded up plus a 1 s margin";
+    std::istringstream fields(result.payload);
+    std::size_t as_limit = 0;
+    std::size_t address_space = 0;
+    std::string rest;
+    fields >> as_limit >> address_space;
+    std::getline(fields >> std::ws, rest);
+    ASSERT_GT(as_limit, address_space);
+    // NOTE: the child mapped a little since the fork (the work's strings, the
+    // limit reading itself); 64 MiB bounds that with a wide margin.
+    EXPECT_LE(as_limit - address_space, std::size_t{768} << 20) << "RLIMIT_AS: 768 MiB above the address space at fork";
+    EXPECT_GE(as_limit - address_space, std::size_t{704} << 20) << "RLIMIT_AS: 768 MiB above the address space at fork";
+    EXPECT_EQ(rest, "0 0 2") << "CPU: the 1 s timeout rounded up plus a 1 s margin";
     rlimit parent_after{};
     getrlimit(RLIMIT_FSIZE, &parent_after);
     EXPECT_EQ(parent_after.rlim_cur, parent_before.rlim_cur) << "the parent keeps its own limits";
+}
+
+TEST(sandbox, memory_limit_is_the_childs_own_budget_however_large_the_parent)
+{
+    // NOTE: 3 GiB of address space reserved in the parent (no memory behind it),
+    // more than the 512 MiB budget: an absolute RLIMIT_AS would leave the child
+    // no room at all (as AddressSanitizer's shadow reservation does); the child
+    // still gets its 512 MiB, and no more.
+    constexpr std::size_t reserved = std::size_t{3} << 30;
+    void* reservation = ::mmap(nullptr, reserved, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    ASSERT_NE(reservation, MAP_FAILED);
+    auto limits = short_limits();
+    limits.memory_bytes = std::size_t{512} << 20;
+    // NOTE: touching 128 MiB takes far below a second on an idle machine; the
+    // timeout is generous for a loaded one, the limit being what is tested.
+    limits.timeout_seconds = 10.0;
+    const auto within = run_sandboxed(
+        [] { return std::string(1, allocate_and_touch(std::size_t{128} << 20)); },
+        limits);
+    const auto beyond = run_sandboxed(
+        [] { return std::string(1, allocate_and_touch(std::size_t{1} << 30)); },
+        limits);
+    ::munmap(reservation, reserved);
+    EXPECT_EQ(within.status, kind::ok) << within.payload;
+    EXPECT_EQ(within.payload, "x");
+    EXPECT_EQ(beyond.status, kind::failure);
+    EXPECT_EQ(beyond.payload, "ran out of memory (limit 512 MiB)");
 }
 
 TEST(sandbox, child_cannot_write_files)

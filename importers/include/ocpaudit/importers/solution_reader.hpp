@@ -35,7 +35,7 @@ struct read_limits {
     long max_components = 64;        ///< columns of states / controls / costates
     long max_phases = 10'000;
     double timeout_seconds = 20.0;   ///< wall clock for the child
-    std::size_t memory_bytes = std::size_t{2} << 30; ///< RLIMIT_AS of the child
+    std::size_t memory_bytes = std::size_t{2} << 30; ///< RLIMIT_AS of the child, above its address space at fork
 };
 
 /// What a file that does not state its problem (MAT-files of GPOPS-II and DIDO,
