@@ -39,4 +39,9 @@ struct raw_reader {
 /// a MAT-file version 7.3 is an HDF5 file behind a 512-byte user block.
 [[nodiscard]] const raw_reader& reader_for(const std::string& path);
 
+/// The HDF5 (format version 1) raw reader on an in-memory file image instead of
+/// a file, with read_hdf5's checks and messages, @p name standing for the file;
+/// for the fuzz target (fuzz/fuzz_hdf5_reader.cpp), which reads no disk.
+[[nodiscard]] solution read_hdf5_image(std::string_view image, const std::string& name, const read_limits& limits);
+
 } // namespace ocpaudit::detail

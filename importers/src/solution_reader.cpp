@@ -26,6 +26,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <vector>
 
 namespace ocpaudit {
@@ -141,17 +142,41 @@ herr_t collect_attribute_name(hid_t /*object*/, const char* name, const H5A_info
     return 0;
 }
 
+/// Whether @p bytes hold the HDF5 signature where a file may hold it: byte 0,
+/// or (a user block before it) 512, 1024, 2048, ... (the HDF5 specification,
+/// "Format Signature").
+bool has_hdf5_signature(std::string_view bytes)
+{
+    static constexpr std::string_view signature("\x89HDF\r\n\x1a\n", 8);
+    for (std::size_t at = 0; at + signature.size() <= bytes.size(); at = at == 0 ? 512 : 2 * at)
+        if (bytes.substr(at, signature.size()) == signature) return true;
+    return false;
+}
+
 class file_reader {
 public:
     file_reader(std::string path, const read_limits& limits) : m_path(std::move(path)), m_limits(limits) {}
+    /// Reads the file image @p image (HDF5's core driver) instead of a file;
+    /// @p name stands for the file in messages.
+    file_reader(std::string name, std::string_view image, const read_limits& limits)
+        : m_path(std::move(name)), m_limits(limits), m_image(image)
+    {
+    }
 
     solution read()
     {
-        check_readable_file(m_path);
-        detail::silence_hdf5_errors();
-        if (H5Fis_hdf5(m_path.c_str()) <= 0)
-            throw_input_error(m_path, "a file without an HDF5 signature", "an HDF5 solution file");
-        m_file = hdf5_handle(H5Fopen(m_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+        if (m_image) {
+            detail::silence_hdf5_errors();
+            if (!has_hdf5_signature(*m_image))
+                throw_input_error(m_path, "a file without an HDF5 signature", "an HDF5 solution file");
+            m_file = open_image(*m_image);
+        } else {
+            check_readable_file(m_path);
+            detail::silence_hdf5_errors();
+            if (H5Fis_hdf5(m_path.c_str()) <= 0)
+                throw_input_error(m_path, "a file without an HDF5 signature", "an HDF5 solution file");
+            m_file = hdf5_handle(H5Fopen(m_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+        }
         if (!m_file)
             throw_input_error(m_path, fmt::format("a file HDF5 cannot open ({})", detail::hdf5_error_text()),
                               "a well-formed HDF5 file");
@@ -174,7 +199,20 @@ public:
 private:
     std::string m_path;
     read_limits m_limits;
+    std::optional<std::string_view> m_image;
     hdf5_handle m_file;
+
+    /// The file in @p image, through the core driver: HDF5 copies the image and
+    /// reads nothing from disk; an invalid handle when HDF5 refuses it.
+    hdf5_handle open_image(std::string_view image) const
+    {
+        const hdf5_handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+        // NOTE: 64 KiB: the core driver's growth increment, unused read-only.
+        if (!fapl || H5Pset_fapl_core(fapl.get(), 64 * 1024, false) < 0 ||
+            H5Pset_file_image(fapl.get(), const_cast<char*>(image.data()), image.size()) < 0)
+            return {};
+        return hdf5_handle(H5Fopen(m_path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
+    }
 
     [[noreturn]] void fail(const std::string& piece, const std::string& found, const std::string& expected) const
     {
@@ -601,6 +639,11 @@ bool recognises_hdf5(const std::string& path)
 solution read_hdf5(const std::string& path, const read_limits& limits, const problem_statement& /*problem*/)
 {
     return file_reader(path, limits).read();
+}
+
+solution read_hdf5_image(std::string_view image, const std::string& name, const read_limits& limits)
+{
+    return file_reader(name, image, limits).read();
 }
 
 } // namespace detail
