@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <climits>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -49,6 +50,20 @@ Eigen::Index checked_count(const json& j, const char* key, long limit)
     const auto n = value.get<std::uint64_t>();
     if (n > static_cast<std::uint64_t>(limit)) malformed(fmt::format("'{}' = {} exceeds the limit {}", key, n, limit));
     return static_cast<Eigen::Index>(n);
+}
+
+/// An integer that fits an int. NOTE: json's get<int>() casts whatever number
+/// it holds, and a float outside int's range (1e300) is undefined behaviour
+/// (fuzz_reply_decoder; tests/importers/fuzz_regressions).
+int checked_int(const json& j, const char* key)
+{
+    const auto& value = j.at(key);
+    const bool fits = value.is_number_unsigned() ? value.get<std::uint64_t>() <= std::uint64_t{INT_MAX}
+                      : value.is_number_integer()
+                          ? value.get<std::int64_t>() >= INT_MIN && value.get<std::int64_t>() <= INT_MAX
+                          : false;
+    if (!fits) malformed(fmt::format("'{}' is not an integer of at most 32 bits", key));
+    return static_cast<int>(value.get<std::int64_t>());
 }
 
 /// The bytes of @p count float64 values, checked before the caller allocates.
@@ -167,7 +182,7 @@ solution decode_solution(const std::string& data, const read_limits& limits)
         const json j = json::from_cbor(data.begin(), data.end());
         solution sol;
         sol.source = j.at("source").get<std::string>();
-        sol.format_version = j.at("format_version").get<int>();
+        sol.format_version = checked_int(j, "format_version");
         sol.model = j.at("model").get<std::string>();
         const auto cost = cost_kind_from_string(j.at("cost").get<std::string>());
         if (!cost) malformed("unknown cost kind");

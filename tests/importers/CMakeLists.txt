@@ -15,14 +15,16 @@ add_executable(test_importers
   test_sandbox_worker.cpp
   test_hostile_files.cpp
   test_reader_registry.cpp
-  test_other_formats.cpp)
+  test_other_formats.cpp
+  test_fuzz_regressions.cpp)
 # NOTE: the tests reach into importers/src for the RAII HDF5 handle (to write
 # malformed files), the sandbox and the codec, which have no public header.
 target_include_directories(test_importers PRIVATE ${PROJECT_SOURCE_DIR}/importers/src)
 target_link_libraries(test_importers PRIVATE
   ocpaudit::importers ocpaudit_test_mat_files hdf5::hdf5 fmt::fmt nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
 target_compile_definitions(test_importers PRIVATE OCPAUDIT_SHARED_DIR="${OCPAUDIT_SHARED_DIR}"
-  OCPAUDIT_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+  OCPAUDIT_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+  OCPAUDIT_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions")
 gtest_discover_tests(test_importers
   TEST_FILTER "-hostile_files.*:solution_reader_process.hostile_*"
   PROPERTIES TIMEOUT 120 LABELS importers)
