@@ -17,6 +17,9 @@ template <class... Ts>
 struct overloaded : Ts... {
     using Ts::operator()...;
 };
+// NOTE: clang 14 (the fuzz build's compiler) has no aggregate deduction (P1816).
+template <class... Ts>
+overloaded(Ts...) -> overloaded<Ts...>;
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
