@@ -17,6 +17,18 @@ option(OCPAUDIT_BUILD_TESTS "Build the GoogleTest suite and the cases" ${ocpaudi
 option(OCPAUDIT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${ocpaudit_top_level})
 option(OCPAUDIT_BUILD_PRODUCERS "Build the reference producers (producers/: the IPOPT optimizer, the indirect generator) and their reruns" ON)
 
+option(OCPAUDIT_BUILD_FUZZERS "Build the libFuzzer targets (fuzz/; clang only)" OFF)
+if(OCPAUDIT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "OCPAUDIT_BUILD_FUZZERS needs clang (libFuzzer); got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # NOTE: every library the targets reach is instrumented for coverage and the
+  # sanitizers; UB stops the run (no recovery), so it counts as a finding.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode arkode kinsol nvecserial)
@@ -58,6 +70,9 @@ if(OCPAUDIT_BUILD_PRODUCERS)
   add_subdirectory(producers)
 else()
   include(producers/skipped.cmake)
+endif()
+if(OCPAUDIT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(OCPAUDIT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
