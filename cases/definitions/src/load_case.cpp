@@ -311,6 +311,10 @@ case_definition parse_case(std::string_view text, const std::string& source, con
     } catch (const json::parse_error& e) {
         throw_input_error(fmt::format("{}: byte {}", source, e.byte), fmt::format("invalid JSON ({})", e.what()),
                           "a JSON case document");
+    } catch (const json::exception& e) {
+        // NOTE: a number beyond a double's range ("1e999") is json's out_of_range,
+        // not a parse_error; it escaped as no input_error (fuzz_case_loader).
+        throw_input_error(source, fmt::format("invalid JSON ({})", e.what()), "a JSON case document");
     }
     rd.object(doc, "");
     rd.keys(doc, "", {"name", "description", "model", "cost", "events", "solutions"},

@@ -209,3 +209,34 @@ TEST(load_case, an_unreadable_file_is_an_input_error_naming_it)
 
 } // namespace
 } // namespace ocpaudit
+
+namespace ocpaudit {
+namespace {
+
+// NOTE: the inputs fuzz_case_loader found (fuzz/README.md): a number beyond a
+// double's range made json::parse throw out_of_range, which no input_error
+// caught, so load_case let an unrelated exception out.
+TEST(load_case, a_number_beyond_a_double_is_invalid_json_not_an_escaped_exception)
+{
+    try {
+        (void)parse_case(R"({"name": 1e999})", "hand.json", "/cases/hand");
+        FAIL() << "expected an input_error";
+    } catch (const input_error& e) {
+        EXPECT_NE(std::string(e.what()).find("hand.json: found invalid JSON ("), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("number overflow"), std::string::npos) << e.what();
+    }
+}
+
+TEST(load_case, every_kept_fuzz_input_is_an_input_error)
+{
+    const std::filesystem::path dir = std::filesystem::path(OCPAUDIT_CASES_DIR) / "definitions/tests/fuzz_regressions";
+    int inputs = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        ++inputs;
+        EXPECT_THROW((void)load_case(entry.path()), input_error) << entry.path();
+    }
+    EXPECT_EQ(inputs, 3);
+}
+
+} // namespace
+} // namespace ocpaudit
