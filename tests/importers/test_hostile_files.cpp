@@ -118,7 +118,15 @@ TEST(hostile_files, readme_crashers_crash_a_bare_open_and_close_only_inside_the_
             },
             limits);
         EXPECT_EQ(result.status, detail::child_result::kind::failure) << name;
+#ifdef __SANITIZE_ADDRESS__
+        // NOTE: under ASan (tools/sanitize.sh) its memcpy interceptor stops some
+        // of libhdf5's overflows before they become a SIGSEGV, and ASan exits with 1.
+        EXPECT_THAT(result.payload, ::testing::AnyOf("crashed: signal 11 (SIGSEGV)",
+                                                     "exited with status 1 without a complete result"))
+            << name;
+#else
         EXPECT_EQ(result.payload, "crashed: signal 11 (SIGSEGV)") << name;
+#endif
     }
 }
 
