@@ -47,10 +47,12 @@ seed_dir() {
   echo "$dir"
 }
 
-# The first frame of a finding's stack outside the sanitizer runtime, libc and
-# the C++ runtime: "ours" when it is in this project's code, else the library's
-# name; "not-reproduced" when the input, run again alone, ends cleanly (fork
-# mode records an empty crash input when a job dies while merging its corpus).
+# The first frame of a finding's stack that is in this project's sources or in a
+# shared library other than libc and the C++ runtime: "ours" for the former,
+# else the library's name. Frames of the sanitizer runtime (linked into the
+# target, no source line), of glibc's sources and of the runtimes are skipped.
+# "not-reproduced" when the input, run again alone, ends cleanly (fork mode
+# records an empty crash input when a job dies while merging its corpus).
 classify() {
   local binary=$1 input=$2 frame
   if timeout 120 "$binary" -timeout=3 -rss_limit_mb=2560 "$input" >/dev/null 2>&1; then
@@ -59,16 +61,16 @@ classify() {
   fi
   frame=$(timeout 120 "$binary" -timeout=3 -rss_limit_mb=2560 "$input" 2>&1 |
     grep -E '^ +#[0-9]+ 0x' |
-    grep -v -E ' in (__asan|__interceptor|__sanitizer|__ubsan|__lsan|__cxa|_Unwind|std::terminate|abort|raise|__GI_|__pthread_kill|pthread_kill|gsignal|__libc|malloc|calloc|realloc|free|operator new|operator delete|fuzzer::)' |
-    grep -v -E '(libclang_rt|libc\.so|libstdc\+\+|libgcc_s|compiler-rt|/sanitizer_common/|/asan/|/ubsan/|libFuzzer|/fuzzer/Fuzzer)' |
+    grep -E "($root/[^ ()]*\.(cpp|hpp|h|cc):[0-9]|\(/[^)]*\.so)" |
+    grep -v -E '(libclang_rt|libc\.so|libstdc\+\+|libgcc_s|libm\.so)' |
     head -n 1) || true
   case $frame in
     *libhdf5*) echo "libhdf5" ;;
     *libmatio*) echo "matio" ;;
     *libmuparser*) echo "muparser" ;;
     *libz.so*) echo "zlib" ;;
-    "") echo "unclassified" ;;
-    *) echo "ours" ;;
+    *"$root/"*) echo "ours" ;;
+    *) echo "unclassified" ;;
   esac
 }
 
