@@ -453,24 +453,8 @@ double_rendezvous_sampled sample_double_rendezvous(const std::vector<double>& z,
             out.sampled.failure = fmt::format("phase {}: {}", k, p.failure);
             return out;
         }
-        phase ph;
+        phase ph = spherical_phase(model, t, p.samples);
         ph.name = names[k];
-        ph.time = t;
-        ph.states.resize(nodes, 6);
-        ph.controls.resize(nodes, 2);
-        Eigen::MatrixXd& costates = ph.costates.emplace(nodes, 6);
-        Eigen::VectorXd& hamiltonian = ph.hamiltonian.emplace(nodes);
-        for (int i = 0; i < nodes; ++i) {
-            const auto& y = p.samples[static_cast<std::size_t>(i)];
-            for (int j = 0; j < 6; ++j) {
-                ph.states(i, j) = y[static_cast<std::size_t>(j)];
-                costates(i, j) = y[static_cast<std::size_t>(j) + 6];
-            }
-            const auto u = spherical_steering(model, y);
-            ph.controls(i, 0) = u[0];
-            ph.controls(i, 1) = u[1];
-            hamiltonian(i) = spherical_hamiltonian(model, y);
-        }
         sol.phases.push_back(std::move(ph));
         // NOTE: phase 2 starts at phase 1's last node (the state is continuous)
         // with the costates after the jump.

@@ -141,23 +141,7 @@ orbit_sampled_solution sample_orbit_reference(const orbit_transfer_problem& prob
         out.sampled.failure = p.failure;
         return out;
     }
-    phase ph;
-    ph.time = t;
-    ph.states.resize(nodes, 6);
-    ph.controls.resize(nodes, 2);
-    Eigen::MatrixXd& costates = ph.costates.emplace(nodes, 6);
-    Eigen::VectorXd& hamiltonian = ph.hamiltonian.emplace(nodes);
-    for (int i = 0; i < nodes; ++i) {
-        const auto& y = p.samples[static_cast<std::size_t>(i)];
-        for (int j = 0; j < 6; ++j) {
-            ph.states(i, j) = y[static_cast<std::size_t>(j)];
-            costates(i, j) = y[static_cast<std::size_t>(j) + 6];
-        }
-        const auto u = spherical_steering(model, y);
-        ph.controls(i, 0) = u[0];
-        ph.controls(i, 1) = u[1];
-        hamiltonian(i) = spherical_hamiltonian(model, y);
-    }
+    phase ph = spherical_phase(model, t, p.samples);
     solution& sol = out.sampled.sol;
     sol.model = sail3d_spherical::model_id;
     sol.cost = cost_kind::minimum_time;

@@ -67,4 +67,28 @@ spherical_propagation_result propagate_spherical_extremal(const sail3d_spherical
     return detail::sample_extremal(spherical_extremal_system(model), y0, times, settings);
 }
 
+phase spherical_phase(const sail3d_spherical& model, const Eigen::VectorXd& times,
+                      const std::vector<spherical_extremal_state>& samples)
+{
+    const auto nodes = static_cast<int>(times.size());
+    phase ph;
+    ph.time = times;
+    ph.states.resize(nodes, 6);
+    ph.controls.resize(nodes, 2);
+    Eigen::MatrixXd& costates = ph.costates.emplace(nodes, 6);
+    Eigen::VectorXd& hamiltonian = ph.hamiltonian.emplace(nodes);
+    for (int i = 0; i < nodes; ++i) {
+        const auto& y = samples[static_cast<std::size_t>(i)];
+        for (int j = 0; j < 6; ++j) {
+            ph.states(i, j) = y[static_cast<std::size_t>(j)];
+            costates(i, j) = y[static_cast<std::size_t>(j) + 6];
+        }
+        const auto u = spherical_steering(model, y);
+        ph.controls(i, 0) = u[0];
+        ph.controls(i, 1) = u[1];
+        hamiltonian(i) = spherical_hamiltonian(model, y);
+    }
+    return ph;
+}
+
 } // namespace ocpaudit::generator

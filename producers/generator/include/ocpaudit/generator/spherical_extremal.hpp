@@ -8,6 +8,7 @@
 /// ocpaudit's propagator.
 
 #include "ocpaudit/core/sail3d_spherical.hpp"
+#include "ocpaudit/core/solution.hpp"
 #include "ocpaudit/generator/extremal.hpp"
 
 #include <array>
@@ -48,5 +49,10 @@ using spherical_propagation_result = sampled_propagation<spherical_extremal_stat
                                                        const spherical_extremal_state& y);
 /// H = 1 + lambda . f(x, u*) at @p y (minimum time).
 [[nodiscard]] double spherical_hamiltonian(const sail3d_spherical& model, const spherical_extremal_state& y);
+
+/// A phase of the file from the extremal's @p samples at @p times (one each):
+/// states, the steering law's controls, costates and H at every node.
+[[nodiscard]] phase spherical_phase(const sail3d_spherical& model, const Eigen::VectorXd& times,
+                                    const std::vector<spherical_extremal_state>& samples);
 
 } // namespace ocpaudit::generator
