@@ -1,4 +1,5 @@
 #include "control_interpolants.hpp"
+#include "time_memo.hpp"
 
 #include <algorithm>
 #include <array>
@@ -22,7 +23,7 @@ public:
     steering_interpolant(const phase& ph, const model& m)
         : m_costates(ph, *ph.costates), m_model(&m), m_t0(ph.t0()), m_tf(ph.tf()),
           m_nx(static_cast<std::size_t>(m.nx())), m_nu(static_cast<std::size_t>(m.nu())), m_hold_start(m_t0),
-          m_hold_end(m_tf)
+          m_hold_end(m_tf), m_memo(m_nx)
     {
         const phase_polynomial states(ph, ph.states);
         const Eigen::Index n = ph.nodes();
@@ -42,7 +43,12 @@ public:
     {
         std::array<double, max_stack_components> lambda; // the first nx entries are written below
         const std::span<double> lambda_view(lambda.data(), m_nx);
-        m_costates.evaluate(std::clamp(t, m_hold_start, m_hold_end), lambda_view);
+        // NOTE: the costates depend on t alone and are memoised; the law reads x too, so it runs every time.
+        t = std::clamp(t, m_hold_start, m_hold_end);
+        if (!m_memo.recall(t, lambda_view)) {
+            m_costates.evaluate(t, lambda_view);
+            m_memo.store(t, lambda_view);
+        }
         m_model->optimal_control(x, lambda_view, u);
     }
 
@@ -79,6 +85,7 @@ private:
     std::size_t m_nu;
     double m_hold_start; ///< before it, the costates of m_hold_start steer
     double m_hold_end;   ///< after it, those of m_hold_end
+    mutable time_memo m_memo; ///< the costates at the last times asked
 };
 
 } // namespace

@@ -6,10 +6,13 @@
 #include "ocpaudit/core/lgl.hpp"
 #include "ocpaudit/core/sail2d_polar.hpp"
 #include "ocpaudit/propagator/interpolant.hpp"
+#include "sail_flyby_phase.hpp"
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -280,6 +283,42 @@ TEST(make_control_interpolant, rejects_phases_that_do_not_fit)
         (void)make_control_interpolant(interpolant_kind::steering, no_costates, m);
     } catch (const input_error& e) {
         EXPECT_NE(std::string(e.what()).find("costates"), std::string::npos) << e.what();
+    }
+}
+
+// The Lagrange and steering interpolants memoise by time (a Runge-Kutta step's
+// stages repeat times). Oracle: a fresh interpolant asked once per time. Every
+// answer, repeated or not, within the memo's reach or beyond it, at a repeated
+// time with a different state, must be the fresh one bit for bit.
+TEST(interpolant_memo, repeated_times_give_the_fresh_answer_bit_for_bit)
+{
+    const sail2d_polar m(0.1, 1.0);
+    const phase ph = ocpaudit::testing::make_sail_flyby_phase(m, 40);
+    std::mt19937_64 rng(7u);
+    std::uniform_real_distribution<double> where(ph.t0(), ph.tf()), wobble(-0.05, 0.05);
+    std::vector<double> times;
+    for (int i = 0; i < 40; ++i) times.push_back(where(rng));
+    // Revisit each time 1, 5, 15, 16, 17 and 30 evaluations later: inside and past a 16-entry memo.
+    std::vector<double> asked;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        asked.push_back(times[i]);
+        for (std::size_t back : {1u, 5u, 15u, 16u, 17u, 30u})
+            if (i >= back) asked.push_back(times[i - back]);
+    }
+    asked.push_back(ph.t0());
+    asked.push_back(ph.t0());
+    asked.push_back(ph.tf() + 1.0); // clamped: the end's value, twice
+    asked.push_back(ph.tf() + 1.0);
+    for (auto kind : {interpolant_kind::lagrange, interpolant_kind::steering}) {
+        const auto memoised = make_control_interpolant(kind, ph, m);
+        for (std::size_t i = 0; i < asked.size(); ++i) {
+            std::array<double, 4> x{1.0 + wobble(rng), wobble(rng), wobble(rng), 1.0 + wobble(rng)};
+            std::array<double, 1> u{}, fresh_u{};
+            memoised->evaluate(asked[i], x, u);
+            make_control_interpolant(kind, ph, m)->evaluate(asked[i], x, fresh_u);
+            ASSERT_EQ(std::bit_cast<std::uint64_t>(u[0]), std::bit_cast<std::uint64_t>(fresh_u[0]))
+                << to_string(kind) << " at evaluation " << i << ", t = " << asked[i];
+        }
     }
 }
 

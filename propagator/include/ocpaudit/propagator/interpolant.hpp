@@ -35,7 +35,11 @@ class control_interpolant {
 public:
     virtual ~control_interpolant() = default;
     [[nodiscard]] virtual interpolant_kind kind() const = 0;
-    /// Hot path: must not allocate.
+    /// Hot path: must not allocate. The lagrange and steering interpolants keep
+    /// what they computed at their last few times (a Runge-Kutta step's stages
+    /// repeat times) and answer a repeated time with it, bit for bit: evaluate()
+    /// writes that memo, so one object must not be evaluated from two threads
+    /// at once (build one per thread).
     virtual void evaluate(double t, std::span<const double> x, std::span<double> u) const = 0;
 };
 
