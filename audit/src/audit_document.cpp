@@ -22,6 +22,7 @@ settings_summary summarize(const audit_settings& s)
     for (auto k : s.compared_interpolants) out.compared_interpolants.emplace_back(to_string(k));
     out.full_matrix = s.full_matrix;
     out.samples_per_interval = s.samples_per_interval;
+    out.time_budget_seconds = s.time_budget_seconds;
     for (const auto& name : threshold_names()) out.thresholds.emplace_back(name, get_threshold(s.thresholds, name));
     return out;
 }

@@ -45,6 +45,7 @@ json provenance(const audit_document& doc)
                        {"compared_interpolants", s.compared_interpolants},
                        {"full_matrix", s.full_matrix},
                        {"samples_per_interval", s.samples_per_interval},
+                       {"time_budget_s", s.time_budget_seconds},
                        {"thresholds", thresholds}};
     return out;
 }

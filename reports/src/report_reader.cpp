@@ -67,6 +67,9 @@ audit_document from_json(const json& j, const std::string& where)
         ss.compared_interpolants = s.value("compared_interpolants", std::vector<std::string>{});
         ss.full_matrix = s.value("full_matrix", false);
         ss.samples_per_interval = s.value("samples_per_interval", 0);
+        // NOTE: absent from reports written before it was recorded: not known, not "none".
+        ss.time_budget_seconds = s.contains("time_budget_s") ? number(s.at("time_budget_s"))
+                                                             : std::numeric_limits<double>::quiet_NaN();
         const json thresholds = s.value("thresholds", json::object());
         for (const auto& [name, value] : thresholds.items())
             ss.thresholds.emplace_back(name, number(value));

@@ -226,6 +226,28 @@ TEST_F(report, reports_of_runs_with_other_settings_are_flagged_as_not_comparable
         << "one run's shards: one settings";
 }
 
+TEST_F(report, the_time_budget_is_part_of_the_settings_and_an_old_report_has_it_not_recorded)
+{
+    const auto a = m_dir / "a.json", b = m_dir / "b.json", old = m_dir / "old.json", md = m_dir / "r.md";
+    ASSERT_EQ(run("check '" + source(flyby16) + "' --json '" + a.string() + "'").status, 0);
+    ASSERT_EQ(run("check '" + source(flyby40) + "' --time-budget 120 --json '" + b.string() + "'").status, 0);
+    EXPECT_EQ(json::parse(slurp(a)).at("provenance").at("settings").at("time_budget_s"), 300.0);
+    EXPECT_EQ(json::parse(slurp(b)).at("provenance").at("settings").at("time_budget_s"), 120.0);
+    // A report of a third file as written before the budget was recorded: the member absent.
+    ASSERT_EQ(run("check '" + source(rendezvous40) + "' --json '" + old.string() + "'").status, 0);
+    json j = json::parse(slurp(old));
+    j["provenance"]["settings"].erase("time_budget_s");
+    std::ofstream(old) << j.dump();
+    const auto r = run("report '" + a.string() + "' '" + b.string() + "' '" + old.string() + "' --markdown '" +
+                       md.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("warning: the files ran with 3 different settings"), std::string::npos) << r.out;
+    const std::string text = slurp(md);
+    EXPECT_NE(text.find("time budget 300 s;"), std::string::npos) << text;
+    EXPECT_NE(text.find("time budget 120 s;"), std::string::npos) << text;
+    EXPECT_NE(text.find("time budget not recorded;"), std::string::npos) << text;
+}
+
 TEST_F(report, a_failing_file_names_its_checks_and_sets_status_1)
 {
     const auto md = m_dir / "r.md";

@@ -43,6 +43,9 @@ struct settings_summary {
     std::vector<std::string> compared_interpolants;
     bool full_matrix = false;
     int samples_per_interval = 0;
+    /// The audit's wall-clock budget, s (`--time-budget`; 0: none). NaN when
+    /// not known: a report written before the budget was recorded.
+    double time_budget_seconds = 0.0;
     /// Every registered threshold (threshold_names() order) with its value.
     std::vector<std::pair<std::string, double>> thresholds;
 };
