@@ -13,7 +13,6 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -179,25 +178,16 @@ int run_batch(const check_options& o)
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t workers = std::min<std::size_t>(std::max<std::size_t>(files.size(), 1), o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores);
     std::vector<file_result> results(files.size());
-    std::atomic<std::size_t> next{0};
     const bool keep_documents = !o.html_out.empty() || !o.junit_out.empty();
-    progress_meter progress("files audited", files.size());
-    const auto work = [&] {
-        // NOTE: made by the first file, in the thread that uses it: its reader
-        // process is forked from here.
-        std::optional<solution_reader_process> reader;
-        for (std::size_t i = next++; i < files.size(); i = next++) {
-            if (o.reader_process == "reused" && !reader) reader.emplace(read_limits_of(o), problem);
-            results[i] = audit_one(o, files[i], the_case ? &*the_case : nullptr, settings, ran_with,
-                                   reader ? &*reader : nullptr, keep_documents);
-            progress.advance();
-        }
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-    progress.finish();
+    // NOTE: each made by its worker's first file, in the thread that uses it:
+    // its reader process is forked from there.
+    std::vector<std::optional<solution_reader_process>> readers(workers);
+    for_each_with_progress(files.size(), workers, "files audited", [&](std::size_t i, std::size_t worker) {
+        auto& reader = readers[worker];
+        if (o.reader_process == "reused" && !reader) reader.emplace(read_limits_of(o), problem);
+        results[i] = audit_one(o, files[i], the_case ? &*the_case : nullptr, settings, ran_with,
+                               reader ? &*reader : nullptr, keep_documents);
+    });
 
     int worst = 0;
     std::size_t counts[4] = {0, 0, 0, 0}; // pass, fail, inconclusive, error

@@ -42,10 +42,10 @@ double check_value(const audit_document& doc, const std::string& name)
     return c && c->status != check_status::skipped ? c->value : std::nan("");
 }
 
-audited_file audit_one(const converge_options& o, const std::string& file, const case_definition* the_case,
-                       const audit_settings& settings)
+audited_file audit_one(const std::string& file, const audit_settings& settings, const case_definition* the_case,
+                       solution_reader_process& reader)
 {
-    const solution sol = read_input(o.audit, file, the_case);
+    const solution sol = reader.read(file);
     const auto m = make_model(sol.model, sol.parameters);
     const audit_document doc = audit(sol, *m, the_case, settings);
     audited_file out;
@@ -134,12 +134,18 @@ int run_converge(const converge_options& o)
         if (!o.audit.case_file.empty()) the_case = load_case(o.audit.case_file);
         const audit_settings settings =
             make_settings(o.audit, the_case ? settings_for_case(*the_case) : default_audit_settings());
+        const problem_statement problem =
+            make_problem(o.audit.problem, the_case ? &*the_case : nullptr, o.audit.case_file);
         std::vector<std::optional<audited_file>> audited(o.files.size());
         const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-        for_each_with_progress(o.files.size(), o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores, "files audited",
-                               [&](std::size_t i) {
-                                   audited[i] = audit_one(o, o.files[i], the_case ? &*the_case : nullptr, settings);
-                               });
+        const std::size_t workers = o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores;
+        // NOTE: one kept sandboxed reader process per worker, as check's batch keeps.
+        std::vector<std::optional<solution_reader_process>> readers(workers);
+        for_each_with_progress(o.files.size(), workers, "files audited", [&](std::size_t i, std::size_t worker) {
+            auto& reader = readers[worker];
+            if (!reader) reader.emplace(read_limits_of(o.audit), problem);
+            audited[i] = audit_one(o.files[i], settings, the_case ? &*the_case : nullptr, *reader);
+        });
         std::vector<convergence_point> points;
         for (const auto& a : audited) {
             require_same_problem(*audited.front(), *a);

@@ -101,16 +101,16 @@ void progress_meter::run()
 }
 
 void for_each_with_progress(std::size_t count, std::size_t workers, const std::string& label,
-                            const std::function<void(std::size_t)>& work)
+                            const std::function<void(std::size_t item, std::size_t worker)>& work)
 {
     progress_meter meter(label, count);
     std::atomic<std::size_t> next{0};
     std::exception_ptr failure;
     std::mutex failure_mutex;
-    const auto loop = [&] {
+    const auto loop = [&](std::size_t worker) {
         for (std::size_t i = next++; i < count; i = next++) {
             try {
-                work(i);
+                work(i, worker);
             } catch (...) {
                 const std::lock_guard lock(failure_mutex);
                 if (!failure) failure = std::current_exception();
@@ -119,8 +119,8 @@ void for_each_with_progress(std::size_t count, std::size_t workers, const std::s
         }
     };
     std::vector<std::thread> pool;
-    for (std::size_t w = 1; w < std::min(workers, count); ++w) pool.emplace_back(loop);
-    loop();
+    for (std::size_t w = 1; w < std::min(workers, count); ++w) pool.emplace_back(loop, w);
+    loop(0);
     for (auto& t : pool) t.join();
     meter.finish();
     if (failure) std::rethrow_exception(failure);

@@ -5,7 +5,7 @@
 // stderr is not a terminal. Cleared when done.
 //
 // One call runs a parallel job with it:
-//   for_each_with_progress(files.size(), workers, "files audited", [&](std::size_t i) { ... });
+//   for_each_with_progress(files.size(), workers, "files audited", [&](std::size_t i, std::size_t worker) { ... });
 
 #include <chrono>
 #include <condition_variable>
@@ -61,10 +61,12 @@ private:
     std::thread m_thread;
 };
 
-/// Runs work(0) .. work(count - 1) on @p workers threads (this one included), a
-/// progress_meter labelled @p label counting them. The first exception a work item
-/// throws is rethrown once every thread has stopped.
+/// Runs work(0, w) .. work(count - 1, w) on min(@p workers, @p count) threads
+/// (this one included), a progress_meter labelled @p label counting them. w is
+/// the worker running the item, 0 <= w < workers: what a worker keeps from item
+/// to item (a reader process) is indexed by it and touched by that thread only.
+/// The first exception a work item throws is rethrown once every thread has stopped.
 void for_each_with_progress(std::size_t count, std::size_t workers, const std::string& label,
-                            const std::function<void(std::size_t)>& work);
+                            const std::function<void(std::size_t item, std::size_t worker)>& work);
 
 } // namespace ocpaudit::app

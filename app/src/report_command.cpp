@@ -66,7 +66,7 @@ CLI::App* add_report_command(CLI::App& app, report_options& o)
     CLI::App* c = app.add_subcommand(
         "report", "The mean-square-error report across many files (thesis Table 8 form): Markdown, CSV or HTML.");
     c->add_option("INPUT", o.inputs,
-                  "Solution files (audited as `check` audits them, each read in its sandboxed child) and JSON reports "
+                  "Solution files (audited as `check` audits them, read in a sandboxed reader process kept per worker as check's batch keeps it) and JSON reports "
                   "of `check --json` or `check ... --jsonl` (merged as they are, e.g. a cluster batch's shards), "
                   "told apart by content; a file met twice (same SHA-256) is kept once and its other sources listed.")
         ->required();
@@ -83,6 +83,7 @@ int run_report(const report_options& o)
     std::vector<std::pair<std::string, std::string>> outputs; // format, path
     std::optional<case_definition> the_case;
     audit_settings settings;
+    problem_statement problem;
     try {
         if (o.markdown_out.empty() && o.csv_out.empty() && o.html_out.empty())
             throw_input_error("report", "no output", "--markdown OUT, --csv OUT or --html OUT (any of them)");
@@ -91,6 +92,7 @@ int run_report(const report_options& o)
         if (!o.html_out.empty()) outputs.emplace_back("html", o.html_out);
         if (!o.audit.case_file.empty()) the_case = load_case(o.audit.case_file);
         settings = make_settings(o.audit, the_case ? settings_for_case(*the_case) : default_audit_settings());
+        problem = make_problem(o.audit.problem, the_case ? &*the_case : nullptr, o.audit.case_file);
     } catch (const input_error& e) {
         std::cerr << "ocpaudit: input error: " << e.what() << '\n';
         return 2;
@@ -105,11 +107,16 @@ int run_report(const report_options& o)
     }
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t workers = o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores;
-    for_each_with_progress(audits.size(), workers, "files audited", [&](std::size_t k) {
+    // NOTE: one kept sandboxed reader process per worker, as check's batch keeps
+    // (solution_reader.hpp: replaced after any file it did not read cleanly).
+    std::vector<std::optional<solution_reader_process>> readers(workers);
+    for_each_with_progress(audits.size(), workers, "files audited", [&](std::size_t k, std::size_t worker) {
         input_item& item = items[audits[k]];
         audit_document doc;
         try {
-            doc = audit_file(o.audit, item.path, the_case ? &*the_case : nullptr, settings);
+            auto& reader = readers[worker];
+            if (!reader) reader.emplace(read_limits_of(o.audit), problem);
+            doc = audit_file(o.audit, item.path, the_case ? &*the_case : nullptr, settings, &*reader);
         } catch (const input_error& e) {
             doc = input_error_document(e.what(), item.path, o.audit.case_file, ran_with);
         } catch (const std::exception& e) {

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <sstream>
 #include <stdexcept>
@@ -60,11 +61,19 @@ TEST(progress_meter, disabled_or_before_its_delay_it_writes_nothing)
 TEST(progress_meter, one_call_runs_every_item_and_rethrows_the_first_failure)
 {
     std::atomic<int> sum{0};
-    for_each_with_progress(100, 4, "items", [&](std::size_t i) { sum += static_cast<int>(i); });
+    std::array<std::atomic<int>, 4> per_worker{};
+    for_each_with_progress(100, 4, "items", [&](std::size_t i, std::size_t worker) {
+        sum += static_cast<int>(i);
+        ASSERT_LT(worker, 4u);
+        ++per_worker[worker];
+    });
     EXPECT_EQ(sum.load(), 4950);
+    int items = 0;
+    for (const auto& n : per_worker) items += n.load();
+    EXPECT_EQ(items, 100) << "every item ran on exactly one worker of the four";
     std::atomic<int> ran{0};
     EXPECT_THROW(for_each_with_progress(10, 2, "items",
-                                        [&](std::size_t i) {
+                                        [&](std::size_t i, std::size_t /*worker*/) {
                                             ++ran;
                                             if (i == 3) throw std::runtime_error("item 3");
                                         }),
