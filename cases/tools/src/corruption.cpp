@@ -42,6 +42,15 @@ void control_5deg(solution& sol)
     ph.controls(quarter_node(ph), 0) += control_offset;
 }
 
+void control2_5deg(solution& sol)
+{
+    phase& ph = single_phase(sol, "control2-5deg");
+    if (ph.controls.cols() < 2)
+        throw_input_error(sol.source + ": /phases/0/controls", fmt::format("{} control", ph.controls.cols()),
+                          "a second control (e.g. the 3-D sail's clock angle) for control2-5deg");
+    ph.controls(quarter_node(ph), 1) += control_offset;
+}
+
 void state_1e3(solution& sol)
 {
     phase& ph = single_phase(sol, "state-1e-3");
@@ -100,6 +109,10 @@ const std::vector<corruption>& corruptions()
     static const std::vector<corruption> table{
         {"control-5deg", "one interior control node, about a quarter of the way in, off by +5 degrees",
          control_5deg},
+        {"control2-5deg",
+         "the second control (the 3-D sail's clock angle) at that same interior node off by +5 degrees; "
+         "refused for a model with one control",
+         control2_5deg},
         {"state-1e-3", "the radius r at that same interior node off by +1e-3 DU", state_1e3},
         {"wrong-beta", "parameter beta raised by 0.01 (0.17 -> 0.18); the data unchanged", wrong_beta},
         {"time-stretch-1pct", "every node time multiplied by 1.01", time_stretch},

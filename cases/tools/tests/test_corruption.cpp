@@ -62,7 +62,7 @@ ocpaudit::solution corrupted(const std::string& name)
 
 } // namespace
 
-TEST(corruption, the_table_has_the_six_named_entries_once)
+TEST(corruption, the_table_has_the_seven_named_entries_once)
 {
     std::set<std::string> names;
     for (const auto& c : tools::corruptions()) {
@@ -70,7 +70,7 @@ TEST(corruption, the_table_has_the_six_named_entries_once)
         EXPECT_FALSE(c.description.empty());
         EXPECT_NE(c.apply, nullptr);
     }
-    EXPECT_EQ(names, (std::set<std::string>{"control-5deg", "state-1e-3", "wrong-beta", "time-stretch-1pct",
+    EXPECT_EQ(names, (std::set<std::string>{"control-5deg", "control2-5deg", "state-1e-3", "wrong-beta", "time-stretch-1pct",
                                             "costate-flip", "steering-drift"}));
 }
 
@@ -94,6 +94,24 @@ TEST(corruption, control_5deg_moves_one_control_by_5_degrees)
     const Eigen::MatrixXd d = b.phases[0].controls - a.phases[0].controls;
     EXPECT_NEAR(d(q, 0), 5.0 * degree, roundoff);
     EXPECT_NEAR(d.cwiseAbs().sum(), 5.0 * degree, roundoff) << "no other node changes";
+}
+
+TEST(corruption, control2_5deg_moves_the_second_control_at_one_node_by_5_degrees)
+{
+    auto a = sixteen_nodes();
+    auto& ph = a.phases[0];
+    ph.controls.conservativeResize(Eigen::NoChange, 2);
+    for (Eigen::Index i = 0; i < ph.nodes(); ++i) ph.controls(i, 1) = -1.0 + 0.05 * static_cast<double>(i);
+    auto b = a;
+    tools::find_corruption("control2-5deg").apply(b);
+    EXPECT_EQ(changed(a, b), std::set<std::string>{"/phases/0/controls"});
+    const Eigen::Index q = tools::quarter_node(ph);
+    const Eigen::MatrixXd d = b.phases[0].controls - ph.controls;
+    EXPECT_NEAR(d(q, 1), 5.0 * degree, roundoff);
+    EXPECT_NEAR(d.cwiseAbs().sum(), 5.0 * degree, roundoff) << "no other node, not the first control";
+    auto one_control = sixteen_nodes();
+    EXPECT_THROW(tools::find_corruption("control2-5deg").apply(one_control), ocpaudit::input_error)
+        << "a model with one control has no second";
 }
 
 TEST(corruption, state_1e3_moves_one_radius_by_1e3)
