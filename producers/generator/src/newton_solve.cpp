@@ -114,7 +114,8 @@ newton_result solve_newton(const residual_function& f, const std::vector<double>
     if (flag == KIN_SUCCESS) flag = KINSetLinearSolver(mem, solver.get(), jac.get());
     if (flag == KIN_SUCCESS) flag = KINSetJacFn(mem, jacobian_callback);
     if (flag == KIN_SUCCESS) flag = KINSetConstraints(mem, bounds.get());
-    // NOTE: a fresh Jacobian at every iteration (exact Newton), as shooting.cpp.
+    // NOTE: a fresh Jacobian at every iteration (exact Newton, quadratic
+    // convergence) rather than KINSOL's default of reusing it for 10 iterations.
     if (flag == KIN_SUCCESS) flag = KINSetMaxSetupCalls(mem, 1);
     if (flag == KIN_SUCCESS) flag = KINSetNumMaxIters(mem, settings.max_iterations);
     if (flag == KIN_SUCCESS) flag = KINSetFuncNormTol(mem, settings.residual_tolerance);
@@ -140,12 +141,12 @@ newton_result solve_newton(const residual_function& f, const std::vector<double>
     }
     result.residual = *r;
     result.residual_norm = max_abs(*r);
-    // NOTE: besides shooting.cpp's stops, a line search that fails at a residual
-    // already below accept_tolerance is at the noise floor: the 9 conditions of
-    // the 3-D transfers carry ~1e-12 of integration noise (costates ~15), so no
-    // step decreases them further (measured: residuals 1.1e-12 to 3.4e-12 there).
+    // NOTE: a line search that fails at a residual already below accept_tolerance
+    // is at the noise floor (measured on the 3-D transfers: residuals 1.1e-12 to
+    // 3.4e-12 there); settings.line_search_stall_converges says whether it counts.
     const bool kinsol_ok = solve_flag == KIN_SUCCESS || solve_flag == KIN_INITIAL_GUESS_OK
-                           || solve_flag == KIN_STEP_LT_STPTOL || solve_flag == KIN_LINESEARCH_NONCONV;
+                           || solve_flag == KIN_STEP_LT_STPTOL
+                           || (settings.line_search_stall_converges && solve_flag == KIN_LINESEARCH_NONCONV);
     result.converged = kinsol_ok && result.residual_norm < settings.accept_tolerance;
     return result;
 }

@@ -1,12 +1,12 @@
 #pragma once
 /// @file
-/// Newton's method on n equations in n unknowns with SUNDIALS KINSOL, as the
-/// planar shooting (shooting.hpp) runs it: line-search globalisation, dense
-/// linear solver, a central-difference Jacobian re-evaluated at every iteration,
-/// stopping and acceptance by shooting_settings. For residuals of any size (the
-/// 3-D transfers, orbit_transfer_problem.hpp). Converged: KINSOL stopped on its
-/// residual or step test, or its line search failed, and max |residual| <
-/// accept_tolerance (a line search fails at the noise floor too).
+/// Newton's method on n equations in n unknowns with SUNDIALS KINSOL:
+/// line-search globalisation, dense linear solver, a central-difference Jacobian
+/// re-evaluated at every iteration, stopping and acceptance by shooting_settings.
+/// The one KINSOL driver of the generator: the planar shooting (shooting.hpp)
+/// and the 3-D transfers (orbit_transfer_problem.hpp) both run on it. Converged:
+/// KINSOL stopped on its residual or step test (or its line search failed, when
+/// settings.line_search_stall_converges), and max |residual| < accept_tolerance.
 
 #include "ocpaudit/generator/shooting.hpp"
 

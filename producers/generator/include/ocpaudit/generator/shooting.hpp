@@ -24,6 +24,11 @@ struct shooting_settings {
     /// integration noise / h ~ 1e-13 / 1e-5 ~ 1e-8, both far below what Newton needs.
     double jacobian_step = 1e-5;
     long max_iterations = 60;
+    /// Whether a failed line search below accept_tolerance counts as converged
+    /// (solve_newton, newton_solve.hpp). NOTE: the planar shooting never needs it
+    /// and keeps it off; the 3-D transfers' 9 conditions carry ~1e-12 of
+    /// integration noise (costates ~15), where no step decreases them further.
+    bool line_search_stall_converges = true;
 };
 
 /// Outcome of the Newton solve (a failure is a value with a message, never thrown).
