@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <utility>
@@ -90,6 +91,23 @@ mission_section section_of(const mission_audit& mission)
     return out;
 }
 
+/// The bodies whose orbits the trajectory views draw: the case's, then any other
+/// a knot names, with the elements the mission checks read (the case's, else
+/// the circular coplanar defaults).
+std::vector<body> orbit_bodies(const solution& sol, const case_definition* the_case)
+{
+    const mission_settings settings = the_case ? the_case->mission : default_mission_settings();
+    std::vector<std::string> names;
+    if (the_case)
+        for (const auto& b : the_case->bodies) names.push_back(b.name);
+    for (const auto& k : sol.knots)
+        if (!k.body.empty() && std::find(names.begin(), names.end(), k.body) == names.end()) names.push_back(k.body);
+    std::vector<body> out;
+    for (const auto& name : names)
+        if (const body* b = find_body(settings, name)) out.push_back(*b);
+    return out;
+}
+
 } // namespace
 
 audit_settings settings_for_case(const case_definition& the_case, audit_settings base)
@@ -164,7 +182,7 @@ audit_document audit(const solution& sol, const model& m, const case_definition*
     for (const auto& r : report.propagations) doc.propagations.push_back(entry_of(r));
     if (mission) doc.mission = section_of(*mission);
     if (settings.collect_plot_data)
-        doc.plots = detail::collect_plot_data(checked, m, report, settings.integrators.front());
+        doc.plots = detail::collect_plot_data(checked, m, report, settings.integrators.front(), orbit_bodies(sol, the_case));
     if (budget.ran_out())
         budget_spent(checks, settings.time_budget_seconds,
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

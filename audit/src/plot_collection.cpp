@@ -1,11 +1,13 @@
 #include "plot_collection.hpp"
 
 #include "ocpaudit/checks/checks.hpp"
+#include "ocpaudit/core/orbit.hpp"
 #include "ocpaudit/propagator/interpolant.hpp"
 #include "ocpaudit/propagator/propagate.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <span>
 
 namespace ocpaudit::detail {
@@ -61,7 +63,7 @@ std::vector<double> sample_times(const phase& ph)
 } // namespace
 
 plot_section collect_plot_data(const solution& checked, const model& m, const audit_report& report,
-                               const integrator_settings& reference)
+                               const integrator_settings& reference, const std::vector<body>& bodies)
 {
     const auto& caps = m.capabilities();
     plot_section out;
@@ -141,6 +143,16 @@ plot_section collect_plot_data(const solution& checked, const model& m, const au
     }
     for (std::size_t k = 0; k < checked.knots.size() && k < checked.phases.size(); ++k)
         out.knots.push_back({k, to_string(checked.knots[k].kind), checked.knots[k].body, checked.phases[k].tf()});
+    if (out.geometry)
+        for (const body& b : bodies) {
+            plot_body pb{b.name, {}};
+            for (std::size_t k = 0; k < plot_orbit_samples; ++k) {
+                const double nu = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(plot_orbit_samples - 1);
+                const auto r = state_at_true_anomaly(b, nu).position;
+                pb.orbit.push_back({r.x(), r.y(), r.z()});
+            }
+            out.bodies.push_back(std::move(pb));
+        }
     return out;
 }
 

@@ -5,7 +5,9 @@
 
 #include "ocpaudit/audit/audit.hpp"
 #include "ocpaudit/core/input_error.hpp"
+#include "ocpaudit/cases/load_case.hpp"
 #include "ocpaudit/core/model_registry.hpp"
+#include "ocpaudit/importers/solution_reader.hpp"
 #include "ocpaudit/reports/renderers.hpp"
 
 #include <gtest/gtest.h>
@@ -13,7 +15,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <numbers>
 
 namespace ocpaudit {
 namespace {
@@ -83,6 +87,46 @@ TEST(reports, plot_data_are_collected_only_when_asked_and_follow_the_audits_prop
     // NOTE: the flyby extremal steers by its own law: the law at the nodes is the file's control.
     for (std::size_t n = 1; n + 1 < ph.time.size(); ++n)
         EXPECT_NEAR(ph.steering_controls[n][0], ph.controls[n][0], 1e-6) << "node " << n;
+}
+
+// NOTE: the 3-D flyby's case puts Earth and Mars on their Table 9 orbits (Mars:
+// a 1.524 DU, e 0.0935, i 1.85 deg): each orbit is plot_orbit_samples positions
+// closing on itself, at a (1 - e^2) / (1 + e cos nu) from the Sun at true anomaly
+// nu = 2 pi k / (n - 1), at most r sin i off the ecliptic.
+TEST(reports, plot_data_carry_the_orbits_of_the_cases_bodies)
+{
+    const std::filesystem::path dir = std::filesystem::path(OCPAUDIT_SOURCE_DIR) / "cases" / "earth_mars_flyby_3d";
+    const case_definition c = load_case(dir / "case.json");
+    const solution sol = read_solution((dir / "flyby_3d_20.h5").string());
+    const auto m = make_model(sol.model, sol.parameters);
+    audit_settings settings = settings_for_case(c, default_audit_settings());
+    settings.collect_plot_data = true;
+    const audit_document doc = audit(sol, *m, &c, settings);
+    ASSERT_TRUE(doc.plots);
+    ASSERT_EQ(doc.plots->bodies.size(), 2u);
+    EXPECT_EQ(doc.plots->bodies[0].name, "earth");
+    EXPECT_EQ(doc.plots->bodies[1].name, "mars");
+    for (const auto& b : doc.plots->bodies) {
+        const body& elements = c.mission.bodies.at(b.name);
+        ASSERT_EQ(b.orbit.size(), plot_orbit_samples) << b.name;
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(b.orbit.front()[i], b.orbit.back()[i], 1e-12) << b.name << " closes";
+        for (std::size_t k = 0; k < b.orbit.size(); ++k) {
+            const double nu = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(plot_orbit_samples - 1);
+            const auto& r = b.orbit[k];
+            const double radius = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+            EXPECT_NEAR(radius, elements.a * (1 - elements.e * elements.e) / (1 + elements.e * std::cos(nu)), 1e-12)
+                << b.name << " at nu = " << nu;
+            EXPECT_LE(std::abs(r[2]), radius * std::sin(elements.inclination) + 1e-15) << b.name;
+        }
+    }
+    double off_ecliptic = 0.0;
+    for (const auto& r : doc.plots->bodies[1].orbit) off_ecliptic = std::max(off_ecliptic, std::abs(r[2]));
+    EXPECT_GT(off_ecliptic, 0.04) << "Mars's orbit is inclined: 1.52 DU sin 1.85 deg = 0.049 DU";
+
+    // Without a case or a knot naming a body, no orbit is drawn.
+    const audit_document bare = audit(sol, *m, nullptr, settings);
+    ASSERT_TRUE(bare.plots);
+    EXPECT_TRUE(bare.plots->bodies.empty());
 }
 
 /// A document made by hand: what a renderer must print, with no audit behind it.

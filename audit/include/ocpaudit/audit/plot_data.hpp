@@ -62,6 +62,13 @@ struct plot_knot {
     double time = 0.0; ///< the last node time of phase index (the next phase's first)
 };
 
+/// A body whose orbit the trajectory views draw (the case's bodies, else the
+/// ones the knots name, on their orbits of core/orbit.hpp).
+struct plot_body {
+    std::string name;
+    plot_matrix orbit; ///< Cartesian positions (x, y, z DU), plot_orbit_samples true anomalies over one revolution
+};
+
 struct plot_section {
     std::vector<std::string> control_names;
     std::vector<std::string> costate_names;
@@ -73,10 +80,15 @@ struct plot_section {
     bool geometry = false;               ///< positions are filled (model_capabilities::geometry)
     std::vector<plot_phase> phases;
     std::vector<plot_knot> knots;
+    std::vector<plot_body> bodies; ///< empty without geometry
 };
 
 /// Largest number of sample times of a plot_path: a phase with fewer nodes gets
 /// a uniform grid between them, one with more is sampled at its nodes only.
 inline constexpr std::size_t plot_samples_per_phase = 200;
+
+/// Positions of a plot_body's orbit: true anomalies 2 pi k / (n - 1), k = 0 .. n - 1, the
+/// last closing the curve on the first.
+inline constexpr std::size_t plot_orbit_samples = 121;
 
 } // namespace ocpaudit
