@@ -5,13 +5,14 @@
 # renderers, registered the same way (table_renderer_registry.cpp,
 # convergence_renderer_registry.cpp).
 #
-# NOTE: the HTML report inlines Vega, Vega-Lite and vega-embed, pinned by
+# NOTE: the HTML report inlines Vega, vega-interpreter, Vega-Lite and vega-embed, pinned by
 # html/package-lock.json and installed into html/node_modules by `npm ci`
 # (.ci/install-deps runs it). Without them configure stops here, rather than
 # build an ocpaudit whose html format is missing or fetches from a network.
 set(ocpaudit_html_modules ${CMAKE_CURRENT_SOURCE_DIR}/html/node_modules)
 set(ocpaudit_html_inputs)
-foreach(script vega/build/vega.min.js vega-lite/build/vega-lite.min.js vega-embed/build/vega-embed.min.js)
+foreach(script vega/build/vega.min.js vega-interpreter/build/vega-interpreter.min.js vega-lite/build/vega-lite.min.js
+               vega-embed/build/vega-embed.min.js)
   if(NOT EXISTS ${ocpaudit_html_modules}/${script})
     message(FATAL_ERROR "reports/html/node_modules/${script} is missing: the HTML report inlines the charting "
                         "libraries reports/html/package-lock.json pins. Run `bash .ci/install-deps` (or "

@@ -4,8 +4,10 @@
 #   cmake -DOUTPUT=... -DMODULES=<node_modules dir> -P embed_scripts.cmake
 # NOTE: each file's trailing sourceMappingURL comment is dropped: the page
 # ships no .map file, and a browser's developer tools would try to fetch it.
-set(scripts "vega|vega/build/vega.min.js" "vega-lite|vega-lite/build/vega-lite.min.js"
-            "vega-embed|vega-embed/build/vega-embed.min.js")
+# NOTE: vega-interpreter's UMD build adds expressionInterpreter to the global vega
+# object, so it loads after vega; vega-embed, last, finds it there.
+set(scripts "vega|vega/build/vega.min.js" "vega-interpreter|vega-interpreter/build/vega-interpreter.min.js"
+            "vega-lite|vega-lite/build/vega-lite.min.js" "vega-embed|vega-embed/build/vega-embed.min.js")
 set(delimiter "ocpaudit_js")
 set(body "")
 foreach(entry IN LISTS scripts)

@@ -14,7 +14,7 @@ struct html_script {
     std::string_view code;    ///< the minified UMD build, without its sourceMappingURL comment
 };
 
-/// vega, vega-lite, vega-embed, in the order the page must load them.
+/// vega, vega-interpreter, vega-lite, vega-embed, in the order the page must load them.
 [[nodiscard]] const std::vector<html_script>& html_scripts();
 
 } // namespace ocpaudit::detail
