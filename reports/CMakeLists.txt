@@ -32,7 +32,7 @@ add_library(ocpaudit_reports src/renderer_registry.cpp src/text_renderer.cpp src
   src/html_page.cpp src/report_reader.cpp src/mse_table.cpp src/table_renderer_registry.cpp src/table_csv_renderer.cpp
   src/table_markdown_renderer.cpp src/table_html_renderer.cpp src/convergence_study.cpp
   src/convergence_renderer_registry.cpp src/convergence_text_renderer.cpp src/convergence_json_renderer.cpp
-  src/convergence_html_renderer.cpp)
+  src/convergence_html_renderer.cpp src/html_orbit_view.cpp)
 add_library(ocpaudit::reports ALIAS ocpaudit_reports)
 target_include_directories(ocpaudit_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <string>
 
 namespace ocpaudit::detail {
 
@@ -34,39 +36,56 @@ figure { margin: 0; break-inside: avoid; } figcaption { font-size: 12px; color: 
 figcaption b { color: #222; font-size: 13px; }
 pre { font-size: 11.5px; overflow-x: auto; }
 #render-status { display: none; }
+.vega-bindings { font-size: 12px; margin-top: 4px; } .vega-bind { display: inline-block; margin-right: 14px; }
+.vega-bind-name { display: inline-block; min-width: 64px; }
+/* NOTE: printed on any paper (headless Chromium's is Letter): every chart
+   scaled to the page's width (the SVG keeps its viewBox), never split across
+   pages; nothing interactive (the navigation, the 3-D view's sliders, the text
+   report); each of the page's main parts (plots, checks, tables, provenance)
+   starts a page. */
 @media print {
-  body { max-width: none; font-size: 10pt; } nav { display: none; }
-  .charts { display: block; } figure { page-break-inside: avoid; margin-bottom: 8pt; }
-  table { font-size: 8pt; } details { display: none; }
-  header.verdict { -webkit-print-color-adjust: exact; print-color-adjust: exact; }
+  @page { margin: 12mm; }
+  body { max-width: none; padding: 0; font-size: 9.5pt; } nav, details, .vega-bindings { display: none; }
+  .charts { display: block; } figure { break-inside: avoid; page-break-inside: avoid; margin: 0 0 10pt; }
+  figure svg { max-width: 100%; height: auto; }
+  h2 { break-after: avoid; page-break-after: avoid; }
+  h2#plots, h2#checks, h2#mse, h2#provenance { break-before: page; page-break-before: always; }
+  table { font-size: 7.5pt; } tr { break-inside: avoid; } table.checks td:last-child { max-width: none; }
+  header.verdict, tr.fail, tr.inconclusive { -webkit-print-color-adjust: exact; print-color-adjust: exact; }
 }
 )css";
 
-// NOTE: runs first, in <head>, so that an error while a library loads is recorded too.
+// NOTE: runs first, in <head>, so that an error while a library loads is recorded
+// too; one recorded after the driver wrote the status (a later script, an
+// interaction) writes it again (status.write, which the driver sets and
+// JSON.stringify leaves out).
 constexpr std::string_view monitor = R"js(
 (function () {
   var status = window.ocpaudit_status = { charts: [], errors: [], warnings: [], resources: [], done: false };
+  function note(list, what) { list.push(String(what)); if (status.write) status.write(); }
   window.addEventListener('error', function (e) {
-    var what = e.message || (e.target && (e.target.src || e.target.href)) || 'error';
-    status.errors.push(String(what));
+    note(status.errors, e.message || (e.target && (e.target.src || e.target.href)) || 'error');
   }, true);
-  window.addEventListener('unhandledrejection', function (e) { status.errors.push('unhandled: ' + e.reason); });
+  window.addEventListener('unhandledrejection', function (e) { note(status.errors, 'unhandled: ' + e.reason); });
   document.addEventListener('securitypolicyviolation', function (e) {
-    status.errors.push('blocked ' + e.blockedURI + ' (' + e.violatedDirective + ')');
+    note(status.errors, 'blocked ' + e.blockedURI + ' (' + e.violatedDirective + ')');
   });
   var consoleError = console.error, consoleWarn = console.warn;
-  console.error = function () { status.errors.push(Array.prototype.map.call(arguments, String).join(' ')); consoleError.apply(console, arguments); };
-  console.warn = function () { status.warnings.push(Array.prototype.map.call(arguments, String).join(' ')); consoleWarn.apply(console, arguments); };
+  console.error = function () { note(status.errors, Array.prototype.map.call(arguments, String).join(' ')); consoleError.apply(console, arguments); };
+  console.warn = function () { note(status.warnings, Array.prototype.map.call(arguments, String).join(' ')); consoleWarn.apply(console, arguments); };
 })();
 )js";
 
 // NOTE: counts, per chart, the items of every mark the chart's data draw
 // (role "mark": not axes, legends or titles); a line mark has one item per point.
+// `ast: true` with vega-interpreter's evaluator: Vega reads its expressions as
+// syntax trees, never as code through the Function constructor (html_page.hpp).
 constexpr std::string_view driver = R"js(
 (function () {
   var status = window.ocpaudit_status;
   var out = document.getElementById('render-status');
   function write() { out.textContent = JSON.stringify(status); }
+  status.write = write;
   function count(mark) {
     if (!mark) return 0;
     if (mark.marktype && mark.marktype !== 'group') return mark.role === 'mark' ? mark.items.length : 0;
@@ -78,7 +97,9 @@ constexpr std::string_view driver = R"js(
   var started = performance.now();
   Promise.all(charts.map(function (c) {
     if (typeof vegaEmbed !== 'function') { status.errors.push(c.id + ': vegaEmbed is not loaded'); return null; }
-    return vegaEmbed('#' + c.id, c.spec, { actions: false, renderer: 'svg' }).then(function (r) {
+    if (typeof vega === 'undefined' || !vega.expressionInterpreter) { status.errors.push(c.id + ': vega-interpreter is not loaded'); return null; }
+    return vegaEmbed('#' + c.id, c.spec, { actions: false, renderer: 'svg', mode: c.mode, ast: true,
+                                           expr: vega.expressionInterpreter }).then(function (r) {
       status.charts.push({ id: c.id, expected: c.expected, rendered: count(r.view.scenegraph().root) });
     }).catch(function (e) { status.errors.push(c.id + ': ' + e); });
   })).then(function () {
@@ -107,11 +128,13 @@ std::string script_safe(std::string_view code)
 
 } // namespace
 
+double chart_rounded(double v) { return std::isfinite(v) ? std::stod(fmt::format("{:.8g}", v)) : v; }
+
 std::string html_page_begin(std::string_view title)
 {
     return fmt::format("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
                        "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src "
-                       "'unsafe-inline' 'unsafe-eval'; style-src 'unsafe-inline'; img-src data:; font-src data:\">\n"
+                       "'unsafe-inline'; style-src 'unsafe-inline'; img-src data:; font-src data:\">\n"
                        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
                        "<title>{}</title>\n<style>{}</style>\n<script>{}</script></head><body>\n",
                        xml_escaped(title), style, monitor);
@@ -121,7 +144,7 @@ std::string html_chart_grid(const std::vector<html_chart>& charts)
 {
     std::string out = "<div class=\"charts\">\n";
     for (const auto& c : charts)
-        fmt::format_to(std::back_inserter(out), "<figure><figcaption><b>{}</b><br>{}</figcaption><div id=\"{}\"></div></figure>\n",
+        fmt::format_to(std::back_inserter(out), "<figure id=\"figure-{2}\"><figcaption><b>{0}</b><br>{1}</figcaption><div id=\"{2}\"></div></figure>\n",
                        xml_escaped(c.title), xml_escaped(c.note), c.id);
     return out + "</div>\n";
 }
@@ -131,7 +154,7 @@ std::string html_page_end(const std::vector<html_chart>& charts)
     std::string out = "<pre id=\"render-status\"></pre>\n";
     auto to = std::back_inserter(out);
     nlohmann::json list = nlohmann::json::array();
-    for (const auto& c : charts) list.push_back({{"id", c.id}, {"expected", c.expected}, {"spec", c.spec()}});
+    for (const auto& c : charts) list.push_back({{"id", c.id}, {"mode", c.mode()}, {"expected", c.expected}, {"spec", c.spec()}});
     // NOTE: '<' occurs in JSON only inside strings, where \u003c is the same character.
     std::string data = list.dump();
     for (std::size_t at = data.find('<'); at != std::string::npos; at = data.find('<', at)) data.replace(at, 1, "\\u003c");

@@ -7,15 +7,18 @@
 // nodes on a log axis with the feasibility threshold; the controls with the
 // steering law at the nodes and the bounds; H with the band the
 // hamiltonian_spread threshold allows; the second-order quantity with its
-// threshold; the trajectory in the ecliptic plane x-y, and its x-z side view
-// when it leaves the plane); every check with its reason; the thesis Table 8
+// threshold; the trajectory in the ecliptic plane x-y with the bodies' orbits,
+// and, when it leaves the plane, its x-z side view and a rotatable 3-D view
+// (html_orbit_view.hpp)); every check with its reason; the thesis Table 8
 // (MSE), Table 5 (swingbys), chained, Table 6 (cyclic) and attribution tables;
 // provenance and settings; the text report.
 //
-// Charts are Vega-Lite specifications drawn by vega-embed (SVG), the three
-// libraries inlined (html_assets.hpp). A Content-Security-Policy forbids every
-// fetch (NOTE: 'unsafe-eval' because Vega compiles its expressions with the
-// Function constructor). A script writes, once every chart has rendered,
+// Charts are Vega-Lite specifications (the 3-D view a Vega one) drawn by
+// vega-embed (SVG), the libraries inlined (html_assets.hpp). A
+// Content-Security-Policy forbids every fetch and every string evaluated as
+// code: Vega's expressions run in vega-interpreter (html_page.hpp). The page
+// prints (@media print: charts to the page's width, never split, no controls,
+// each main part on a new page). A script writes, once every chart has rendered,
 // a JSON status into <pre id="render-status">: per chart the marks expected
 // (the rows of its layers' data) and the marks found in its scenegraph, the
 // console errors and warnings, the resources the page fetched, done = true;
@@ -25,6 +28,7 @@
 // the charts (as is a non-positive one on a log axis).
 
 #include "html_assets.hpp"
+#include "html_orbit_view.hpp"
 #include "html_page.hpp"
 
 #include "markup_escape.hpp"
@@ -58,10 +62,7 @@ std::string figure(double v, const char* format = "{:.3e}")
     return std::isfinite(v) ? fmt::format(fmt::runtime(format), v) : "-";
 }
 
-/// @p v rounded to 8 significant digits, so a sampled path's JSON stays short.
-/// NOTE: 8 digits resolve 1e-8 of a state's range, below what a plot shows; the
-/// errors at the nodes are computed before rounding.
-double rounded(double v) { return std::isfinite(v) ? std::stod(fmt::format("{:.8g}", v)) : v; }
+using detail::chart_rounded;
 
 bool finite(double v) { return std::isfinite(v); }
 
@@ -153,7 +154,7 @@ std::vector<chart> state_charts(const audit_document& doc, const plot_section& p
             for (const auto& path : ph.paths) {
                 for (std::size_t s = 0; s < path.time.size(); ++s)
                     if (finite(path.states[s][i]))
-                        lines.push_back({{"t", rounded(path.time[s])}, {"v", rounded(path.states[s][i])},
+                        lines.push_back({{"t", chart_rounded(path.time[s])}, {"v", chart_rounded(path.states[s][i])},
                                          {"k", path.interpolant}, {"p", ph.phase}});
                 for (std::size_t n = 0; n < path.node_states.size() && n < ph.states.size(); ++n) {
                     const double e = std::abs(path.node_states[n][i] - ph.states[n][i]);
@@ -333,9 +334,17 @@ chart trajectory_chart(const plot_section& plots, int a, int b)
     chart c{fmt::format("trajectory-{}{}", axis_names[a], axis_names[b]),
             ecliptic ? std::string("Trajectory in the ecliptic plane (x-y, DU)")
                      : fmt::format("Trajectory, side view ({}-{}, DU)", axis_names[a], axis_names[b]),
-            "lines: each interpolant's propagation; points: the nodes; orange diamonds: the knots; yellow: the Sun"};
-    json lines = json::array(), nodes = json::array(), knots = json::array();
+            "lines: each interpolant's propagation; points: the nodes; orange diamonds: the knots; grey dashed: the "
+            "bodies' orbits; yellow: the Sun"};
+    json lines = json::array(), nodes = json::array(), knots = json::array(), orbits = json::array();
     double reach = 0.0;
+    for (const auto& body : plots.bodies)
+        for (std::size_t s = 0; s < body.orbit.size(); ++s) {
+            const auto& pos = body.orbit[s];
+            if (!finite(pos[a]) || !finite(pos[b])) continue;
+            orbits.push_back({{"a", chart_rounded(pos[a])}, {"b", chart_rounded(pos[b])}, {"body", body.name}, {"s", s}});
+            reach = std::max({reach, std::abs(pos[a]), std::abs(pos[b])});
+        }
     for (const auto& ph : plots.phases) {
         for (const auto& pos : ph.node_positions) {
             if (!finite(pos[a]) || !finite(pos[b])) continue;
@@ -346,7 +355,7 @@ chart trajectory_chart(const plot_section& plots, int a, int b)
             for (std::size_t s = 0; s < path.positions.size(); ++s) {
                 const auto& pos = path.positions[s];
                 if (!finite(pos[a]) || !finite(pos[b])) continue;
-                lines.push_back({{"a", rounded(pos[a])}, {"b", rounded(pos[b])}, {"k", path.interpolant},
+                lines.push_back({{"a", chart_rounded(pos[a])}, {"b", chart_rounded(pos[b])}, {"k", path.interpolant},
                                  {"p", ph.phase}, {"s", s}});
                 reach = std::max({reach, std::abs(pos[a]), std::abs(pos[b])});
             }
@@ -363,6 +372,11 @@ chart trajectory_chart(const plot_section& plots, int a, int b)
         return json{{"field", field}, {"type", "quantitative"}, {"title", fmt::format("{} (DU)", axis_names[which])},
                     {"scale", {{"domain", {-r, r}}, {"nice", false}}}};
     };
+    if (!orbits.empty())
+        c.layer(std::move(orbits), {{"type", "line"}, {"strokeWidth", 1}, {"strokeDash", {4, 3}}, {"color", "#999"}},
+                {{"x", axis("a", a)}, {"y", axis("b", b)}, {"order", {{"field", "s"}, {"type", "quantitative"}}},
+                 {"detail", {{"field", "body"}, {"type", "nominal"}}},
+                 {"tooltip", {{"field", "body"}, {"type", "nominal"}}}});
     c.layer(std::move(lines), {{"type", "line"}, {"strokeWidth", 1.3}, {"clip", true}},
             {{"x", axis("a", a)}, {"y", axis("b", b)}, {"order", {{"field", "s"}, {"type", "quantitative"}}},
              {"color", interpolant_color()}, {"detail", {{"field", "p"}, {"type", "nominal"}}},
@@ -386,12 +400,16 @@ std::vector<chart> trajectory_charts(const plot_section& plots)
     std::vector<chart> out;
     if (!plots.geometry) return out;
     out.push_back(trajectory_chart(plots, 0, 1));
-    // NOTE: the side view only for a path that leaves the ecliptic (a 3-D model's
-    // states at phi != 0); Vega-Lite draws no 3-D scene, so 3-D is shown as x-y and x-z.
+    // NOTE: the side view and the 3-D view only for a path that leaves the
+    // ecliptic (a 3-D model's states at phi != 0); the side view stays beside the
+    // 3-D one as the fixed projection a printed page shows at its true scale.
     bool out_of_plane = false;
     for (const auto& ph : plots.phases)
         for (const auto& pos : ph.node_positions) out_of_plane = out_of_plane || (finite(pos[2]) && std::abs(pos[2]) > 1e-12);
-    if (out_of_plane) out.push_back(trajectory_chart(plots, 0, 2));
+    if (out_of_plane) {
+        out.push_back(trajectory_chart(plots, 0, 2));
+        out.push_back(detail::orbit_view_chart(plots));
+    }
     return out;
 }
 
