@@ -49,11 +49,14 @@ json lines(const std::string& name, const std::string& data, json groupby, json 
                                     {"encode", {{"update", std::move(encode)}}}}})}};
 }
 
+/// NOTE: named @p data + "_points" (a mark's name is a data set's too, and its
+/// SVG group's class).
 json symbols(const std::string& data, json style)
 {
     json encode = screen();
     for (const auto& [k, v] : style.items()) encode[k] = v;
-    return {{"type", "symbol"}, {"from", {{"data", data}}}, {"encode", {{"update", std::move(encode)}}}};
+    return {{"type", "symbol"}, {"name", data + "_points"}, {"from", {{"data", data}}},
+            {"encode", {{"update", std::move(encode)}}}};
 }
 
 } // namespace

@@ -348,7 +348,9 @@ std::string pre_text(const std::string& dom, const std::string& id)
 // NOTE: once the charts have rendered, a drag of (+60, +20) px over the 3-D view
 // (mousedown on its SVG, mousemove and mouseup on the window, as a pointer
 // does), then its elevation slider set to 90; the view's first line is read
-// after each, and the sliders' values after the drag.
+// after each, and the sliders' values after the drag. Then the pointer over a
+// node of the 3-D view and over a node of the first state chart: the tooltips
+// (vega-tooltip's element) their expressions give through the interpreter.
 constexpr const char* turn_script = R"js(
 (function () {
   var out = document.createElement('pre'); out.id = 'turn-test'; document.body.appendChild(out);
@@ -367,7 +369,26 @@ constexpr const char* turn_script = R"js(
       result.dragged = shape();
       result.azimuth = Number(sliders()[0].value); result.elevation = Number(sliders()[1].value);
       sliders()[1].value = '90'; sliders()[1].dispatchEvent(new Event('input', { bubbles: true }));
-      setTimeout(function () { result.top = shape(); out.textContent = JSON.stringify(result); }, 500);
+      setTimeout(function () {
+        result.top = shape();
+        result.tooltips = [];
+        ['#trajectory-3d .nodes_points path', '#state-0 .mark-symbol path'].forEach(function (which, k) {
+          setTimeout(function () {
+            var node = document.querySelector(which);
+            if (!node) { result.tooltips.push('no ' + which); return; }
+            var at = node.getBoundingClientRect();
+            ['pointermove', 'mousemove'].forEach(function (type) {
+              node.dispatchEvent(new MouseEvent(type, { clientX: at.left + at.width / 2, clientY: at.top + at.height / 2,
+                                                        bubbles: true }));
+            });
+            setTimeout(function () {
+              var tip = document.getElementById('vg-tooltip-element');
+              result.tooltips.push(tip ? tip.textContent : '');
+              if (result.tooltips.length === 2) out.textContent = JSON.stringify(result);
+            }, 300);
+          }, 700 * k);
+        });
+      }, 500);
     }, 500);
   }, 50);
 })();
@@ -391,6 +412,14 @@ TEST_F(html_report, the_3d_view_turns_by_drag_and_by_its_sliders)
     EXPECT_EQ(result.at("azimuth"), -35 + 30) << "60 px to the right";
     EXPECT_EQ(result.at("elevation"), 30 + 10) << "20 px down";
     EXPECT_NE(result.at("top"), result.at("dragged")) << "the elevation slider turned the view";
+    ASSERT_EQ(result.at("tooltips").size(), 2u);
+    const std::string node_tip = result.at("tooltips")[0], state_tip = result.at("tooltips")[1];
+    EXPECT_NE(node_tip.find("phase"), std::string::npos) << "3-D view node: " << node_tip;
+    EXPECT_NE(node_tip.find("node"), std::string::npos) << "3-D view node: " << node_tip;
+    EXPECT_TRUE(state_tip.rfind("t", 0) == 0 && state_tip.find("v") != std::string::npos)
+        << "state chart node (t, v): " << state_tip;
+    EXPECT_NE(state_tip, node_tip) << "the second tooltip is the state chart's";
+    std::cout << "tooltips: 3-D node '" << node_tip << "', state node '" << state_tip << "'\n";
     const auto status = render_status(dump.out);
     ASSERT_TRUE(status.is_object());
     EXPECT_TRUE(status.at("errors").empty()) << status.at("errors").dump(1);
