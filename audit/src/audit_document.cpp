@@ -2,6 +2,10 @@
 
 #include "ocpaudit/checks/audit_settings.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
+
 namespace ocpaudit {
 
 std::string audit_document::verdict_name() const { return error ? "error" : to_string(verdict); }
@@ -25,6 +29,12 @@ settings_summary summarize(const audit_settings& s)
     out.time_budget_seconds = s.time_budget_seconds;
     for (const auto& name : threshold_names()) out.thresholds.emplace_back(name, get_threshold(s.thresholds, name));
     return out;
+}
+
+std::string time_budget_text(double seconds)
+{
+    if (std::isnan(seconds)) return "not recorded";
+    return seconds > 0.0 ? fmt::format("{:g} s", seconds) : std::string("none");
 }
 
 audit_document error_document(std::string message, report_provenance provenance,

@@ -608,8 +608,11 @@ void write_provenance(std::string& out, const audit_document& doc)
                        i.rel_tol, i.abs_tol, i.max_step, i.node_to_node ? "yes" : "no");
     std::string compared;
     for (const auto& c : s.compared_interpolants) compared += (compared.empty() ? "" : ", ") + c;
-    fmt::format_to(to, "</tbody></table><p>interpolant {}; compared: {}; full matrix: {}; samples per interval {}</p>\n",
-                   escaped(s.interpolant), escaped(compared), s.full_matrix ? "yes" : "no", s.samples_per_interval);
+    fmt::format_to(to,
+                   "</tbody></table><p>interpolant {}; compared: {}; full matrix: {}; samples per interval {}; "
+                   "time budget {}</p>\n",
+                   escaped(s.interpolant), escaped(compared), s.full_matrix ? "yes" : "no", s.samples_per_interval,
+                   time_budget_text(s.time_budget_seconds));
     out += "<table class=\"thresholds\"><thead><tr><th>threshold</th><th>value</th></tr></thead><tbody>\n";
     for (const auto& [name, value] : s.thresholds)
         fmt::format_to(to, "<tr><td>{}</td><td>{:g}</td></tr>\n", escaped(name), value);

@@ -45,13 +45,10 @@ std::string settings_text(const std::optional<settings_summary>& s)
     auto sorted = s->thresholds;
     std::sort(sorted.begin(), sorted.end());
     for (const auto& [name, value] : sorted) thresholds.push_back(fmt::format("{} = {}", name, value));
-    const std::string budget = std::isnan(s->time_budget_seconds) ? std::string("not recorded")
-                               : s->time_budget_seconds > 0.0     ? fmt::format("{} s", s->time_budget_seconds)
-                                                                  : std::string("none");
     return fmt::format(
         "integrators {}; interpolant {}; compared {}; full matrix {}; samples {}; time budget {}; thresholds {}",
         fmt::join(integrators, ", "), s->interpolant, fmt::join(s->compared_interpolants, ", "),
-        s->full_matrix ? "yes" : "no", s->samples_per_interval, budget, fmt::join(thresholds, ", "));
+        s->full_matrix ? "yes" : "no", s->samples_per_interval, time_budget_text(s->time_budget_seconds), fmt::join(thresholds, ", "));
 }
 
 } // namespace

@@ -198,6 +198,9 @@ struct audit_document {
 
 /// What @p settings ran with, as data.
 [[nodiscard]] settings_summary summarize(const audit_settings& settings);
+/// settings_summary::time_budget_seconds for reports: "300 s", "none" (0) or
+/// "not recorded" (NaN: a report written before the budget was recorded).
+[[nodiscard]] std::string time_budget_text(double seconds);
 
 /// The report of a run stopped by bad input (@p message): verdict "error", no checks.
 [[nodiscard]] audit_document error_document(std::string message, report_provenance provenance,
