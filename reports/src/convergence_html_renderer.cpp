@@ -36,7 +36,9 @@ std::vector<detail::html_chart> charts_of(const convergence_study& s)
         if (!r.spectral) continue;
         const bool algebraic = r.better == "algebraic";
         const auto& f = algebraic ? *r.algebraic : *r.spectral;
-        for (double n : r.nodes) {
+        // NOTE: over the points the fit used (up to a floor, convergence_study.hpp).
+        for (std::size_t i = 0; i < r.fitted && i < r.nodes.size(); ++i) {
+            const double n = r.nodes[i];
             const double v = std::exp(f.log_constant - f.rate * (algebraic ? std::log(n) : n));
             if (std::isfinite(v) && v > 0.0) fits.push_back({{"n", n}, {"v", v}, {"q", r.quantity}});
         }

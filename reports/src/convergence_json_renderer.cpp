@@ -47,7 +47,9 @@ std::string render_convergence_json(const convergence_study& s)
         for (double x : r.values) v.push_back(number(x));
         series.push_back({{"quantity", r.quantity}, {"unit", r.unit}, {"nodes", n}, {"values", v},
                           {"spectral", fit_json(r.spectral)}, {"algebraic", fit_json(r.algebraic)},
-                          {"better", r.better}, {"note", r.note}});
+                          {"better", r.better}, {"note", r.note}, {"fitted_points", r.fitted},
+                          {"floor_from_nodes", r.floor_from ? json(*r.floor_from) : json()},
+                          {"floor", r.floor_from ? number(r.floor) : json()}});
     }
     json units = json::object();
     for (std::size_t i = 0; i < s.state_names.size() && i < s.state_units.size(); ++i) units[s.state_names[i]] = s.state_units[i];

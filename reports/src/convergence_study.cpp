@@ -45,6 +45,31 @@ std::vector<double> logs(const std::vector<double>& v, const char* what)
     return out;
 }
 
+// NOTE: a floor is where an error stops falling: the noise of a floor spans a
+// few times its level (measured: the optimizer's flyby at N = 24..40 holds
+// feasibility between 2.8e-11 and 5.5e-11; its rendezvous, whose control
+// switches the polynomials do not resolve, stalls between 1.9e-4 and 6.9e-4 at
+// N = 32..60), while a file still converging lies
+// orders of magnitude above the finest ones. A later error 10x below says "still
+// falling"; within 10x, with one at or above, says "the floor".
+constexpr double floor_factor = 10.0;
+
+/// The index from which @p e has reached its floor (see floor_factor), or
+/// e.size() when it has none: e_j is the floor's first point when a later error
+/// is >= e_j and none is below e_j / floor_factor.
+std::size_t floor_start(const std::vector<double>& e)
+{
+    for (std::size_t j = 0; j + 1 < e.size(); ++j) {
+        bool rises = false, falls = false;
+        for (std::size_t i = j + 1; i < e.size(); ++i) {
+            rises = rises || e[i] >= e[j];
+            falls = falls || e[i] < e[j] / floor_factor;
+        }
+        if (rises && !falls) return j;
+    }
+    return e.size();
+}
+
 // NOTE: a residual below 1e-12 in log e is rounding (the logs of errors of
 // 1e-16 .. 1 are O(10), their double rounding 1e-15): both fits are then exact.
 constexpr double exact_residual = 1e-12;
@@ -69,9 +94,23 @@ convergence_series make_series(std::string quantity, std::string unit, const std
         s.note += "fewer than two points: no rate";
         return s;
     }
-    s.spectral = fit_spectral(s.nodes, s.values);
-    s.algebraic = fit_algebraic(s.nodes, s.values);
-    if (s.nodes.size() == 2) {
+    s.fitted = s.nodes.size();
+    const std::size_t floor = floor_start(s.values);
+    if (floor < s.nodes.size()) {
+        s.floor_from = s.nodes[floor];
+        s.floor = s.values[floor];
+        // NOTE: a floor from the first point is an error that never fell: every point is fitted (the rate says so).
+        if (floor >= 1) s.fitted = floor + 1;
+        s.note += fmt::format("a floor of {:.3g} from N = {} (no later file 10x below it: a tolerance or a stall); ",
+                              s.floor, *s.floor_from);
+    }
+    const std::vector<double> n_fit(s.nodes.begin(), s.nodes.begin() + static_cast<std::ptrdiff_t>(s.fitted));
+    const std::vector<double> e_fit(s.values.begin(), s.values.begin() + static_cast<std::ptrdiff_t>(s.fitted));
+    s.spectral = fit_spectral(n_fit, e_fit);
+    s.algebraic = fit_algebraic(n_fit, e_fit);
+    if (s.fitted < s.nodes.size())
+        s.note += fmt::format("rates fitted over N = {} to {}; ", n_fit.front(), n_fit.back());
+    if (s.fitted == 2) {
         s.better = "undecided";
         s.note += "two points: a two-point estimate, both fits exact, the data cannot tell them apart";
     } else if (s.spectral->rms_residual < exact_residual && s.algebraic->rms_residual < exact_residual) {
@@ -79,7 +118,7 @@ convergence_series make_series(std::string quantity, std::string unit, const std
         s.note += "both fits exact";
     } else {
         s.better = s.spectral->rms_residual <= s.algebraic->rms_residual ? "spectral" : "algebraic";
-        s.note += fmt::format("{} points; the smaller residual decides", s.nodes.size());
+        s.note += fmt::format("{} points; the smaller residual decides", s.fitted);
     }
     return s;
 }
@@ -140,7 +179,22 @@ convergence_study make_convergence_study(std::vector<convergence_point> points)
     const auto& primary = s.series.front();
     const auto& a = s.points[s.points.size() - 2];
     const auto& b = finest;
-    if (primary.spectral && primary.spectral->rate > 0.0 && primary.algebraic->rate > 0.0) {
+    if (primary.floor_from && primary.fitted == primary.nodes.size()) {
+        s.tf_limit.method = fmt::format("no limit: the feasibility error does not fall with N (its floor, {:.3g}, from "
+                                        "the first file)",
+                                        primary.floor);
+    } else if (primary.floor_from) {
+        double spread = 0.0;
+        for (const auto& p : s.points)
+            if (static_cast<double>(p.nodes) >= *primary.floor_from) spread = std::max(spread, std::abs(p.tf - b.tf));
+        s.tf_limit.available = true;
+        s.tf_limit.spectral = s.tf_limit.algebraic = s.tf_limit.value = b.tf;
+        s.tf_limit.method = fmt::format(
+            "the finest file's tf: the feasibility error stops falling from N = {1} ({0:.3g}; a tolerance or a "
+            "stall), so no rate extrapolates the files from there on; their tf lie within {2:.3g} TU of the "
+            "finest, which bounds what the study knows of the limit",
+            primary.floor, *primary.floor_from, spread);
+    } else if (primary.spectral && primary.spectral->rate > 0.0 && primary.algebraic->rate > 0.0) {
         const auto extrapolate = [&](double r) { return (b.tf - r * a.tf) / (1.0 - r); };
         const double r_spectral = std::exp(-primary.spectral->rate * static_cast<double>(b.nodes - a.nodes));
         const double r_algebraic =

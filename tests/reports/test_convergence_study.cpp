@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -123,6 +124,69 @@ TEST(convergence_study, two_files_are_a_two_point_estimate_and_say_so)
     EXPECT_FALSE(s.series.at(2).spectral);
     EXPECT_NE(s.series.at(2).note.find("fewer than two points"), std::string::npos);
     EXPECT_DOUBLE_EQ(s.tf_limit.value, 2.0) << "equal tf extrapolate to themselves";
+}
+
+// A spectral error that falls to a floor and then wanders within it (as the
+// optimizer's flyby at N = 24..40, 2.8e-11 to 5.5e-11): what a file shows is
+// max(discretisation, floor). The rate must come from the points up to the
+// floor, the floor must be named with its first N, and tf is not extrapolated by
+// a rate the floor's files do not have.
+TEST(convergence_study, an_error_at_its_floor_is_fitted_only_up_to_it)
+{
+    const double k = 0.5, c = 1e-3, floor = 3e-11;
+    const std::vector<double> n{10, 14, 18, 22, 26, 30, 36, 40, 44};
+    const std::vector<double> wander{1.0, 1.9, 1.4}; // the floor's noise, within 2x
+    std::vector<convergence_point> points;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+        const double e = std::max(c * std::exp(-k * n[i]), i >= 6 ? floor * wander[i - 6] : 0.0);
+        points.push_back(point(static_cast<long>(n[i]), e, 2.5 + e));
+    }
+    // NOTE: c exp(-0.5 N) is 3.1e-10 at N = 30 and 1.5e-11 at N = 36: the floor's first point is N = 36.
+    const convergence_study s = make_convergence_study(points);
+    const auto& f = s.series.front();
+    ASSERT_TRUE(f.floor_from);
+    EXPECT_EQ(*f.floor_from, 36.0);
+    EXPECT_DOUBLE_EQ(f.floor, floor);
+    EXPECT_EQ(f.fitted, 7u) << "N = 10 .. 30 and the floor's first point";
+    ASSERT_TRUE(f.spectral);
+    // NOTE: the floor's first point sits log(2) above the line (3e-11 against
+    // 1.5e-11), which tilts the least squares over N = 10..36 by 0.69 * 13.7 /
+    // 500 = 0.019 per node (measured: 0.481): 5 % of k covers it; a fit through
+    // the whole floor gives 0.376 and fails.
+    EXPECT_NEAR(f.spectral->rate, k, 0.05 * k);
+    EXPECT_NE(f.note.find("floor of 3e-11 from N = 36"), std::string::npos) << f.note;
+    EXPECT_NE(f.note.find("rates fitted over N = 10 to 36"), std::string::npos) << f.note;
+    ASSERT_TRUE(s.tf_limit.available);
+    EXPECT_DOUBLE_EQ(s.tf_limit.value, s.points.back().tf) << s.tf_limit.method;
+    EXPECT_NE(s.tf_limit.method.find("stops falling from N = 36"), std::string::npos) << s.tf_limit.method;
+}
+
+// Oracle of no floor: an error falling steadily, however slowly (k = 0.02, a
+// factor 0.82 per step), never rises, so every point is fitted and k comes back.
+TEST(convergence_study, a_slow_steady_fall_is_no_floor)
+{
+    const double k = 0.02;
+    std::vector<convergence_point> points;
+    for (const double n : {10.0, 20.0, 30.0, 40.0, 50.0})
+        points.push_back(point(static_cast<long>(n), 1e-4 * std::exp(-k * n)));
+    const convergence_study s = make_convergence_study(points);
+    const auto& f = s.series.front();
+    EXPECT_FALSE(f.floor_from);
+    EXPECT_EQ(f.fitted, 5u);
+    EXPECT_NEAR(f.spectral->rate, k, rate_tolerance);
+}
+
+// An error that never falls has its floor from the first point: everything is
+// fitted (the rate is not positive) and tf is not extrapolated.
+TEST(convergence_study, an_error_that_never_falls_is_fitted_whole)
+{
+    const convergence_study s =
+        make_convergence_study({point(10, 2e-6), point(20, 3e-6), point(30, 2.5e-6), point(40, 2.2e-6)});
+    const auto& f = s.series.front();
+    ASSERT_TRUE(f.floor_from);
+    EXPECT_EQ(*f.floor_from, 10.0);
+    EXPECT_EQ(f.fitted, 4u);
+    EXPECT_FALSE(s.tf_limit.available) << s.tf_limit.method;
 }
 
 TEST(convergence_study, a_repeated_n_is_refused)

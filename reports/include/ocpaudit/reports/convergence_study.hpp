@@ -10,7 +10,13 @@
 ///   algebraic: log e = c - p log N  (order p; e ~ N^-p)
 /// each with the RMS of its residuals in log e; the better fit is the smaller
 /// residual, undecided when both are exact (two points, or a residual below
-/// 1e-12 each). The limit of tf assumes tf converges at the rate of the study's
+/// 1e-12 each). An error that stops falling has reached a floor: from the first
+/// N whose error some later file's equals or exceeds while none falls 10x below
+/// it. Either a tolerance (the NLP's, the integrators') or a stall (a solution
+/// the polynomials do not resolve, e.g. a control switch inside a phase); the
+/// study cannot tell which and says both. The fits then use the points up to
+/// that N, and the floor is reported apart.
+/// The limit of tf assumes tf converges at the rate of the study's
 /// primary error (feasibility: the propagation's departure from the nodes, the
 /// discretisation error the audit measures) and extrapolates the two finest files
 /// with it: tf_inf = (tf_2 - r tf_1) / (1 - r), r = e^{-k (N_2 - N_1)} (spectral)
@@ -68,6 +74,11 @@ struct convergence_series {
     std::optional<rate_fit> spectral;
     std::optional<rate_fit> algebraic;
     std::string better; ///< "spectral", "algebraic", "undecided" or "" (no fit)
+    /// The first N of the floor (see above), when the error reaches one after
+    /// falling; the fits use the points up to it (the first `fitted` of nodes).
+    std::optional<double> floor_from;
+    double floor = 0.0;     ///< the error at floor_from
+    std::size_t fitted = 0; ///< points the fits use: all, or those up to floor_from
     std::string note;   ///< e.g. "two points: a two-point estimate, both fits exact"
 };
 
@@ -75,7 +86,10 @@ struct convergence_limit {
     bool available = false;
     double spectral = 0.0;  ///< tf_inf with the primary series' spectral rate
     double algebraic = 0.0; ///< tf_inf with its algebraic rate (Richardson)
-    double value = 0.0;     ///< the one of the better fit (spectral when undecided)
+    /// The one of the better fit (spectral when undecided); the finest file's
+    /// tf when the feasibility error has reached a floor (no rate extrapolates
+    /// the files beyond it; method states their tf spread about the finest).
+    double value = 0.0;
     std::string method;     ///< how value was obtained, in words
 };
 
