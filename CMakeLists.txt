@@ -17,6 +17,18 @@ option(OCPAUDIT_BUILD_TESTS "Build the GoogleTest suite and the cases" ${ocpaudi
 option(OCPAUDIT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${ocpaudit_top_level})
 option(OCPAUDIT_BUILD_PRODUCERS "Build the reference producers (producers/: the IPOPT optimizer, the indirect generator) and their reruns" ON)
 
+# NOTE: every test's TIMEOUT is a guard against a hang, set at the speed of a
+# normal build. Under ASan+UBSan at -O1 (tools/sanitize.sh) the same tests run
+# 7 to 30 times slower (measured 2026-12-17, test_generator: 1.6 s -> 49 s,
+# 63 s -> 428 s), so that build multiplies every TIMEOUT by this factor rather
+# than dropping a test or a check. Default 1: no other build changes.
+set(OCPAUDIT_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor on every test's TIMEOUT (tools/sanitize.sh sets it)")
+# ocpaudit_test_timeout(VAR SECONDS): VAR = SECONDS * OCPAUDIT_TEST_TIMEOUT_SCALE.
+function(ocpaudit_test_timeout var seconds)
+  math(EXPR scaled "${seconds} * ${OCPAUDIT_TEST_TIMEOUT_SCALE}")
+  set(${var} ${scaled} PARENT_SCOPE)
+endfunction()
+
 option(OCPAUDIT_BUILD_FUZZERS "Build the libFuzzer targets (fuzz/; clang only)" OFF)
 if(OCPAUDIT_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -76,7 +76,7 @@ set(ocpaudit_corrupted_variants
 )
 
 # Seconds a single ocpaudit run may take (six integrators, five interpolants).
-set(ocpaudit_case_timeout 60)
+ocpaudit_test_timeout(ocpaudit_case_timeout 60)
 
 set(ocpaudit_case_names earth_mars_flyby earth_mars_rendezvous mars_earth_rendezvous
   earth_mars_earth_rendezvous earth_mars_earth_rendezvous_segmented earth_mars_earth_stay

@@ -9,13 +9,15 @@
 # <prefix>.reproduce.<tag> compares <produced> with cases/<file> number by number
 # (ocpaudit_compare_solutions, cases/tools).
 function(ocpaudit_add_reproduction prefix verb tag file produced tolerance labels timeout)
+  ocpaudit_test_timeout(timeout ${timeout})
+  ocpaudit_test_timeout(compare_timeout 60)
   add_test(NAME ${prefix}.${verb}.${tag} COMMAND ${ARGN} --output ${produced})
   add_test(NAME ${prefix}.reproduce.${tag}
     COMMAND ocpaudit_compare_solutions ${PROJECT_SOURCE_DIR}/cases/${file} ${produced} --tolerance ${tolerance})
   set_tests_properties(${prefix}.${verb}.${tag} PROPERTIES
     LABELS "${labels}" TIMEOUT ${timeout} FIXTURES_SETUP ${prefix}_${tag})
   set_tests_properties(${prefix}.reproduce.${tag} PROPERTIES
-    LABELS "${labels}" TIMEOUT 60 FIXTURES_REQUIRED ${prefix}_${tag})
+    LABELS "${labels}" TIMEOUT ${compare_timeout} FIXTURES_REQUIRED ${prefix}_${tag})
 endfunction()
 
 add_subdirectory(generator)

@@ -2,6 +2,7 @@
 # tool (ocpaudit_corrupt, cases.cmake's corrupted variants) and the number-by-number
 # comparison of two solution files (ocpaudit_compare_solutions, the producers'
 # reproduction tests).
+ocpaudit_test_timeout(timeout_120 120)
 
 add_library(ocpaudit_case_tools STATIC
   src/corruption.cpp
@@ -20,5 +21,5 @@ target_link_libraries(ocpaudit_compare_solutions
 if(OCPAUDIT_BUILD_TESTS)
   add_executable(test_case_tools tests/test_corruption.cpp tests/test_solution_compare.cpp)
   target_link_libraries(test_case_tools PRIVATE ocpaudit::case_tools GTest::gtest_main)
-  gtest_discover_tests(test_case_tools PROPERTIES LABELS case_tools TIMEOUT 120)
+  gtest_discover_tests(test_case_tools PROPERTIES LABELS case_tools TIMEOUT ${timeout_120})
 endif()

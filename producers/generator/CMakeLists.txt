@@ -1,4 +1,5 @@
 # The indirect (Pontryagin) reference-solution generator. See README.md.
+ocpaudit_test_timeout(timeout_120 120)
 
 add_library(ocpaudit_generator STATIC
   src/extremal.cpp
@@ -54,7 +55,7 @@ if(OCPAUDIT_BUILD_TESTS)
   target_compile_definitions(test_generator PRIVATE
     OCPAUDIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
     OCPAUDIT_SHARED_DIR="${OCPAUDIT_SHARED_DIR}")
-  gtest_discover_tests(test_generator PROPERTIES LABELS generator TIMEOUT 120)
+  gtest_discover_tests(test_generator PROPERTIES LABELS generator TIMEOUT ${timeout_120})
 endif()
 
 # The measurements behind README.md's "3-D problems" (not built by default):

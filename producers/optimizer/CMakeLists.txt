@@ -9,6 +9,8 @@
 # ocpaudit::optimizer: the fixed-mesh stages (fixed_mesh.cpp) and the sail heuristics
 #   (src/sail_heuristics/: switch knots, turn brackets, wrap knots, primer brackets),
 #   the thesis problems and the minimum-beta search.
+ocpaudit_test_timeout(timeout_30 30)
+ocpaudit_test_timeout(timeout_120 120)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
@@ -54,7 +56,7 @@ if(OCPAUDIT_BUILD_TESTS)
     string(MAKE_C_IDENTIFIER "${args}" id)
     add_test(NAME optimizer.usage_exits_2.${id}
       COMMAND sh -c "\"$0\" ${args} >/dev/null 2>&1; test $? -eq 2" $<TARGET_FILE:ocpaudit_optimize>)
-    set_tests_properties(optimizer.usage_exits_2.${id} PROPERTIES LABELS optimizer TIMEOUT 30)
+    set_tests_properties(optimizer.usage_exits_2.${id} PROPERTIES LABELS optimizer TIMEOUT ${timeout_30})
   endforeach()
 endif()
 
@@ -82,8 +84,8 @@ if(OCPAUDIT_BUILD_TESTS)
     ${PROJECT_SOURCE_DIR}/tests/optimizer/test_control_jacobians.cpp)
   target_link_libraries(test_optimizer PRIVATE ocpaudit::optimizer ocpaudit::importers GTest::gtest_main)
   target_compile_definitions(test_optimizer PRIVATE OCPAUDIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
-  gtest_discover_tests(test_optimizer PROPERTIES LABELS optimizer TIMEOUT 120)
+  gtest_discover_tests(test_optimizer PROPERTIES LABELS optimizer TIMEOUT ${timeout_120})
   add_executable(test_minimum_lightness ${PROJECT_SOURCE_DIR}/tests/optimizer/test_minimum_lightness.cpp)
   target_link_libraries(test_minimum_lightness PRIVATE ocpaudit::optimizer GTest::gtest_main)
-  gtest_discover_tests(test_minimum_lightness PROPERTIES LABELS optimizer TIMEOUT 120)
+  gtest_discover_tests(test_minimum_lightness PROPERTIES LABELS optimizer TIMEOUT ${timeout_120})
 endif()

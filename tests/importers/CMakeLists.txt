@@ -1,3 +1,5 @@
+ocpaudit_test_timeout(timeout_120 120)
+ocpaudit_test_timeout(timeout_900 900)
 add_library(ocpaudit_test_mat_files STATIC mat_files.cpp)
 target_include_directories(ocpaudit_test_mat_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ocpaudit_test_mat_files PUBLIC ocpaudit::core PkgConfig::matio)
@@ -27,9 +29,9 @@ target_compile_definitions(test_importers PRIVATE OCPAUDIT_SHARED_DIR="${OCPAUDI
   OCPAUDIT_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions")
 gtest_discover_tests(test_importers
   TEST_FILTER "-hostile_files.*:solution_reader_process.hostile_*"
-  PROPERTIES TIMEOUT 120 LABELS importers)
+  PROPERTIES TIMEOUT ${timeout_120} LABELS importers)
 # NOTE: a hanging file costs its whole 5 s timeout; the reproducers that hang
 # HDF5 1.10.8 are few, so the suite stays far below this bound.
 gtest_discover_tests(test_importers
   TEST_FILTER "hostile_files.*:solution_reader_process.hostile_*"
-  PROPERTIES TIMEOUT 900 LABELS "importers;hostile")
+  PROPERTIES TIMEOUT ${timeout_900} LABELS "importers;hostile")

@@ -3,6 +3,7 @@
 # interpreter skips its test with a message (exit 77).
 # NOTE: a python3 that imports h5py: Debian's /usr/bin/python3 with
 # python3-h5py, which an earlier python3 on PATH (pyenv, a venv) may lack.
+ocpaudit_test_timeout(timeout_120 120)
 set(OCPAUDIT_PYTHON "")
 foreach(candidate /usr/bin/python3 python3)
   find_program(python_candidate NAMES ${candidate} NO_CACHE)
@@ -29,6 +30,6 @@ foreach(example python-h5py:python matlab-h5write:octave-h5 octave-save:octave)
   list(GET parts 1 kind)
   add_test(NAME producers.example.${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_example.sh ${example_args} ${name} ${kind} ${example_tail})
-  set_tests_properties(producers.example.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS producers
+  set_tests_properties(producers.example.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${timeout_120} LABELS producers
                        ENVIRONMENT "OCPAUDIT_PYTHON=${OCPAUDIT_PYTHON}")
 endforeach()

@@ -1,6 +1,7 @@
 # The report formats as files: the HTML page in headless Chromium, the JUnit XML
 # against tests/reports/junit.xsd with xmllint. Each skips (GTEST_SKIP, with a
 # message) when its tool is absent; .ci/install-deps installs both.
+ocpaudit_test_timeout(timeout_240 240)
 find_program(OCPAUDIT_CHROMIUM NAMES chromium chromium-browser google-chrome DOC "headless browser of the HTML report test")
 find_program(OCPAUDIT_XMLLINT NAMES xmllint DOC "schema validator of the JUnit report test")
 foreach(tool OCPAUDIT_CHROMIUM OCPAUDIT_XMLLINT)
@@ -16,7 +17,7 @@ target_compile_definitions(test_report_files PRIVATE OCPAUDIT_EXE="$<TARGET_FILE
   OCPAUDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCPAUDIT_REPORT_DIR="${CMAKE_CURRENT_BINARY_DIR}/report_files"
   OCPAUDIT_CHROMIUM="${OCPAUDIT_CHROMIUM}" OCPAUDIT_XMLLINT="${OCPAUDIT_XMLLINT}")
 add_dependencies(test_report_files ocpaudit)
-gtest_discover_tests(test_report_files PROPERTIES TIMEOUT 240 LABELS reports)
+gtest_discover_tests(test_report_files PROPERTIES TIMEOUT ${timeout_240} LABELS reports)
 
 # The documents of many files (reports/mse_table.hpp, reports/convergence_study.hpp)
 # as data: the rate fits on synthetic sequences, the table read back.
