@@ -526,6 +526,14 @@ protected:
         if (IsSkipped()) return;
         if (!have_poppler()) GTEST_SKIP() << "pdfinfo or pdftotext not found (Debian poppler-utils)";
     }
+    /// The page of @p solution (under the source tree) audited with @p case_file, opened, then printed to
+    /// <stem>.pdf in the test's directory.
+    std::pair<page_figures, printed_page> audit_open_and_print(const std::string& solution,
+                                                               const std::string& case_file, const std::string& stem)
+    {
+        const auto f = audit_and_open(source(solution) + " --case " + source(case_file), stem);
+        return {f, print_to_pdf(m_dir / (stem + ".html"), m_dir / (stem + ".pdf"), m_dir)};
+    }
 };
 
 // NOTE: the cycler's page: 5 phases, 4 knots, every table; its plots at most
@@ -534,11 +542,9 @@ protected:
 // plus a page per table.
 TEST_F(printed_report, the_cycler_page_prints_every_chart_to_the_page_width)
 {
-    const auto f = audit_and_open(source("cases/synodic_cycler/ps_cycler_primer_bracket.h5") + " --case "
-                                      + source("cases/synodic_cycler/case.json"),
-                                  "ps_cycler_primer_bracket");
+    const auto [f, p] = audit_open_and_print("cases/synodic_cycler/ps_cycler_primer_bracket.h5",
+                                             "cases/synodic_cycler/case.json", "ps_cycler_primer_bracket");
     const fs::path pdf = m_dir / "ps_cycler_primer_bracket.pdf";
-    const auto p = print_to_pdf(m_dir / "ps_cycler_primer_bracket.html", pdf, m_dir);
     ASSERT_GT(p.pages, 0);
     EXPECT_GT(fs::file_size(pdf), 100000u) << "the charts are in it";
     EXPECT_GE(static_cast<std::size_t>(p.pages), f.charts / 3 + 4) << "summary, plots, checks, tables, provenance";
@@ -557,11 +563,9 @@ TEST_F(printed_report, the_cycler_page_prints_every_chart_to_the_page_width)
 
 TEST_F(printed_report, the_3d_flyby_page_prints_its_views_without_the_controls)
 {
-    const auto f = audit_and_open(source("cases/earth_mars_flyby_3d/flyby_3d_40.h5") + " --case "
-                                      + source("cases/earth_mars_flyby_3d/case.json"),
-                                  "flyby_3d_40");
+    const auto [f, p] =
+        audit_open_and_print("cases/earth_mars_flyby_3d/flyby_3d_40.h5", "cases/earth_mars_flyby_3d/case.json", "flyby_3d_40");
     const fs::path pdf = m_dir / "flyby_3d_40.pdf";
-    const auto p = print_to_pdf(m_dir / "flyby_3d_40.html", pdf, m_dir);
     ASSERT_GT(p.pages, 0);
     EXPECT_LE(p.widest_word, p.page_width) << "nothing runs off the page's width";
     EXPECT_NE(p.text.find("Trajectory in 3-D"), std::string::npos);
