@@ -1,6 +1,7 @@
 #include "batch_run.hpp"
 #include "output_file.hpp"
 #include "progress_meter.hpp"
+#include "worker_readers.hpp"
 
 #include "ocpaudit/audit/audit.hpp"
 #include "ocpaudit/cases/load_case.hpp"
@@ -179,14 +180,11 @@ int run_batch(const check_options& o)
     const std::size_t workers = std::min<std::size_t>(std::max<std::size_t>(files.size(), 1), o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores);
     std::vector<file_result> results(files.size());
     const bool keep_documents = !o.html_out.empty() || !o.junit_out.empty();
-    // NOTE: each made by its worker's first file, in the thread that uses it:
-    // its reader process is forked from there.
-    std::vector<std::optional<solution_reader_process>> readers(workers);
+    worker_readers readers(workers, o, problem);
+    const bool reused = o.reader_process == "reused";
     for_each_with_progress(files.size(), workers, "files audited", [&](std::size_t i, std::size_t worker) {
-        auto& reader = readers[worker];
-        if (o.reader_process == "reused" && !reader) reader.emplace(read_limits_of(o), problem);
         results[i] = audit_one(o, files[i], the_case ? &*the_case : nullptr, settings, ran_with,
-                               reader ? &*reader : nullptr, keep_documents);
+                               reused ? &readers.of(worker) : nullptr, keep_documents);
     });
 
     int worst = 0;

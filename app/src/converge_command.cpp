@@ -2,6 +2,7 @@
 #include "output_file.hpp"
 
 #include "progress_meter.hpp"
+#include "worker_readers.hpp"
 
 #include "ocpaudit/audit/audit.hpp"
 #include "ocpaudit/cases/load_case.hpp"
@@ -139,12 +140,9 @@ int run_converge(const converge_options& o)
         std::vector<std::optional<audited_file>> audited(o.files.size());
         const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
         const std::size_t workers = o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores;
-        // NOTE: one kept sandboxed reader process per worker, as check's batch keeps.
-        std::vector<std::optional<solution_reader_process>> readers(workers);
+        worker_readers readers(workers, o.audit, problem);
         for_each_with_progress(o.files.size(), workers, "files audited", [&](std::size_t i, std::size_t worker) {
-            auto& reader = readers[worker];
-            if (!reader) reader.emplace(read_limits_of(o.audit), problem);
-            audited[i] = audit_one(o.files[i], settings, the_case ? &*the_case : nullptr, *reader);
+            audited[i] = audit_one(o.files[i], settings, the_case ? &*the_case : nullptr, readers.of(worker));
         });
         std::vector<convergence_point> points;
         for (const auto& a : audited) {

@@ -2,6 +2,7 @@
 #include "output_file.hpp"
 
 #include "progress_meter.hpp"
+#include "worker_readers.hpp"
 
 #include "ocpaudit/audit/audit.hpp"
 #include "ocpaudit/cases/load_case.hpp"
@@ -107,16 +108,12 @@ int run_report(const report_options& o)
     }
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t workers = o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores;
-    // NOTE: one kept sandboxed reader process per worker, as check's batch keeps
-    // (solution_reader.hpp: replaced after any file it did not read cleanly).
-    std::vector<std::optional<solution_reader_process>> readers(workers);
+    worker_readers readers(workers, o.audit, problem);
     for_each_with_progress(audits.size(), workers, "files audited", [&](std::size_t k, std::size_t worker) {
         input_item& item = items[audits[k]];
         audit_document doc;
         try {
-            auto& reader = readers[worker];
-            if (!reader) reader.emplace(read_limits_of(o.audit), problem);
-            doc = audit_file(o.audit, item.path, the_case ? &*the_case : nullptr, settings, &*reader);
+            doc = audit_file(o.audit, item.path, the_case ? &*the_case : nullptr, settings, &readers.of(worker));
         } catch (const input_error& e) {
             doc = input_error_document(e.what(), item.path, o.audit.case_file, ran_with);
         } catch (const std::exception& e) {
