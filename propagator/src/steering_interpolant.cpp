@@ -72,6 +72,10 @@ private:
         double a = flat_time, b = steep_time;
         for (int i = 0; i < edge_bisections; ++i) {
             const double mid = 0.5 * (a + b);
+            // NOTE: mid equal to an end means a and b are adjacent doubles; the
+            // step would store mid where it already is (a stays flat and b steep
+            // throughout), and so would every step after it.
+            if (mid == a || mid == b) break;
             (curvature_at(states, mid) < flat ? a : b) = mid;
         }
         return b;

@@ -51,7 +51,9 @@ private:
     std::size_t m_width;
     std::size_t m_next = 0;
     std::array<double, capacity> m_times;
-    std::array<std::array<double, max_stack_components>, capacity> m_values{};
+    // NOTE: not zero-filled: an entry is read only once its time is stored, and
+    // the times start as NaN, which matches no time.
+    std::array<std::array<double, max_stack_components>, capacity> m_values;
 };
 
 } // namespace ocpaudit::detail
