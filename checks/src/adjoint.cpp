@@ -10,7 +10,7 @@ namespace ocpaudit {
 using namespace detail;
 
 check_result check_adjoint(const solution& sol, const model& m, const std::vector<interpolant_kind>& kinds,
-                           const integrator& integ, double threshold)
+                           const integrator& integ, double threshold, interpolant_cache& cache)
 {
     const char* name = "adjoint";
     const char* unit = "relative to max |lambda_file|";
@@ -22,9 +22,9 @@ check_result check_adjoint(const solution& sol, const model& m, const std::vecto
     for (std::size_t p = 0; p < sol.phases.size(); ++p) {
         const auto& ph = sol.phases[p];
         const interpolant_kind kind = kinds.at(p);
-        const auto controls = make_control_interpolant(kind, ph, m);
+        const control_interpolant& controls = cache.get(ph, kind);
         const std::vector<double> bounds = restart_step_bounds(sol, p, integ.settings());
-        const phase_propagation prop = propagate_with_adjoint(m, ph, *controls, integ, bounds);
+        const phase_propagation prop = propagate_with_adjoint(m, ph, controls, integ, bounds);
         if (!prop.success)
             return {name, check_status::inconclusive, nan, threshold, unit, fmt::format("phase {}", p),
                     fmt::format("the adjoint propagation failed ({}): {}", to_string(integ.settings().kind),
@@ -52,7 +52,7 @@ check_definition adjoint_check()
                       member_threshold("adjoint", &audit_thresholds::adjoint, "relative",
                                        "the reference extremals give 1e-12 to 1e-9"),
                       [](const node_check_context& c) {
-                          return check_adjoint(c.sol, c.m, c.flown, c.reference, c.settings.thresholds.adjoint);
+                          return check_adjoint(c.sol, c.m, c.flown, c.reference, c.settings.thresholds.adjoint, c.controls);
                       }));
 }
 

@@ -120,6 +120,7 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
     std::vector<std::unique_ptr<integrator>> integrators;
     for (const auto& s : settings.integrators) integrators.push_back(make_integrator(s));
 
+    interpolant_cache controls(m);
     std::vector<interpolant_kind> kinds{report.interpolant};
     for (auto k : settings.compared_interpolants)
         if (k != report.interpolant && (k != interpolant_kind::steering || costates)) kinds.push_back(k);
@@ -127,12 +128,12 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
     for (std::size_t p = 0; p < checked.phases.size(); ++p) {
         const phase& ph = checked.phases[p];
         for (auto kind : kinds) {
-            const auto controls = make_control_interpolant(kind, ph, m);
+            const control_interpolant& u = controls.get(ph, kind);
             const bool all = kind == report.interpolant || settings.full_matrix;
             for (std::size_t i = 0; i < (all ? integrators.size() : 1); ++i) {
                 const std::vector<double> bounds = restart_step_bounds(checked, p, integrators[i]->settings());
                 report.propagations.push_back(
-                    propagate_record(m, ph, static_cast<int>(p), *controls, *integrators[i], bounds));
+                    propagate_record(m, ph, static_cast<int>(p), u, *integrators[i], bounds));
             }
         }
     }
@@ -143,7 +144,7 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
     const std::function<std::vector<propagation_record>(int, interpolant_kind)> every_integrator =
         [&](int p, interpolant_kind kind) {
             const phase& ph = checked.phases[static_cast<std::size_t>(p)];
-            const auto controls = make_control_interpolant(kind, ph, m);
+            const control_interpolant& u = controls.get(ph, kind);
             std::vector<propagation_record> out;
             for (const auto& integ : integrators) {
                 const auto made = std::find_if(report.propagations.begin(), report.propagations.end(), [&](const auto& r) {
@@ -155,7 +156,7 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
                 }
                 const std::vector<double> bounds =
                     restart_step_bounds(checked, static_cast<std::size_t>(p), integ->settings());
-                out.push_back(propagate_record(m, ph, p, *controls, *integ, bounds));
+                out.push_back(propagate_record(m, ph, p, u, *integ, bounds));
                 witnesses.push_back(out.back());
             }
             return out;
@@ -178,7 +179,8 @@ audit_report run_audit(const solution& sol, const model& m, const audit_settings
                                      *integrators.front(),
                                      report.reconstructions,
                                      chosen,
-                                     report.flown};
+                                     report.flown,
+                                     controls};
     const double uncertainty = get_threshold(settings.thresholds, "costate_uncertainty");
     const bool steering_flown =
         std::find(report.flown.begin(), report.flown.end(), interpolant_kind::steering) != report.flown.end();

@@ -13,7 +13,7 @@ namespace ocpaudit {
 using namespace detail;
 
 check_result check_control_bounds(const solution& sol, const model& m, interpolant_kind kind, int samples,
-                                  double threshold)
+                                  double threshold, interpolant_cache& cache)
 {
     const char* name = "control_bounds";
     const char* unit = "rad beyond bound";
@@ -40,7 +40,7 @@ check_result check_control_bounds(const solution& sol, const model& m, interpola
         // Between nodes: the reconstruction the propagation uses; the steering
         // law needs a state there, taken from the polynomials of the node states
         // (per mesh interval where the phase has one).
-        const auto controls = make_control_interpolant(kind, ph, m);
+        const control_interpolant& controls = cache.get(ph, kind);
         const phase_polynomial states(ph, ph.states);
         const Eigen::Index n = ph.nodes();
         Eigen::VectorXd t(samples * (n - 1));
@@ -51,7 +51,7 @@ check_result check_control_bounds(const solution& sol, const model& m, interpola
         // samples (n - 1) x n, 3.2 GB for a 5000-node phase at 16 samples.
         for (Eigen::Index j = 0; j < t.size(); ++j) {
             states.evaluate(t(j), xx);
-            controls->evaluate(t(j), xx, uu);
+            controls.evaluate(t(j), xx, uu);
             const double e = excess(uu);
             if (e > worst || std::isnan(e)) {
                 worst = e;
@@ -75,7 +75,7 @@ check_definition control_bounds_check()
                          "NLP solvers meet bounds to their constraint tolerance (~1e-8)"),
         [](const node_check_context& c) {
             return check_control_bounds(c.sol, c.m, c.interpolant, c.settings.samples_per_interval,
-                                        c.settings.thresholds.control_bounds);
+                                        c.settings.thresholds.control_bounds, c.controls);
         });
 }
 

@@ -271,10 +271,11 @@ TEST(corrupted, lagrange_overshoot_between_nodes_fails_control_bounds)
     solution sol = testing::kepler_circular(16, 1.0, 1.0);
     for (Eigen::Index i = 0; i < 16; ++i) sol.phases[0].controls(i, 0) = (i < 8 ? 1.0 : -1.0) * units::pi / 2.0;
     const auto m = make_model(sol.model, sol.parameters);
-    const check_result lag = check_control_bounds(sol, *m, interpolant_kind::lagrange, 16, 1e-6);
+    interpolant_cache controls(*m);
+    const check_result lag = check_control_bounds(sol, *m, interpolant_kind::lagrange, 16, 1e-6, controls);
     EXPECT_EQ(lag.status, check_status::fail);
     EXPECT_NE(lag.where.find("between nodes"), std::string::npos) << lag.where;
-    EXPECT_EQ(check_control_bounds(sol, *m, interpolant_kind::pchip, 16, 1e-6).status, check_status::pass)
+    EXPECT_EQ(check_control_bounds(sol, *m, interpolant_kind::pchip, 16, 1e-6, controls).status, check_status::pass)
         << "pchip is monotone between nodes: it cannot overshoot";
 }
 

@@ -53,6 +53,8 @@ struct node_check_context {
     const std::vector<phase_witness>& witnesses;
     /// Per phase, the interpolant its path is flown with: the witness's.
     const std::vector<interpolant_kind>& flown;
+    /// The audit's control interpolants of sol's phases, each made once.
+    interpolant_cache& controls;
 
     /// The value of the threshold @p name in settings.thresholds (get_threshold).
     [[nodiscard]] double threshold(const std::string& name) const;

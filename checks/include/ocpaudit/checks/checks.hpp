@@ -5,6 +5,7 @@
 
 #include "ocpaudit/checks/audit.hpp"
 #include "ocpaudit/propagator/integrator.hpp"
+#include "ocpaudit/propagator/interpolant_cache.hpp"
 
 #include <functional>
 #include <limits>
@@ -68,9 +69,10 @@ struct phase_witness {
                                              const audit_thresholds& thresholds);
 
 /// "control_bounds": controls within the model's bounds at the nodes and at
-/// @p samples points inside every node interval, as @p kind reconstructs them.
+/// @p samples points inside every node interval, as @p kind reconstructs them
+/// (made by, and kept in, @p controls).
 [[nodiscard]] check_result check_control_bounds(const solution& sol, const model& m, interpolant_kind kind,
-                                                int samples, double threshold);
+                                                int samples, double threshold, interpolant_cache& controls);
 
 /// "hamiltonian_spread": (max H - min H) / scale at the nodes, from the file's costates.
 [[nodiscard]] check_result check_hamiltonian_spread(const solution& sol, const model& m, double threshold);
@@ -104,9 +106,10 @@ struct second_order_node {
 [[nodiscard]] check_result check_steering_law(const solution& sol, const model& m, double threshold_deg);
 /// "adjoint": costates propagated from the first node (lambda' = -dH/dx along the
 /// propagated trajectory) versus the file's, relative to the largest file costate.
-/// Phase p flies with @p kinds[p] (the feasibility witnesses' interpolants).
+/// Phase p flies with @p kinds[p] (the feasibility witnesses' interpolants), made
+/// by, and kept in, @p controls.
 [[nodiscard]] check_result check_adjoint(const solution& sol, const model& m, const std::vector<interpolant_kind>& kinds,
-                                         const integrator& integ, double threshold);
+                                         const integrator& integ, double threshold, interpolant_cache& controls);
 
 /// "costate_reconstruction": the worst phase's residual of the reconstructed
 /// costates, the larger of stationarity_residual and (H = 0 rule) hamiltonian_residual.
