@@ -6,6 +6,7 @@
 #include "ocpaudit/core/lgl.hpp"
 #include "ocpaudit/core/sail2d_polar.hpp"
 #include "ocpaudit/propagator/interpolant.hpp"
+#include "ocpaudit/propagator/interpolant_cache.hpp"
 #include "sail_flyby_phase.hpp"
 
 #include <gtest/gtest.h>
@@ -320,6 +321,34 @@ TEST(interpolant_memo, repeated_times_give_the_fresh_answer_bit_for_bit)
                 << to_string(kind) << " at evaluation " << i << ", t = " << asked[i];
         }
     }
+}
+
+// An audit makes each phase's reconstruction once (interpolant_cache). Oracle:
+// the same object for the same phase and kind, another for another phase or
+// kind, answers equal to a fresh interpolant's, and a failed make keeps nothing.
+TEST(interpolant_cache, makes_each_phase_and_kind_once)
+{
+    const sail2d_polar m(0.1, 1.0);
+    const phase a = ocpaudit::testing::make_sail_flyby_phase(m, 16);
+    const phase b = a; // equal data, another phase object
+    phase no_costates = a;
+    no_costates.costates.reset();
+    interpolant_cache cache(m);
+    const control_interpolant& steer = cache.get(a, interpolant_kind::steering);
+    EXPECT_EQ(&steer, &cache.get(a, interpolant_kind::steering));
+    EXPECT_NE(&steer, &cache.get(a, interpolant_kind::lagrange));
+    EXPECT_NE(&steer, &cache.get(b, interpolant_kind::steering));
+    EXPECT_EQ(cache.get(a, interpolant_kind::pchip).kind(), interpolant_kind::pchip);
+    EXPECT_THROW((void)cache.get(no_costates, interpolant_kind::steering), input_error);
+    EXPECT_THROW((void)cache.get(no_costates, interpolant_kind::steering), input_error) << "nothing was kept";
+    EXPECT_EQ(cache.get(no_costates, interpolant_kind::linear).kind(), interpolant_kind::linear);
+    EXPECT_EQ(&steer, &cache.get(a, interpolant_kind::steering)) << "earlier entries survive later ones";
+    const std::array<double, 4> x{1.1, 0.02, 0.01, 0.95};
+    std::array<double, 1> u{}, fresh{};
+    const double t = 0.37 * (a.t0() + a.tf());
+    steer.evaluate(t, x, u);
+    make_control_interpolant(interpolant_kind::steering, a, m)->evaluate(t, x, fresh);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(u[0]), std::bit_cast<std::uint64_t>(fresh[0]));
 }
 
 } // namespace
