@@ -62,6 +62,7 @@ set(ocpaudit_corrupted_variants
   "earth_mars_rendezvous_3d|rendezvous_3d_40.h5|time-stretch-1pct|1|feasibility,adjoint,event:arrival_x:propagated,event:arrival_y:propagated,event:arrival_vy:propagated|"
   "earth_mars_rendezvous_3d|rendezvous_3d_40.h5|costate-flip|1|feasibility,hamiltonian_zero,hamiltonian_file,second_order,steering_law,adjoint|"
   "earth_mars_rendezvous_3d|rendezvous_3d_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,event:arrival_x:propagated,event:arrival_y:propagated,event:arrival_vx:propagated,event:arrival_vy:propagated|"
+  "earth_mars_rendezvous_3d|rendezvous_3d_40.h5|steering2-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,event:arrival_z:propagated,event:arrival_vz:propagated|"
   "earth_mars_flyby_3d|flyby_3d_40.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,event:arrival_y:propagated|"
   "earth_mars_flyby_3d|flyby_3d_40.h5|control2-5deg|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint|"
   "earth_mars_flyby_3d|flyby_3d_40.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file|"
@@ -69,6 +70,7 @@ set(ocpaudit_corrupted_variants
   "earth_mars_flyby_3d|flyby_3d_40.h5|time-stretch-1pct|1|feasibility,adjoint,event:arrival_x:propagated,event:arrival_y:propagated|"
   "earth_mars_flyby_3d|flyby_3d_40.h5|costate-flip|1|hamiltonian_zero,hamiltonian_file,second_order,steering_law|"
   "earth_mars_flyby_3d|flyby_3d_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint,event:arrival_y:propagated,event:arrival_z:propagated|"
+  "earth_mars_flyby_3d|flyby_3d_40.h5|steering2-drift|1|feasibility,control_bounds,hamiltonian_spread,hamiltonian_zero,hamiltonian_file,steering_law,adjoint|"
   "earth_mars_earth_rendezvous_3d|double_rendezvous_3d_40.h5|control-5deg|1|feasibility,hamiltonian_spread,hamiltonian_file,steering_law,adjoint,chained:final_drift,event:arrival_x:propagated,event:arrival_y:propagated,event:arrival_vx:propagated,event:arrival_vy:propagated,event:arrival_vz:propagated|"
   "earth_mars_earth_rendezvous_3d|double_rendezvous_3d_40.h5|control2-5deg|1|hamiltonian_spread,hamiltonian_file|"
   "earth_mars_earth_rendezvous_3d|double_rendezvous_3d_40.h5|state-1e-3|1|feasibility,hamiltonian_spread,hamiltonian_file|"
@@ -76,6 +78,7 @@ set(ocpaudit_corrupted_variants
   "earth_mars_earth_rendezvous_3d|double_rendezvous_3d_40.h5|time-stretch-1pct|1|feasibility,adjoint,chained:final_drift,event:arrival_x,event:arrival_y,event:arrival_vx,event:arrival_vy,event:arrival_x:propagated,event:arrival_y:propagated,event:arrival_z:propagated,event:arrival_vx:propagated,event:arrival_vy:propagated|"
   "earth_mars_earth_rendezvous_3d|double_rendezvous_3d_40.h5|costate-flip|1|feasibility,hamiltonian_file,second_order,steering_law,adjoint,chained:final_drift,event:arrival_y:propagated|"
   "earth_mars_earth_rendezvous_3d|double_rendezvous_3d_40.h5|steering-drift|1|feasibility,hamiltonian_spread,hamiltonian_file,steering_law,adjoint,chained:final_drift,event:arrival_x:propagated,event:arrival_y:propagated,event:arrival_z:propagated,event:arrival_vx:propagated,event:arrival_vy:propagated,event:arrival_vz:propagated|"
+  "earth_mars_earth_rendezvous_3d|double_rendezvous_3d_40.h5|steering2-drift|1|feasibility,hamiltonian_spread,hamiltonian_file,steering_law,adjoint,chained:final_drift,event:arrival_x:propagated,event:arrival_y:propagated,event:arrival_z:propagated,event:arrival_vx:propagated,event:arrival_vy:propagated,event:arrival_vz:propagated|"
 )
 
 # Seconds a single ocpaudit run may take (six integrators, five interpolants).

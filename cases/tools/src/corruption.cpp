@@ -81,17 +81,26 @@ void costate_flip(solution& sol)
     }
 }
 
-void steering_drift(solution& sol)
+/// Control @p column drifting linearly in time from 0 at t0 to final_drift at tf.
+void drift(solution& sol, Eigen::Index column, std::string_view what)
 {
-    if (sol.phases.empty()) throw_input_error(sol.source + ": /phases", "no phase", "a phase for steering-drift");
+    if (sol.phases.empty()) throw_input_error(sol.source + ": /phases", "no phase", fmt::format("a phase for {}", what));
     const double t0 = sol.phases.front().t0(), tf = sol.phases.back().tf();
     if (!(tf > t0))
         throw_input_error(sol.source + ": /phases", fmt::format("time span [{}, {}]", t0, tf),
-                          "tf > t0 for steering-drift");
+                          fmt::format("tf > t0 for {}", what));
+    for (std::size_t k = 0; k < sol.phases.size(); ++k)
+        if (sol.phases[k].controls.cols() <= column)
+            throw_input_error(fmt::format("{}: /phases/{}/controls", sol.source, k),
+                              fmt::format("{} control", sol.phases[k].controls.cols()),
+                              fmt::format("at least {} controls for {}", column + 1, what));
     for (auto& ph : sol.phases)
         for (Eigen::Index i = 0; i < ph.nodes(); ++i)
-            ph.controls(i, 0) += final_drift * (ph.time(i) - t0) / (tf - t0);
+            ph.controls(i, column) += final_drift * (ph.time(i) - t0) / (tf - t0);
 }
+
+void steering_drift(solution& sol) { drift(sol, 0, "steering-drift"); }
+void steering2_drift(solution& sol) { drift(sol, 1, "steering2-drift"); }
 
 } // namespace
 
@@ -117,8 +126,12 @@ const std::vector<corruption>& corruptions()
         {"wrong-beta", "parameter beta raised by 0.01 (0.17 -> 0.18); the data unchanged", wrong_beta},
         {"time-stretch-1pct", "every node time multiplied by 1.01", time_stretch},
         {"costate-flip", "every costate negated", costate_flip},
-        {"steering-drift", "controls drifting linearly in time from the steering law, +3 degrees at the final node",
+        {"steering-drift",
+         "the first control drifting linearly in time from the steering law, +3 degrees at the final node",
          steering_drift},
+        {"steering2-drift",
+         "the second control (the 3-D sail's clock angle) drifting the same way; refused for a model with one control",
+         steering2_drift},
     };
     return table;
 }

@@ -62,7 +62,7 @@ ocpaudit::solution corrupted(const std::string& name)
 
 } // namespace
 
-TEST(corruption, the_table_has_the_seven_named_entries_once)
+TEST(corruption, the_table_has_the_eight_named_entries_once)
 {
     std::set<std::string> names;
     for (const auto& c : tools::corruptions()) {
@@ -71,7 +71,7 @@ TEST(corruption, the_table_has_the_seven_named_entries_once)
         EXPECT_NE(c.apply, nullptr);
     }
     EXPECT_EQ(names, (std::set<std::string>{"control-5deg", "control2-5deg", "state-1e-3", "wrong-beta", "time-stretch-1pct",
-                                            "costate-flip", "steering-drift"}));
+                                            "costate-flip", "steering-drift", "steering2-drift"}));
 }
 
 TEST(corruption, quarter_node_is_the_interior_node_nearest_a_quarter_of_the_time)
@@ -153,6 +153,24 @@ TEST(corruption, steering_drift_grows_linearly_to_3_degrees)
     const auto& ph = a.phases[0];
     for (Eigen::Index i = 0; i < ph.nodes(); ++i)
         EXPECT_NEAR(b.phases[0].controls(i, 0) - ph.controls(i, 0), 3.0 * degree * ph.time(i) / ph.tf(), roundoff);
+}
+
+TEST(corruption, steering2_drift_grows_the_second_control_linearly_to_3_degrees)
+{
+    auto a = sixteen_nodes();
+    auto& ph = a.phases[0];
+    ph.controls.conservativeResize(Eigen::NoChange, 2);
+    for (Eigen::Index i = 0; i < ph.nodes(); ++i) ph.controls(i, 1) = -1.0 + 0.05 * static_cast<double>(i);
+    auto b = a;
+    tools::find_corruption("steering2-drift").apply(b);
+    EXPECT_EQ(changed(a, b), std::set<std::string>{"/phases/0/controls"});
+    for (Eigen::Index i = 0; i < ph.nodes(); ++i) {
+        EXPECT_NEAR(b.phases[0].controls(i, 1) - ph.controls(i, 1), 3.0 * degree * ph.time(i) / ph.tf(), roundoff);
+        EXPECT_EQ(b.phases[0].controls(i, 0), ph.controls(i, 0)) << "the first control is untouched, node " << i;
+    }
+    auto one_control = sixteen_nodes();
+    EXPECT_THROW(tools::find_corruption("steering2-drift").apply(one_control), ocpaudit::input_error)
+        << "a model with one control has no second";
 }
 
 TEST(corruption, bad_input_is_an_input_error)
