@@ -44,6 +44,16 @@ ocpaudit::solution sixteen_nodes()
     return sol;
 }
 
+/// sixteen_nodes() with a second control column, as the 3-D sail's clock angle.
+ocpaudit::solution sixteen_nodes_two_controls()
+{
+    auto sol = sixteen_nodes();
+    auto& ph = sol.phases[0];
+    ph.controls.conservativeResize(Eigen::NoChange, 2);
+    for (Eigen::Index i = 0; i < ph.nodes(); ++i) ph.controls(i, 1) = -1.0 + 0.05 * static_cast<double>(i);
+    return sol;
+}
+
 /// The datasets in which @p a and @p b differ (beyond round-off).
 std::set<std::string> changed(const ocpaudit::solution& a, const ocpaudit::solution& b)
 {
@@ -98,10 +108,8 @@ TEST(corruption, control_5deg_moves_one_control_by_5_degrees)
 
 TEST(corruption, control2_5deg_moves_the_second_control_at_one_node_by_5_degrees)
 {
-    auto a = sixteen_nodes();
-    auto& ph = a.phases[0];
-    ph.controls.conservativeResize(Eigen::NoChange, 2);
-    for (Eigen::Index i = 0; i < ph.nodes(); ++i) ph.controls(i, 1) = -1.0 + 0.05 * static_cast<double>(i);
+    const auto a = sixteen_nodes_two_controls();
+    const auto& ph = a.phases[0];
     auto b = a;
     tools::find_corruption("control2-5deg").apply(b);
     EXPECT_EQ(changed(a, b), std::set<std::string>{"/phases/0/controls"});
@@ -157,10 +165,8 @@ TEST(corruption, steering_drift_grows_linearly_to_3_degrees)
 
 TEST(corruption, steering2_drift_grows_the_second_control_linearly_to_3_degrees)
 {
-    auto a = sixteen_nodes();
-    auto& ph = a.phases[0];
-    ph.controls.conservativeResize(Eigen::NoChange, 2);
-    for (Eigen::Index i = 0; i < ph.nodes(); ++i) ph.controls(i, 1) = -1.0 + 0.05 * static_cast<double>(i);
+    const auto a = sixteen_nodes_two_controls();
+    const auto& ph = a.phases[0];
     auto b = a;
     tools::find_corruption("steering2-drift").apply(b);
     EXPECT_EQ(changed(a, b), std::set<std::string>{"/phases/0/controls"});
