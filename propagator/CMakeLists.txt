@@ -2,6 +2,7 @@ add_library(ocpaudit_propagator
   src/barycentric_lagrange.cpp
   src/time_budget.cpp
   src/phase_polynomial.cpp
+  src/piecewise_chebyshev.cpp
   src/interpolant_factory.cpp
   src/interpolant_cache.cpp
   src/lagrange_interpolant.cpp

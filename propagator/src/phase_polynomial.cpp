@@ -48,6 +48,8 @@ std::size_t phase_polynomial::piece_at(double t) const
     return std::min(static_cast<std::size_t>(it - m_ends.begin()), m_pieces.size() - 1);
 }
 
+Eigen::Index phase_polynomial::degree_at(double t) const { return m_pieces[piece_at(t)].nodes().size() - 1; }
+
 void phase_polynomial::evaluate(double t, std::span<double> out) const { m_pieces[piece_at(t)].evaluate(t, out); }
 
 Eigen::MatrixXd phase_polynomial::evaluate_many(const Eigen::VectorXd& times) const

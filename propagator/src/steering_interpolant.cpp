@@ -1,4 +1,5 @@
 #include "control_interpolants.hpp"
+#include "piecewise_chebyshev.hpp"
 #include "time_memo.hpp"
 
 #include <algorithm>
@@ -21,9 +22,9 @@ constexpr int edge_bisections = 60;
 class steering_interpolant final : public control_interpolant {
 public:
     steering_interpolant(const phase& ph, const model& m)
-        : m_costates(ph, *ph.costates), m_model(&m), m_t0(ph.t0()), m_tf(ph.tf()),
-          m_nx(static_cast<std::size_t>(m.nx())), m_nu(static_cast<std::size_t>(m.nu())), m_hold_start(m_t0),
-          m_hold_end(m_tf), m_memo(m_nx)
+        : m_costates(ph.time, *ph.costates, phase_polynomial(ph, *ph.costates)), m_model(&m), m_t0(ph.t0()),
+          m_tf(ph.tf()), m_nx(static_cast<std::size_t>(m.nx())), m_nu(static_cast<std::size_t>(m.nu())),
+          m_hold_start(m_t0), m_hold_end(m_tf), m_memo(m_nx)
     {
         const phase_polynomial states(ph, ph.states);
         const Eigen::Index n = ph.nodes();
@@ -59,7 +60,7 @@ private:
         std::array<double, max_stack_components> x{}, l{}, u{}, h{};
         const std::span<double> xs(x.data(), m_nx), ls(l.data(), m_nx), us(u.data(), m_nu), hs(h.data(), m_nu * m_nu);
         states.evaluate(t, xs);
-        m_costates.evaluate(t, ls);
+        m_costates.polynomial().evaluate(t, ls);
         m_model->optimal_control(xs, ls, us);
         m_model->hamiltonian_hessian_u(xs, us, ls, hs);
         double sum = 0.0;
@@ -81,7 +82,9 @@ private:
         return b;
     }
 
-    phase_polynomial m_costates; ///< per interval of the phase's representation
+    /// The costates per interval of the phase's representation, re-expanded per
+    /// node interval for the hot path; the window edges use the polynomial itself.
+    piecewise_chebyshev m_costates;
     const model* m_model;
     double m_t0;
     double m_tf;

@@ -7,6 +7,7 @@
 #include "ocpaudit/core/sail2d_polar.hpp"
 #include "ocpaudit/propagator/interpolant.hpp"
 #include "ocpaudit/propagator/interpolant_cache.hpp"
+#include "piecewise_chebyshev.hpp"
 #include "sail_flyby_phase.hpp"
 
 #include <gtest/gtest.h>
@@ -247,12 +248,15 @@ TEST(piecewise_interpolants, spline_on_three_and_two_nodes)
     EXPECT_LE(max_error(interpolant_kind::cubic_spline, t2, line, rng), 16.0 * eps);
 }
 
-TEST(steering_interpolant, is_the_law_at_lagrange_costates_and_the_given_state)
+// The law at the costates' series (piecewise_chebyshev of their Lagrange
+// polynomial, which test_piecewise_chebyshev.cpp holds to that polynomial) and
+// the given state, bit for bit.
+TEST(steering_interpolant, is_the_law_at_the_costate_series_and_the_given_state)
 {
     const sail2d_polar m(0.17, 1.0);
     const phase ph = random_phase(12, 9);
     const auto u = make_control_interpolant(interpolant_kind::steering, ph, m);
-    const barycentric_lagrange lambda(ph.time, *ph.costates);
+    const detail::piecewise_chebyshev lambda(ph.time, *ph.costates, phase_polynomial(ph, *ph.costates));
     std::mt19937_64 rng(10);
     std::uniform_real_distribution<double> where(ph.t0(), ph.tf());
     for (int i = 0; i < 100; ++i) {

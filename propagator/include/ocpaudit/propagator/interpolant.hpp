@@ -82,6 +82,8 @@ public:
     void evaluate(double t, std::span<double> out) const;
     [[nodiscard]] Eigen::MatrixXd evaluate_many(const Eigen::VectorXd& times) const;
     [[nodiscard]] std::size_t pieces() const { return m_pieces.size(); }
+    /// The degree of the piece that evaluate(@p t) uses (its node count less one).
+    [[nodiscard]] Eigen::Index degree_at(double t) const;
 
 private:
     [[nodiscard]] std::size_t piece_at(double t) const;
