@@ -13,14 +13,18 @@ namespace ocpaudit::detail {
 namespace {
 
 /// NOTE: the first expansion's degree; doubled (up to the piece's own degree,
-/// where the expansion is exact) while its tail has not reached the plateau.
-/// The flyby's costates reach it by degree 6 to 10 at 16 nodes, 4 to 7 at 40, 3 to 6 at 100.
+/// where the expansion is exact, or max_series_degree) while its tail has not
+/// reached the plateau. The flyby's costates keep 5 to 8 terms at 40 nodes
+/// (propagator/NOTES.md).
 constexpr Eigen::Index first_degree = 11;
 /// NOTE: pieces of lower degree are left to the barycentric formula, whose sum
-/// is short there. Measured on the flyby's whole audit (callgrind, 16 to 40
-/// nodes): the series cost more to make than they saved below 24 nodes (+1.9 %
-/// at 16, +3.7 % at 20) and saved from 24 on (-1.2 % at 24, -4.8 % at 32, -9.2 % at 40).
+/// is short there: on the flyby's whole audit the series cost more to make than
+/// they saved below 24 nodes (propagator/NOTES.md).
 constexpr Eigen::Index min_series_degree = 23;
+/// NOTE: no series beyond this degree is tried: one that needs more does not pay
+/// against the barycentric sum it replaces, and trying the piece's own degree on
+/// every interval of noisy node data would cost O(N^2) samples, O(N^3) work.
+constexpr Eigen::Index max_series_degree = 32;
 /// Trailing coefficients that must all be below the tolerance before a series
 /// of less than the piece's degree is tried: one small coefficient can be a
 /// chance zero of a slowly decaying series.
@@ -130,18 +134,20 @@ piecewise_chebyshev::piecewise_chebyshev(const Eigen::VectorXd& time, const Eige
     for (Eigen::Index i = 0; i + 1 < n; ++i) {
         const double a = time(i), b = time(i + 1), mid = 0.5 * (a + b), half = 0.5 * (b - a);
         const Eigen::Index exact = std::max<Eigen::Index>(m_polynomial.degree_at(mid), 1);
+        const Eigen::Index largest = std::min(exact, max_series_degree);
         m_mid.push_back(mid);
         m_inv_half.push_back(1.0 / half);
         m_offset.push_back(m_coefficients.size());
         Eigen::MatrixXd c;
         bool found = false;
-        for (Eigen::Index d = std::min(first_degree, exact); exact >= min_series_degree; d = std::min(2 * d, exact)) {
+        for (Eigen::Index d = std::min(first_degree, largest); exact >= min_series_degree;
+             d = std::min(2 * d, largest)) {
             c = series(i, d, mid, half);
             if ((d == exact || small_tail(c)) && meets(c, mid, half)) {
                 found = true;
                 break;
             }
-            if (d == exact) break;
+            if (d == largest) break;
         }
         if (!found) {
             // NOTE: a piece of low degree, or one whose samples' rounding is above

@@ -11,7 +11,7 @@
 // the samples' rounding: a series is taken once its tail is below
 // plateau_tolerance and it meets the polynomial within that between its sample
 // points, then cut while the cut coefficients sum to less. Where no series up to
-// the piece's degree meets it (node data with no smoothness) and on pieces below
+// degree 32 meets it (node data with no smoothness) and on pieces below
 // 24 nodes (short barycentric sums: the series do not pay), the polynomial
 // itself answers. Outside [t0, tf] the end intervals extend (the callers clamp
 // first). Making one samples the polynomial about 13 times per node interval,
