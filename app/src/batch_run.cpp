@@ -180,8 +180,8 @@ int run_batch(const check_options& o)
     const std::size_t workers = std::min<std::size_t>(std::max<std::size_t>(files.size(), 1), o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores);
     std::vector<file_result> results(files.size());
     const bool keep_documents = !o.html_out.empty() || !o.junit_out.empty();
-    worker_readers readers(workers, o, problem);
     const bool reused = o.reader_process == "reused";
+    worker_readers readers(reused ? workers : 0, o, problem);
     for_each_with_progress(files.size(), workers, "files audited", [&](std::size_t i, std::size_t worker) {
         results[i] = audit_one(o, files[i], the_case ? &*the_case : nullptr, settings, ran_with,
                                reused ? &readers.of(worker) : nullptr, keep_documents);

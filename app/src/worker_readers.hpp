@@ -1,8 +1,10 @@
 #pragma once
 // One kept sandboxed reader process per worker of for_each_with_progress
 // (progress_meter.hpp), as check's batch, report and converge read their files:
-// each reader is forked by its worker's first file, from that worker's thread,
-// and kept from file to file (solution_reader.hpp says when it is replaced).
+// every reader is forked when this is made, by the one thread there is before
+// the workers start (solution_reader_process::start_process says why), and kept
+// from file to file (solution_reader.hpp says when it is replaced, from its
+// worker's thread).
 
 #include "check_command.hpp"
 
@@ -17,17 +19,18 @@ namespace ocpaudit::app {
 
 class worker_readers {
 public:
+    /// @pre the process runs one thread (make it before the workers start).
+    /// @throws std::system_error when a reader process cannot be made.
     worker_readers(std::size_t workers, const check_options& options, problem_statement problem)
         : m_limits(read_limits_of(options)), m_problem(std::move(problem)), m_readers(workers)
     {
+        for (auto& reader : m_readers) {
+            reader.emplace(m_limits, m_problem);
+            reader->start_process();
+        }
     }
-    /// The reader of @p worker, made on the first call. Call it from that worker's thread only.
-    solution_reader_process& of(std::size_t worker)
-    {
-        auto& reader = m_readers.at(worker);
-        if (!reader) reader.emplace(m_limits, m_problem);
-        return *reader;
-    }
+    /// The reader of @p worker. Call it from that worker's thread only.
+    solution_reader_process& of(std::size_t worker) { return *m_readers.at(worker); }
 
 private:
     read_limits m_limits;

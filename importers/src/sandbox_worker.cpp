@@ -104,6 +104,11 @@ void sandbox_worker::start()
     ++m_started;
 }
 
+void sandbox_worker::start_now()
+{
+    if (!m_child) start();
+}
+
 void sandbox_worker::discard()
 {
     if (m_socket >= 0) ::close(m_socket);

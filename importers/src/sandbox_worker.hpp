@@ -43,6 +43,14 @@ public:
     [[nodiscard]] child_result run(const std::string& request);
     /// Children forked so far (a test's window on the reuse).
     [[nodiscard]] std::size_t children_started() const { return m_started; }
+    /// Forks the child now if there is none, instead of at the first request.
+    /// NOTE: call it while this process runs one thread. A child forked while
+    /// other threads run inherits any lock one of them held at that moment:
+    /// glibc's malloc guards its own across fork, but GCC 12's AddressSanitizer
+    /// allocator does not (LLVM added its fork handler in 18), and such a child
+    /// hangs in its first allocation until the sandbox's timeout.
+    /// @throws std::system_error as run.
+    void start_now();
 
 private:
     child_result run_once(const std::string& request);

@@ -830,6 +830,8 @@ solution solution_reader_process::read(const std::string& path)
     return finish_read(path, reader, m_impl->problem, m_impl->limits, m_impl->worker.run(path));
 }
 
+void solution_reader_process::start_process() { m_impl->worker.start_now(); }
+
 std::size_t solution_reader_process::processes_started() const
 {
     return m_impl->worker.children_started();

@@ -100,6 +100,14 @@ public:
     [[nodiscard]] solution read(const std::string& path);
     /// Reader processes forked so far.
     [[nodiscard]] std::size_t processes_started() const;
+    /// Forks the reader process now rather than at the first read: call it
+    /// while this process runs one thread (before a batch starts its workers).
+    /// A reader forked while other threads run can inherit a lock one of them
+    /// held; under GCC 12's AddressSanitizer, whose allocator has no fork
+    /// handler, it then hangs until the timeout. A replacement after a failed
+    /// read is still forked from the reading thread.
+    /// @throws std::system_error when no socket or child process can be made.
+    void start_process();
 
 private:
     struct impl;
