@@ -35,6 +35,16 @@ constexpr double plateau_ulp = piecewise_chebyshev::plateau_tolerance / 2.220446
 // 14.5 to 15.4 ulp.
 constexpr double agreement = 64.0 * 2.220446049250313e-16;
 
+/// The phase polynomial of @p values at @p time, with the phase's own representation.
+phase_polynomial polynomial_of(const Eigen::VectorXd& time, const Eigen::MatrixXd& values)
+{
+    phase ph;
+    ph.time = time;
+    ph.states = values;
+    ph.controls = Eigen::MatrixXd::Zero(time.size(), 1);
+    return phase_polynomial(ph, values);
+}
+
 /// The largest |series - polynomial| / scale over 20 random times per node
 /// interval, the ends of the phase included.
 double largest_relative_gap(const Eigen::VectorXd& time, const Eigen::MatrixXd& values, const phase_polynomial& p,
@@ -142,11 +152,7 @@ TEST(piecewise_chebyshev, random_node_data_still_agrees)
     Eigen::MatrixXd values(n, 3);
     for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index q = 0; q < 3; ++q) values(i, q) = v(rng);
-    phase ph;
-    ph.time = t;
-    ph.states = values;
-    ph.controls = Eigen::MatrixXd::Zero(n, 1);
-    const phase_polynomial p(ph, values);
+    const phase_polynomial p = polynomial_of(t, values);
     const piecewise_chebyshev s(t, values, p);
     const double gap = largest_relative_gap(t, values, p, s);
     const auto [series, barycentric] = errors_against_exact(t, values, p, s);
@@ -174,11 +180,7 @@ TEST(piecewise_chebyshev, low_degree_pieces_are_the_polynomial_itself)
             values(i, 0) = std::exp(time(i));
             values(i, 1) = std::sin(3.0 * time(i));
         }
-        phase ph;
-        ph.time = time;
-        ph.states = values;
-        ph.controls = Eigen::MatrixXd::Zero(n, 1);
-        const phase_polynomial p(ph, values);
+        const phase_polynomial p = polynomial_of(time, values);
         const piecewise_chebyshev s(time, values, p);
         for (Eigen::Index i = 0; i + 1 < n; ++i) EXPECT_EQ(s.terms(i), 0) << n << " nodes, interval " << i;
         EXPECT_EQ(largest_relative_gap(time, values, p, s), 0.0) << n << " nodes";
@@ -215,11 +217,7 @@ TEST(piecewise_chebyshev, a_polynomial_of_the_pieces_degree_is_reproduced)
     };
     Eigen::MatrixXd values(n, 1);
     for (Eigen::Index i = 0; i < n; ++i) values(i, 0) = f(t(i));
-    phase ph;
-    ph.time = t;
-    ph.states = values;
-    ph.controls = Eigen::MatrixXd::Zero(n, 1);
-    const phase_polynomial p(ph, values);
+    const phase_polynomial p = polynomial_of(t, values);
     const piecewise_chebyshev s(t, values, p);
     EXPECT_GT(s.terms(n / 2), 0) << "a series mid-phase";
     double worst = 0.0;
