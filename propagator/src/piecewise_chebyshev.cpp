@@ -47,18 +47,6 @@ Eigen::MatrixXd values_to_coefficients(Eigen::Index d)
     return m;
 }
 
-/// sum_j a_j T_j(x) by Clenshaw's recurrence (construction only).
-double clenshaw(const Eigen::Ref<const Eigen::VectorXd>& a, double x)
-{
-    double b1 = 0.0, b2 = 0.0;
-    for (Eigen::Index j = a.size() - 1; j >= 1; --j) {
-        const double b = a(j) + 2.0 * x * b1 - b2;
-        b2 = b1;
-        b1 = b;
-    }
-    return a(0) + x * b1 - b2;
-}
-
 /// sum_j a_j T_j(x) for each of the m columns of the row-major terms x m
 /// coefficients @p c, into @p out, by Clenshaw's recurrence: b_j = a_j + 2x
 /// b_(j+1) - b_(j+2), the sum a_0 + x b_1 - b_2. Width M when M > 0, else @p m.
@@ -79,6 +67,9 @@ void clenshaw_rows(const double* c, std::size_t terms, double x, double* out, st
     for (std::size_t q = 0; q < width; ++q) out[q] = c[q] + x * b1[q] - b2[q];
 }
 
+/// Coefficients of one interval's series: terms x m, row-major as m_coefficients.
+using coefficients = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 } // namespace
 
 piecewise_chebyshev::piecewise_chebyshev(const Eigen::VectorXd& time, const Eigen::MatrixXd& values,
@@ -94,7 +85,7 @@ piecewise_chebyshev::piecewise_chebyshev(const Eigen::VectorXd& time, const Eige
     if (n > 0) tolerance = plateau_tolerance * values.cwiseAbs().colwise().maxCoeff().transpose().array();
 
     std::map<Eigen::Index, Eigen::MatrixXd> maps; // by degree: the few the intervals use
-    std::array<double, max_stack_components> row{};
+    std::array<double, max_stack_components> row{}, sum{};
     const std::span<double> row_view(row.data(), m_width);
     // The degree-d series of node interval [a, b]: samples at its Chebyshev
     // points (the ends are the nodes themselves), mapped to coefficients.
@@ -109,46 +100,53 @@ piecewise_chebyshev::piecewise_chebyshev(const Eigen::VectorXd& time, const Eige
         }
         auto found = maps.find(d);
         if (found == maps.end()) found = maps.emplace(d, values_to_coefficients(d)).first;
-        return Eigen::MatrixXd(found->second * v);
+        // NOTE: the product into a column-major matrix, then copied: Eigen's kernel
+        // for a row-major result sums in another order (coefficients differing in
+        // the last bits).
+        const Eigen::MatrixXd product = found->second * v;
+        return coefficients(product);
     };
     // A small tail is a hint, not a proof (a slowly decaying series can alias
     // into it): a series is taken only where it also meets the polynomial within
     // the tolerance half-way, in angle, between its Chebyshev points, where an
     // interpolant's error peaks: next to either end and mid-way (its error
     // equioscillates, so any of its lobes shows it).
-    const auto meets = [&](const Eigen::MatrixXd& c, double mid, double half) {
+    const auto meets = [&](const coefficients& c, double mid, double half) {
         const Eigen::Index d = c.rows() - 1;
         for (const Eigen::Index k : {Eigen::Index{0}, d / 2, d - 1}) {
             const double x = std::cos(std::numbers::pi * (static_cast<double>(k) + 0.5) / static_cast<double>(d));
             m_polynomial.evaluate(mid + half * x, row_view);
-            for (Eigen::Index q = 0; q < m; ++q)
-                if (!(std::abs(clenshaw(c.col(q), x) - row[static_cast<std::size_t>(q)]) <= tolerance(q))) return false;
+            clenshaw_rows<0>(c.data(), static_cast<std::size_t>(c.rows()), x, sum.data(), m_width);
+            for (Eigen::Index q = 0; q < m; ++q) {
+                const auto uq = static_cast<std::size_t>(q);
+                if (!(std::abs(sum[uq] - row[uq]) <= tolerance(q))) return false;
+            }
         }
         return true;
     };
-    const auto small_tail = [&](const Eigen::MatrixXd& c) {
+    const auto small_tail = [&](const coefficients& c) {
         for (Eigen::Index j = std::max<Eigen::Index>(c.rows() - tail_checked, 1); j < c.rows(); ++j)
             if (!(c.row(j).transpose().array().abs() <= tolerance).all()) return false;
         return true;
     };
     for (Eigen::Index i = 0; i + 1 < n; ++i) {
         const double a = time(i), b = time(i + 1), mid = 0.5 * (a + b), half = 0.5 * (b - a);
-        const Eigen::Index exact = std::max<Eigen::Index>(m_polynomial.degree_at(mid), 1);
+        const Eigen::Index exact = m_polynomial.degree_at(mid);
         const Eigen::Index largest = std::min(exact, max_series_degree);
         m_mid.push_back(mid);
         m_inv_half.push_back(1.0 / half);
         m_offset.push_back(m_coefficients.size());
-        Eigen::MatrixXd c;
+        coefficients c;
         bool found = false;
-        for (Eigen::Index d = std::min(first_degree, largest); exact >= min_series_degree;
-             d = std::min(2 * d, largest)) {
-            c = series(i, d, mid, half);
-            if ((d == exact || small_tail(c)) && meets(c, mid, half)) {
-                found = true;
-                break;
+        if (exact >= min_series_degree)
+            for (Eigen::Index d = std::min(first_degree, largest);; d = std::min(2 * d, largest)) {
+                c = series(i, d, mid, half);
+                if ((d == exact || small_tail(c)) && meets(c, mid, half)) {
+                    found = true;
+                    break;
+                }
+                if (d == largest) break;
             }
-            if (d == largest) break;
-        }
         if (!found) {
             // NOTE: a piece of low degree, or one whose samples' rounding is above
             // the tolerance (node data with no smoothness): the polynomial itself
@@ -168,8 +166,7 @@ piecewise_chebyshev::piecewise_chebyshev(const Eigen::VectorXd& time, const Eige
             --keep;
         }
         m_terms.push_back(static_cast<int>(keep));
-        for (Eigen::Index j = 0; j < keep; ++j)
-            for (Eigen::Index q = 0; q < m; ++q) m_coefficients.push_back(c(j, q));
+        m_coefficients.insert(m_coefficients.end(), c.data(), c.data() + keep * m);
     }
 }
 
@@ -183,7 +180,7 @@ void piecewise_chebyshev::evaluate(double t, std::span<double> out) const
     // The interval [t_i, t_(i+1)) holding t, the end ones extending beyond the
     // phase; a propagation asks near its last time, so that interval is tried first.
     std::size_t i = m_last;
-    if (!(m_times[i] <= t && (t < m_times[i + 1] || i + 2 == n)) || (i == 0 && t < m_times[0])) {
+    if (!((i == 0 || m_times[i] <= t) && (i + 2 == n || t < m_times[i + 1]))) {
         const auto it = std::upper_bound(m_times.begin() + 1, m_times.end() - 1, t);
         i = static_cast<std::size_t>(it - (m_times.begin() + 1));
         m_last = i;
