@@ -11,8 +11,7 @@
 #include "ocpaudit/importers/solution_reader.hpp"
 
 #include <cstddef>
-#include <optional>
-#include <utility>
+#include <memory>
 #include <vector>
 
 namespace ocpaudit::app {
@@ -21,21 +20,19 @@ class worker_readers {
 public:
     /// @pre the process runs one thread (make it before the workers start).
     /// @throws std::system_error when a reader process cannot be made.
-    worker_readers(std::size_t workers, const check_options& options, problem_statement problem)
-        : m_limits(read_limits_of(options)), m_problem(std::move(problem)), m_readers(workers)
+    worker_readers(std::size_t workers, const check_options& options, const problem_statement& problem)
     {
-        for (auto& reader : m_readers) {
-            reader.emplace(m_limits, m_problem);
-            reader->start_process();
+        const read_limits limits = read_limits_of(options);
+        for (std::size_t w = 0; w < workers; ++w) {
+            m_readers.push_back(std::make_unique<solution_reader_process>(limits, problem));
+            m_readers.back()->start_process();
         }
     }
     /// The reader of @p worker. Call it from that worker's thread only.
     solution_reader_process& of(std::size_t worker) { return *m_readers.at(worker); }
 
 private:
-    read_limits m_limits;
-    problem_statement m_problem;
-    std::vector<std::optional<solution_reader_process>> m_readers;
+    std::vector<std::unique_ptr<solution_reader_process>> m_readers;
 };
 
 } // namespace ocpaudit::app

@@ -129,7 +129,7 @@ child_result sandbox_worker::run(const std::string& request)
 
 child_result sandbox_worker::run_once(const std::string& request)
 {
-    if (!m_child) start();
+    start_now();
     const auto deadline = sandbox_clock::now()
                           + std::chrono::duration_cast<sandbox_clock::duration>(
                               std::chrono::duration<double>(m_limits.timeout_seconds));
