@@ -7,6 +7,7 @@ find_package(ZLIB REQUIRED)
 add_library(ocpaudit_importers
   src/hdf5_handle.cpp
   src/sandbox.cpp
+  src/sandbox_supervisor.cpp
   src/sandbox_support.cpp
   src/sandbox_worker.cpp
   src/solution_codec.cpp

@@ -181,10 +181,10 @@ int run_batch(const check_options& o)
     std::vector<file_result> results(files.size());
     const bool keep_documents = !o.html_out.empty() || !o.junit_out.empty();
     const bool reused = o.reader_process == "reused";
-    worker_readers readers(reused ? workers : 0, o, problem);
+    worker_readers readers(workers, o, problem, reused ? reader_reuse::kept : reader_reuse::fresh_per_file);
     for_each_with_progress(files.size(), workers, "files audited", [&](std::size_t i, std::size_t worker) {
         results[i] = audit_one(o, files[i], the_case ? &*the_case : nullptr, settings, ran_with,
-                               reused ? &readers.of(worker) : nullptr, keep_documents);
+                               &readers.of(worker), keep_documents);
     });
 
     int worst = 0;

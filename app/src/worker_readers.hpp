@@ -1,10 +1,9 @@
 #pragma once
-// One kept sandboxed reader process per worker of for_each_with_progress
-// (progress_meter.hpp), as check's batch, report and converge read their files:
-// every reader is forked when this is made, by the one thread there is before
-// the workers start (solution_reader_process::start_process says why), and kept
-// from file to file (solution_reader.hpp says when it is replaced, from its
-// worker's thread).
+// One sandboxed reader per worker of for_each_with_progress (progress_meter.hpp),
+// as check's batch, report and converge read their files: every reader's
+// supervisor process is forked when this is made, by the one thread there is
+// before the workers start, and forks that reader's processes from then on
+// (solution_reader.hpp says why, and when a kept process is replaced).
 
 #include "check_command.hpp"
 
@@ -20,11 +19,12 @@ class worker_readers {
 public:
     /// @pre the process runs one thread (make it before the workers start).
     /// @throws std::system_error when a reader process cannot be made.
-    worker_readers(std::size_t workers, const check_options& options, const problem_statement& problem)
+    worker_readers(std::size_t workers, const check_options& options, const problem_statement& problem,
+                   reader_reuse reuse = reader_reuse::kept)
     {
         const read_limits limits = read_limits_of(options);
         for (std::size_t w = 0; w < workers; ++w) {
-            m_readers.push_back(std::make_unique<solution_reader_process>(limits, problem));
+            m_readers.push_back(std::make_unique<solution_reader_process>(limits, problem, reuse));
             m_readers.back()->start_process();
         }
     }

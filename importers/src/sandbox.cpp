@@ -18,12 +18,12 @@ namespace ocpaudit::detail {
 
 namespace {
 
-[[noreturn]] void run_child(int fd, const std::function<std::string()>& work, const sandbox_limits& limits)
+[[noreturn]] void run_child(pid_t parent, int fd, const std::function<std::string()>& work, const sandbox_limits& limits)
 {
     const std::string out_of_memory = out_of_memory_message(limits);
     std::optional<child_result::kind> sent;
     try {
-        prepare_child(fd, limits);
+        prepare_child(parent, fd, limits);
         limit_cpu_from_now(limits.timeout_seconds, cpu_hard_limit::one_margin_above);
         sent = reply_with(fd, work, out_of_memory);
     } catch (const std::exception& e) {
@@ -44,11 +44,12 @@ child_result run_sandboxed(const std::function<std::string()>& work, const sandb
     unique_fd read_end(fds[0]);
     unique_fd write_end(fds[1]);
 
+    const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
     if (pid == 0) {
         read_end.reset();
-        run_child(write_end.get(), work, limits);
+        run_child(parent, write_end.get(), work, limits);
     }
     write_end.reset();
     child_process child(pid);

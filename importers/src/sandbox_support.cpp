@@ -6,6 +6,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -140,8 +141,13 @@ bool send_framed(int fd, child_result::kind status, const char* data, std::size_
     return write_all(fd, header.data(), header.size()) && write_all(fd, data, size);
 }
 
-void prepare_child(int keep_fd, const sandbox_limits& limits)
+void prepare_child(pid_t parent, int keep_fd, const sandbox_limits& limits)
 {
+    // NOTE: a child whose parent is gone has no one to answer, and one asleep
+    // in the work (a hang that uses no CPU) would outlive it for ever.
+    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0)
+        throw std::system_error(errno, std::generic_category(), "prctl(PR_SET_PDEATHSIG)");
+    if (::getppid() != parent) ::_exit(exit_send_failed);
     const int null_fd = ::open("/dev/null", O_WRONLY);
     if (null_fd >= 0) {
         ::dup2(null_fd, STDOUT_FILENO);

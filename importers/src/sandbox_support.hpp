@@ -73,13 +73,15 @@ bool write_all(int fd, const void* data, std::size_t size);
 /// One framed message: header, then @p size bytes of @p data.
 bool send_framed(int fd, child_result::kind status, const char* data, std::size_t size);
 
-/// In a freshly forked child: stdout to /dev/null (a report may be going to the
-/// parent's), every descriptor but stdio and @p keep_fd closed, default signal
-/// dispositions, and RLIMIT_CORE = RLIMIT_FSIZE = 0, RLIMIT_AS = memory_bytes
-/// above the child's address space at this call.
+/// In a freshly forked child of @p parent: killed when its parent ends
+/// (PR_SET_PDEATHSIG; at once if it already has), stdout to /dev/null (a
+/// report may be going to the parent's), every descriptor but stdio and
+/// @p keep_fd closed, default signal dispositions, and RLIMIT_CORE =
+/// RLIMIT_FSIZE = 0, RLIMIT_AS = memory_bytes above the child's address space
+/// at this call.
 /// RLIMIT_CPU is the caller's: one piece of work or one request at a time.
 /// @throws std::system_error when a limit cannot be set.
-void prepare_child(int keep_fd, const sandbox_limits& limits);
+void prepare_child(pid_t parent, int keep_fd, const sandbox_limits& limits);
 enum class cpu_hard_limit {
     /// One margin above the soft limit: kills a child that ignores SIGXCPU.
     /// Once set it cannot be raised again by an unprivileged process, so it

@@ -38,11 +38,11 @@ bool read_exactly(int fd, char* data, std::size_t size)
     return true;
 }
 
-[[noreturn]] void serve(int fd, const sandbox_worker::work_function& work, const sandbox_limits& limits)
+[[noreturn]] void serve(pid_t parent, int fd, const sandbox_worker::work_function& work, const sandbox_limits& limits)
 {
     const std::string out_of_memory = out_of_memory_message(limits);
     try {
-        prepare_child(fd, limits);
+        prepare_child(parent, fd, limits);
     } catch (const std::exception& e) {
         send_framed(fd, child_result::kind::failure, e.what(), std::strlen(e.what()));
         ::_exit(exit_sent);
@@ -74,8 +74,8 @@ bool read_exactly(int fd, char* data, std::size_t size)
 
 } // namespace
 
-sandbox_worker::sandbox_worker(work_function work, sandbox_limits limits)
-    : m_work(std::move(work)), m_limits(limits)
+sandbox_worker::sandbox_worker(work_function work, sandbox_limits limits, child_reuse reuse)
+    : m_work(std::move(work)), m_limits(limits), m_reuse(reuse)
 {
 }
 
@@ -91,11 +91,12 @@ void sandbox_worker::start()
         throw std::system_error(errno, std::generic_category(), "socketpair");
     unique_fd parent_end(fds[0]);
     unique_fd child_end(fds[1]);
+    const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
     if (pid == 0) {
         parent_end.reset();
-        serve(child_end.get(), m_work, m_limits);
+        serve(parent, child_end.get(), m_work, m_limits);
     }
     child_end.reset();
     m_child = std::make_unique<child_process>(pid);
@@ -119,6 +120,11 @@ void sandbox_worker::discard()
 
 child_result sandbox_worker::run(const std::string& request)
 {
+    if (m_reuse == child_reuse::fresh_per_request) {
+        child_result result = run_once(request);
+        discard();
+        return result;
+    }
     const bool used = m_child && m_answered > 0;
     child_result result = run_once(request);
     if (result.status == child_result::kind::ok || !used) return result;

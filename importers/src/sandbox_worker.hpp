@@ -16,6 +16,12 @@ namespace ocpaudit::detail {
 
 class child_process;
 
+/// Whether a child that answered cleanly serves the next request too.
+enum class child_reuse {
+    kept,             ///< until an answer that is not ok (the batch reader)
+    fresh_per_request ///< never: each request has a child of its own, as run_sandboxed's
+};
+
 /// Each run() sends one request to the child, which answers with @p work's
 /// result under the same limits and with the same results as run_sandboxed
 /// (per request: the wall-clock timeout, the CPU limit counted from the
@@ -29,12 +35,16 @@ class child_process;
 /// child did before (it is what run_sandboxed would have returned), even when a
 /// file read cleanly left the library's state damaged.
 ///
+/// With child_reuse::fresh_per_request every child is discarded after its
+/// answer, so each request gets a fresh one.
+///
 /// Not thread-safe: one worker per thread. The child is forked from the calling
-/// thread, as run_sandboxed's is.
+/// thread, as run_sandboxed's is (sandbox_supervisor forks it from a process of
+/// one thread instead).
 class sandbox_worker {
 public:
     using work_function = std::function<std::string(const std::string& request)>;
-    sandbox_worker(work_function work, sandbox_limits limits);
+    sandbox_worker(work_function work, sandbox_limits limits, child_reuse reuse = child_reuse::kept);
     sandbox_worker(const sandbox_worker&) = delete;
     sandbox_worker& operator=(const sandbox_worker&) = delete;
     ~sandbox_worker();
@@ -44,11 +54,8 @@ public:
     /// Children forked so far (a test's window on the reuse).
     [[nodiscard]] std::size_t children_started() const { return m_started; }
     /// Forks the child now if there is none, instead of at the first request.
-    /// NOTE: call it while this process runs one thread. A child forked while
-    /// other threads run inherits any lock one of them held at that moment:
-    /// glibc's malloc guards its own across fork, but GCC 12's AddressSanitizer
-    /// allocator does not (LLVM added its fork handler in 18), and such a child
-    /// hangs in its first allocation until the sandbox's timeout.
+    /// (A child forked while other threads run inherits their locks:
+    /// sandbox_supervisor.hpp, which runs a worker where there is one thread.)
     /// @throws std::system_error as run.
     void start_now();
 
@@ -59,6 +66,7 @@ private:
 
     work_function m_work;
     sandbox_limits m_limits;
+    child_reuse m_reuse;
     int m_socket = -1;
     std::unique_ptr<child_process> m_child;
     std::size_t m_answered = 0; ///< requests the current child answered

@@ -4,7 +4,7 @@
 
 #include "hdf5_handle.hpp"
 #include "sandbox.hpp"
-#include "sandbox_worker.hpp"
+#include "sandbox_supervisor.hpp"
 #include "solution_codec.hpp"
 
 #include "ocpaudit/core/input_error.hpp"
@@ -802,21 +802,22 @@ solution read_solution(const std::string& path, const read_limits& limits, const
 struct solution_reader_process::impl {
     read_limits limits;
     problem_statement problem;
-    detail::sandbox_worker worker;
+    detail::sandbox_supervisor worker;
 
-    impl(const read_limits& l, const problem_statement& p)
+    impl(const read_limits& l, const problem_statement& p, reader_reuse reuse)
         : limits(l), problem(p),
-          // NOTE: the child was forked with its own copies of the limits and the
-          // problem; a request is only the path.
+          // NOTE: the supervisor was forked with its own copies of the limits and
+          // the problem, and its children with theirs; a request is only the path.
           worker([this](const std::string& path) {
               return detail::encode_solution(detail::reader_for(path).read(path, limits, problem));
-          }, sandbox_of(l))
+          }, sandbox_of(l), reuse == reader_reuse::kept ? detail::child_reuse::kept : detail::child_reuse::fresh_per_request)
     {
     }
 };
 
-solution_reader_process::solution_reader_process(const read_limits& limits, const problem_statement& problem)
-    : m_impl(std::make_unique<impl>(limits, problem))
+solution_reader_process::solution_reader_process(const read_limits& limits, const problem_statement& problem,
+                                                 reader_reuse reuse)
+    : m_impl(std::make_unique<impl>(limits, problem, reuse))
 {
 }
 

@@ -15,6 +15,7 @@ add_executable(test_importers
   test_malformed_files.cpp
   test_sandbox.cpp
   test_sandbox_worker.cpp
+  test_sandbox_supervisor.cpp
   test_hostile_files.cpp
   test_reader_registry.cpp
   test_other_formats.cpp

@@ -18,6 +18,7 @@
 #include <csignal>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -233,10 +234,27 @@ TEST(solution_reader_process, reads_as_read_solution_does_good_and_bad_files_int
     EXPECT_EQ(reader.processes_started(), 3U);
 }
 
+/// @p answer without HDF5's own reason in parentheses: "... found an unreadable
+/// group (HDF5: invalid entry size), expected ..." keeps all but "(HDF5: ...)".
+std::string without_hdf5_reason(std::string answer)
+{
+    const auto open = answer.find(" (HDF5: ");
+    const auto close = open == std::string::npos ? open : answer.find(')', open);
+    if (close != std::string::npos) answer.erase(open, close + 1 - open);
+    return answer;
+}
+
 // Every public malformed file, each followed by a good one, through one kept
 // reader: each answer is read_solution's, and the good file always reads.
 TEST(solution_reader_process, hostile_files_change_no_other_files_result)
 {
+    // NOTE: on these two HDF5 1.10.8 reads memory it never wrote (the CVE is a
+    // heap overread), so its own reason depends on what the reading process's
+    // heap held: a child of read_solution, forked from this test's heap as it
+    // is now, and a child of the reader's supervisor, forked from it as it was,
+    // give "invalid entry size" or "memory allocation failed for on disk image
+    // buffer". The kind, the file, the piece and our message must still agree.
+    const std::set<std::string> heap_dependent_reason{"cve-2025-6269-1.h5", "cve-2025-6269-2.h5"};
     const fs::path hostile = fs::path(OCPAUDIT_SHARED_DIR) / "hostile-hdf5";
     if (!fs::is_directory(hostile)) GTEST_SKIP() << "no hostile files at " << hostile;
     const temp_dir dir;
@@ -251,7 +269,13 @@ TEST(solution_reader_process, hostile_files_change_no_other_files_result)
         const auto name = entry.path().filename().string();
         if (!entry.is_regular_file() || name == "README.md" || name == "COPYING") continue;
         const auto path = entry.path().string();
-        EXPECT_EQ(answer([&] { return reader.read(path); }), answer([&] { return read_solution(path, limits); })) << name;
+        const std::string kept = answer([&] { return reader.read(path); });
+        const std::string fresh = answer([&] { return read_solution(path, limits); });
+        if (heap_dependent_reason.count(name) != 0) {
+            EXPECT_EQ(without_hdf5_reason(kept), without_hdf5_reason(fresh)) << name;
+        } else {
+            EXPECT_EQ(kept, fresh) << name;
+        }
         EXPECT_EQ(answer([&] { return reader.read(good); }), good_answer) << "after " << name;
         ++files;
     }

@@ -80,6 +80,12 @@ struct problem_statement {
 [[nodiscard]] solution read_solution(const std::string& path, const read_limits& limits,
                                      const problem_statement& problem);
 
+/// Whether a solution_reader_process keeps its child from file to file.
+enum class reader_reuse {
+    kept,          ///< until a file it does not read cleanly (the default)
+    fresh_per_file ///< a fresh child for every file, as read_solution forks one
+};
+
 /// Reads many files against one problem statement and one set of limits, with
 /// read_solution's checks, results and messages, through one sandboxed reader
 /// process kept between files instead of a child per file (a batch's reader:
@@ -87,26 +93,31 @@ struct problem_statement {
 /// after a file it read cleanly; after any input error, crash, hang or
 /// exhausted limit it is replaced, and a file that fails in a process that had
 /// read others is read again in a fresh one, whose answer stands. So a file's
-/// result never depends on the files read before it. Not thread-safe: one per
-/// thread.
+/// result never depends on the files read before it. With
+/// reader_reuse::fresh_per_file no process reads two files.
+///
+/// Every reader process is forked by a supervisor process of this object's,
+/// itself forked by start_process() (or the first read), so call that while
+/// this process runs one thread: then no reader is ever forked by a process
+/// with other threads, whichever thread reads. (A child forked while other
+/// threads run inherits any lock one of them held: under GCC 12's
+/// AddressSanitizer, whose allocator has no fork handler, it then hangs until
+/// the timeout.) Not thread-safe: one per thread.
 class solution_reader_process {
 public:
-    solution_reader_process(const read_limits& limits, const problem_statement& problem);
+    solution_reader_process(const read_limits& limits, const problem_statement& problem,
+                            reader_reuse reuse = reader_reuse::kept);
     solution_reader_process(const solution_reader_process&) = delete;
     solution_reader_process& operator=(const solution_reader_process&) = delete;
     ~solution_reader_process();
     /// @throws input_error as read_solution; std::system_error when no socket
-    ///         or child process can be made.
+    ///         or process can be made.
     [[nodiscard]] solution read(const std::string& path);
-    /// Reader processes forked so far.
+    /// Reader processes forked so far (supervisors not counted).
     [[nodiscard]] std::size_t processes_started() const;
-    /// Forks the reader process now rather than at the first read: call it
-    /// while this process runs one thread (before a batch starts its workers).
-    /// A reader forked while other threads run can inherit a lock one of them
-    /// held; under GCC 12's AddressSanitizer, whose allocator has no fork
-    /// handler, it then hangs until the timeout. A replacement after a failed
-    /// read is still forked from the reading thread.
-    /// @throws std::system_error when no socket or child process can be made.
+    /// Forks the supervisor process now rather than at the first read.
+    /// @pre this process runs one thread (before a batch starts its workers).
+    /// @throws std::system_error when no socket or process can be made.
     void start_process();
 
 private:
