@@ -14,6 +14,7 @@ add_library(ocpaudit_propagator
   src/odeint_integrator.cpp
   src/cvode_integrator.cpp
   src/arkode_integrator.cpp
+  src/small_nvector.cpp
   src/propagate.cpp
   src/chained_propagation.cpp
   src/state_transition.cpp)
