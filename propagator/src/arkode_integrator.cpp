@@ -38,15 +38,14 @@ integration_result arkode_integrator::integrate(const rhs_function& rhs, std::sp
     data.n = static_cast<sunindextype>(y0.size());
 
     const sundials::Context context;
-    const nvector_ptr y(N_VNew_Serial(data.n, context));
+    // NOTE: with the fused vector kernels on (new_nvector) a stage combination is
+    // one pass; without them SUNDIALS falls back to one N_VLinearSum per term,
+    // which dominated the run time for these 4- and 8-component systems.
+    const nvector_ptr y(new_nvector(m_vectors, data.n, context));
     if (!y) {
         fail(result, 1, "ARKODE: could not allocate the state vector");
         return result;
     }
-    // NOTE: the fused vector kernels do a stage combination in one pass; without
-    // them SUNDIALS falls back to one N_VLinearSum per term, which dominated the
-    // run time for these 4- and 8-component systems.
-    N_VEnableFusedOps_Serial(y.get(), SUNTRUE);
     std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y.get()));
     const erkstep_ptr mem(ERKStepCreate(rhs_trampoline, times[0], y.get(), context));
     if (!mem) {

@@ -49,7 +49,10 @@ integration_result cvode_integrator::integrate(const rhs_function& rhs, std::spa
     // Declaration order is destruction order reversed: the solver memory goes
     // first, the context last.
     const sundials::Context context;
-    const nvector_ptr y(N_VNew_Serial(data.n, context));
+    // NOTE: with the fused vector kernels on (new_nvector) a stage combination is
+    // one pass; without them SUNDIALS falls back to one N_VLinearSum per term,
+    // which dominated the run time for these 4- and 8-component systems.
+    const nvector_ptr y(new_nvector(m_vectors, data.n, context));
     matrix_ptr jacobian;
     linear_solver_ptr linear_solver;
     nonlinear_solver_ptr nonlinear_solver;
@@ -58,10 +61,6 @@ integration_result cvode_integrator::integrate(const rhs_function& rhs, std::spa
         fail(result, 1, "CVODE: could not allocate the solver");
         return result;
     }
-    // NOTE: the fused vector kernels do a stage combination in one pass; without
-    // them SUNDIALS falls back to one N_VLinearSum per term, which dominated the
-    // run time for these 4- and 8-component systems.
-    N_VEnableFusedOps_Serial(y.get(), SUNTRUE);
     std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y.get()));
 
     auto setup_failed = [&](int flag, const char* what, std::size_t first_bad_row = 1) {
@@ -87,6 +86,8 @@ integration_result cvode_integrator::integrate(const rhs_function& rhs, std::spa
         if (setup_failed(CVodeSetNonlinearSolver(mem.get(), nonlinear_solver.get()), "CVodeSetNonlinearSolver"))
             return result;
     } else {
+        // NOTE: SUNLinSol_Dense takes only serial, OpenMP and pthreads vectors;
+        // small_nvector reports the serial id over a serial vector's content.
         jacobian.reset(SUNDenseMatrix(data.n, data.n, context));
         if (jacobian) linear_solver.reset(SUNLinSol_Dense(y.get(), jacobian.get(), context));
         if (!linear_solver) {

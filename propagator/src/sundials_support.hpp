@@ -5,7 +5,7 @@
 #include "ocpaudit/propagator/time_budget.hpp"
 #include "integration_support.hpp"
 
-#include <nvector/nvector_serial.h>
+#include <sundials/sundials_nvector.h>
 #include <sundials/sundials_context.hpp>
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>

@@ -3,9 +3,18 @@
 // operation runs on two sets of vectors holding the same random data, one of
 // each kind, with the same aliasing of arguments and the same coefficients
 // (1, -1 and 0 among them, since nvector_serial's special cases hang on them);
-// every output vector and every returned value must agree in every bit.
+// every output vector and every returned value must agree in every bit. Then
+// the CVODE and ARKODE propagations of the flyby on either vector must agree
+// in every state bit and every step count.
 
+#include "sail_flyby_phase.hpp"
+
+#include "arkode_integrator.hpp"
+#include "cvode_integrator.hpp"
 #include "small_nvector.hpp"
+
+#include "ocpaudit/core/sail2d_polar.hpp"
+#include "ocpaudit/propagator/interpolant.hpp"
 
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.hpp>
@@ -428,5 +437,77 @@ TEST_F(small_nvector_test, linear_combination_vector_array)
                         });
                 }
 }
+
+// ---- the integrators on either vector ------------------------------------------
+
+using propagation_param = std::tuple<integrator_kind, bool>;
+class same_propagation : public ::testing::TestWithParam<propagation_param> {};
+
+integration_result propagate_with(nvector_kind vectors, const integrator_settings& s, const rhs_function& rhs,
+                                  std::span<const double> y0, std::span<const double> times)
+{
+    if (s.kind == integrator_kind::arkode_erk8) return detail::arkode_integrator(s, vectors).integrate(rhs, y0, times);
+    return detail::cvode_integrator(s, vectors).integrate(rhs, y0, times);
+}
+
+void expect_bitwise_equal(const integration_result& serial, const integration_result& small, const char* what)
+{
+    ASSERT_TRUE(serial.success) << what << ": " << serial.message;
+    ASSERT_TRUE(small.success) << what << ": " << small.message;
+    EXPECT_EQ(serial.stats.steps, small.stats.steps) << what;
+    EXPECT_EQ(serial.stats.rhs_calls, small.stats.rhs_calls) << what;
+    ASSERT_EQ(serial.y.rows(), small.y.rows());
+    ASSERT_EQ(serial.y.cols(), small.y.cols());
+    for (Eigen::Index i = 0; i < serial.y.rows(); ++i)
+        for (Eigen::Index j = 0; j < serial.y.cols(); ++j)
+            ASSERT_EQ(bits(serial.y(i, j)), bits(small.y(i, j)))
+                << what << ": row " << i << ", component " << j << ": " << serial.y(i, j) << " against "
+                << small.y(i, j);
+}
+
+// The flyby's states and costates together (8 components), and its states
+// (4 components) under the steering law's interpolated control as the audit
+// propagates them, at the audit's tolerances.
+TEST_P(same_propagation, flyby_states_and_step_counts_are_bitwise_those_of_nvector_serial)
+{
+    const auto [kind, node_to_node] = GetParam();
+    const sail2d_polar m(0.17, 1.0);
+    const phase ph = ocpaudit::testing::make_sail_flyby_phase(m, 16);
+    integrator_settings s;
+    s.kind = kind;
+    s.node_to_node = node_to_node;
+    const std::span<const double> times(ph.time.data(), static_cast<std::size_t>(ph.time.size()));
+
+    const rhs_function full = [&m](double, std::span<const double> y, std::span<double> dydt) {
+        std::array<double, 1> u{};
+        m.optimal_control(y.first(4), y.subspan(4, 4), u);
+        m.dynamics(y.first(4), u, dydt.first(4));
+        m.costate_dynamics(y.first(4), u, y.subspan(4, 4), dydt.subspan(4, 4));
+    };
+    expect_bitwise_equal(propagate_with(nvector_kind::serial, s, full, ocpaudit::testing::flyby_start, times),
+                         propagate_with(nvector_kind::small, s, full, ocpaudit::testing::flyby_start, times),
+                         "states and costates");
+
+    const auto law = make_control_interpolant(interpolant_kind::steering, ph, m);
+    const rhs_function steered = [&](double t, std::span<const double> y, std::span<double> dydt) {
+        std::array<double, 1> u{};
+        law->evaluate(t, y, u);
+        m.dynamics(y, u, dydt);
+    };
+    const std::array<double, 4> x0{ph.states(0, 0), ph.states(0, 1), ph.states(0, 2), ph.states(0, 3)};
+    expect_bitwise_equal(propagate_with(nvector_kind::serial, s, steered, x0, times),
+                         propagate_with(nvector_kind::small, s, steered, x0, times), "states, steering law");
+}
+
+INSTANTIATE_TEST_SUITE_P(sundials, same_propagation,
+                         ::testing::Combine(::testing::Values(integrator_kind::cvode_bdf, integrator_kind::cvode_adams,
+                                                              integrator_kind::arkode_erk8),
+                                            ::testing::Bool()),
+                         [](const auto& info) {
+                             std::string name = to_string(std::get<0>(info.param));
+                             for (char& ch : name)
+                                 if (ch == '-') ch = '_';
+                             return name + (std::get<1>(info.param) ? "_node_to_node" : "_dense_output");
+                         });
 
 } // namespace
