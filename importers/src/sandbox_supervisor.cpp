@@ -4,11 +4,9 @@
 
 #include <fmt/format.h>
 
-#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <array>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
@@ -32,31 +30,6 @@ constexpr double supervisor_margin_seconds = 5.0;
 // and reaps its child first); one that does not by then is killed.
 constexpr auto supervisor_exit_wait = std::chrono::seconds(1);
 
-enum class read_end { complete, closed, timed_out };
-
-/// Reads exactly @p size bytes into @p data unless the peer closes first or
-/// @p deadline passes (nullopt: no deadline).
-read_end read_exactly(int fd, char* data, std::size_t size, std::optional<sandbox_clock::time_point> deadline)
-{
-    while (size > 0) {
-        if (deadline) {
-            const auto remaining = *deadline - sandbox_clock::now();
-            if (remaining <= sandbox_clock::duration::zero()) return read_end::timed_out;
-            pollfd p{fd, POLLIN, 0};
-            const int ready = ::poll(&p, 1, poll_timeout_ms(remaining));
-            if (ready < 0 && errno != EINTR) throw std::system_error(errno, std::generic_category(), "poll");
-            if (ready <= 0) continue;
-        }
-        const ssize_t n = ::read(fd, data, size);
-        if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-        if (n < 0 && errno != ECONNRESET) throw std::system_error(errno, std::generic_category(), "read");
-        if (n <= 0) return read_end::closed;
-        data += n;
-        size -= static_cast<std::size_t>(n);
-    }
-    return read_end::complete;
-}
-
 /// The supervisor's life: one answer per request until the caller closes the
 /// socket, then the child is discarded (in @p worker's destructor) and it exits.
 [[noreturn]] void supervise(int fd, std::optional<sandbox_worker>& worker)
@@ -68,13 +41,8 @@ read_end read_exactly(int fd, char* data, std::size_t size, std::optional<sandbo
     int code = exit_sent;
     std::string request;
     for (;;) {
-        std::array<char, reply_header_bytes> header{};
-        if (read_exactly(fd, header.data(), header.size(), std::nullopt) != read_end::complete) break;
-        std::uint64_t length = 0;
-        std::memcpy(&length, header.data() + 1, sizeof length);
-        request.resize(length);
-        if (read_exactly(fd, request.data(), request.size(), std::nullopt) != read_end::complete) {
-            code = exit_send_failed;
+        if (const request_end end = read_request(fd, request); end != request_end::complete) {
+            if (end == request_end::closed_within) code = exit_send_failed;
             break;
         }
         child_result result;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -114,6 +115,38 @@ std::optional<int> child_process::wait_until(sandbox_clock::time_point deadline)
         if (sandbox_clock::now() >= deadline) return std::nullopt;
         std::this_thread::sleep_for(reap_poll_interval);
     }
+}
+
+read_end read_exactly(int fd, char* data, std::size_t size, std::optional<sandbox_clock::time_point> deadline)
+{
+    while (size > 0) {
+        if (deadline) {
+            const auto remaining = *deadline - sandbox_clock::now();
+            if (remaining <= sandbox_clock::duration::zero()) return read_end::timed_out;
+            pollfd p{fd, POLLIN, 0};
+            const int ready = ::poll(&p, 1, poll_timeout_ms(remaining));
+            if (ready < 0 && errno != EINTR) throw std::system_error(errno, std::generic_category(), "poll");
+            if (ready <= 0) continue;
+        }
+        const ssize_t n = ::read(fd, data, size);
+        if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+        if (n < 0 && errno != ECONNRESET) throw std::system_error(errno, std::generic_category(), "read");
+        if (n <= 0) return read_end::closed;
+        data += n;
+        size -= static_cast<std::size_t>(n);
+    }
+    return read_end::complete;
+}
+
+request_end read_request(int fd, std::string& request)
+{
+    std::array<char, reply_header_bytes> header{};
+    if (read_exactly(fd, header.data(), header.size()) != read_end::complete) return request_end::closed_between;
+    std::uint64_t length = 0;
+    std::memcpy(&length, header.data() + 1, sizeof length);
+    request.resize(length);
+    return read_exactly(fd, request.data(), request.size()) == read_end::complete ? request_end::complete
+                                                                                   : request_end::closed_within;
 }
 
 bool write_all(int fd, const void* data, std::size_t size)

@@ -66,6 +66,21 @@ private:
     bool m_reaped = false;
 };
 
+enum class read_end { complete, closed, timed_out };
+/// Reads exactly @p size bytes of @p fd into @p data, through EINTR, unless the
+/// peer closes first or @p deadline passes (none: blocks until then).
+/// @throws std::system_error on a poll or read error other than a reset.
+read_end read_exactly(int fd, char* data, std::size_t size,
+                      std::optional<sandbox_clock::time_point> deadline = std::nullopt);
+/// How a blocking read of one framed request ended.
+enum class request_end {
+    complete,
+    closed_between, ///< the peer closed before a header: its normal end
+    closed_within   ///< the peer closed inside a frame
+};
+/// Reads one framed request (framed as a reply, kind byte ok) into @p request.
+request_end read_request(int fd, std::string& request);
+
 /// Every byte of @p data to @p fd, through EINTR; false on any other error.
 /// A socket is written with MSG_NOSIGNAL, so a peer that is gone is an error,
 /// not a SIGPIPE.

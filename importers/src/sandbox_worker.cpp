@@ -25,19 +25,6 @@ namespace {
 constexpr char trailer_stays = 0;
 constexpr char trailer_leaves = 1;
 
-/// Blocking read of exactly @p size bytes; false at end of file or on error.
-bool read_exactly(int fd, char* data, std::size_t size)
-{
-    while (size > 0) {
-        const ssize_t n = ::read(fd, data, size);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return false;
-        data += n;
-        size -= static_cast<std::size_t>(n);
-    }
-    return true;
-}
-
 [[noreturn]] void serve(pid_t parent, int fd, const sandbox_worker::work_function& work, const sandbox_limits& limits)
 {
     const std::string out_of_memory = out_of_memory_message(limits);
@@ -49,13 +36,9 @@ bool read_exactly(int fd, char* data, std::size_t size)
     }
     std::string request;
     for (;;) {
-        std::array<char, reply_header_bytes> header{};
-        // NOTE: end of file: the parent is done with this worker.
-        if (!read_exactly(fd, header.data(), header.size())) ::_exit(exit_sent);
-        std::uint64_t length = 0;
-        std::memcpy(&length, header.data() + 1, sizeof length);
-        request.resize(length);
-        if (!read_exactly(fd, request.data(), request.size())) ::_exit(exit_send_failed);
+        // NOTE: end of file between requests: the parent is done with this worker.
+        if (const request_end end = read_request(fd, request); end != request_end::complete)
+            ::_exit(end == request_end::closed_between ? exit_sent : exit_send_failed);
         std::optional<child_result::kind> sent;
         try {
             limit_cpu_from_now(limits.timeout_seconds, cpu_hard_limit::unchanged);
