@@ -36,8 +36,7 @@ constexpr auto supervisor_exit_wait = std::chrono::seconds(1);
 {
     // NOTE: the caller's other descriptors (other supervisors' sockets among
     // them) are closed, so that each supervisor sees its own caller's end.
-    if (fd > STDERR_FILENO + 1) ::close_range(STDERR_FILENO + 1, static_cast<unsigned>(fd - 1), 0);
-    ::close_range(static_cast<unsigned>(fd + 1), ~0U, 0);
+    close_all_descriptors_but(fd);
     int code = exit_sent;
     std::string request;
     for (;;) {
@@ -91,8 +90,12 @@ void sandbox_supervisor::start_now()
     }
     supervisor_end.reset();
     m_supervisor = std::make_unique<child_process>(pid);
-    m_pid = pid;
     m_socket = caller_end.release();
+}
+
+int sandbox_supervisor::supervisor_pid() const
+{
+    return m_supervisor ? m_supervisor->pid() : 0;
 }
 
 void sandbox_supervisor::stop(stop_kind how)
@@ -107,7 +110,6 @@ void sandbox_supervisor::stop(stop_kind how)
         if (how == stop_kind::kill || !m_supervisor->wait_until(deadline)) m_supervisor->kill_and_reap();
     }
     m_supervisor.reset();
-    m_pid = 0;
     m_started_before += m_started_now;
     m_started_now = 0;
 }
@@ -130,14 +132,15 @@ child_result sandbox_supervisor::run(const std::string& request)
 
 child_result sandbox_supervisor::answer()
 {
+    const double answer_seconds = 2.0 * m_limits.timeout_seconds + supervisor_margin_seconds;
     const auto deadline = sandbox_clock::now()
-                          + std::chrono::duration_cast<sandbox_clock::duration>(std::chrono::duration<double>(
-                              2.0 * m_limits.timeout_seconds + supervisor_margin_seconds));
+                          + std::chrono::duration_cast<sandbox_clock::duration>(
+                              std::chrono::duration<double>(answer_seconds));
     const auto lost = [&](read_end end) {
         stop(stop_kind::kill);
         return sandbox_failure(end == read_end::timed_out
                                    ? fmt::format("could not be run: its supervisor process did not answer within {} s",
-                                                 2.0 * m_limits.timeout_seconds + supervisor_margin_seconds)
+                                                 answer_seconds)
                                    : std::string("could not be run: its supervisor process ended before answering"));
     };
     std::string data(reply_header_bytes, '\0');

@@ -50,7 +50,7 @@ public:
     /// Children the supervisors forked so far, as of their last answer.
     [[nodiscard]] std::size_t children_started() const { return m_started_before + m_started_now; }
     /// The supervisor's process id, 0 when there is none (a test's window).
-    [[nodiscard]] int supervisor_pid() const { return m_pid; }
+    [[nodiscard]] int supervisor_pid() const;
 
 private:
     enum class stop_kind { wait, kill };
@@ -60,7 +60,6 @@ private:
     std::optional<sandbox_worker> m_worker; ///< used in the supervisor only
     sandbox_limits m_limits;
     int m_socket = -1;
-    int m_pid = 0;
     std::unique_ptr<child_process> m_supervisor;
     std::size_t m_started_before = 0; ///< by supervisors stopped since
     std::size_t m_started_now = 0;    ///< by the current one

@@ -174,6 +174,12 @@ bool send_framed(int fd, child_result::kind status, const char* data, std::size_
     return write_all(fd, header.data(), header.size()) && write_all(fd, data, size);
 }
 
+void close_all_descriptors_but(int keep_fd)
+{
+    if (keep_fd > STDERR_FILENO + 1) ::close_range(STDERR_FILENO + 1, static_cast<unsigned>(keep_fd - 1), 0);
+    ::close_range(static_cast<unsigned>(keep_fd + 1), ~0U, 0);
+}
+
 void prepare_child(pid_t parent, int keep_fd, const sandbox_limits& limits)
 {
     // NOTE: a child whose parent is gone has no one to answer, and one asleep
@@ -191,8 +197,7 @@ void prepare_child(pid_t parent, int keep_fd, const sandbox_limits& limits)
     // at exec); holding it would keep that reader's parent from seeing its end
     // until this child exits, so a hanging file could time out a good one.
     // Every descriptor but stdio and @p keep_fd is closed.
-    if (keep_fd > STDERR_FILENO + 1) ::close_range(STDERR_FILENO + 1, static_cast<unsigned>(keep_fd - 1), 0);
-    ::close_range(static_cast<unsigned>(keep_fd + 1), ~0U, 0);
+    close_all_descriptors_but(keep_fd);
     restore_default_signals();
     set_limit(RLIMIT_CORE, 0, 0);
     set_limit(RLIMIT_FSIZE, 0, 0);

@@ -60,6 +60,7 @@ public:
     int kill_and_reap();
     /// @return the wait status, or std::nullopt when the child still runs at @p deadline.
     std::optional<int> wait_until(sandbox_clock::time_point deadline);
+    [[nodiscard]] pid_t pid() const { return m_pid; }
 
 private:
     pid_t m_pid;
@@ -87,6 +88,9 @@ request_end read_request(int fd, std::string& request);
 bool write_all(int fd, const void* data, std::size_t size);
 /// One framed message: header, then @p size bytes of @p data.
 bool send_framed(int fd, child_result::kind status, const char* data, std::size_t size);
+
+/// Closes every descriptor of this process but stdio and @p keep_fd.
+void close_all_descriptors_but(int keep_fd);
 
 /// In a freshly forked child of @p parent: killed when its parent ends
 /// (PR_SET_PDEATHSIG; at once if it already has), stdout to /dev/null (a
