@@ -526,18 +526,7 @@ void each_triple(int nvec, N_Vector* X, N_Vector* Y, N_Vector* Z, Op op)
 
 void axpy_array(int nvec, realtype a, N_Vector* X, N_Vector* Y) // Y[i] += a X[i]
 {
-    const sunindextype n = length(X[0]);
-    for (int i = 0; i < nvec; ++i) {
-        const realtype* xd = data(X[i]);
-        realtype* yd = data(Y[i]);
-        if (a == 1.0) {
-            for (sunindextype j = 0; j < n; ++j) yd[j] += xd[j];
-        } else if (a == -1.0) {
-            for (sunindextype j = 0; j < n; ++j) yd[j] -= xd[j];
-        } else {
-            for (sunindextype j = 0; j < n; ++j) yd[j] += a * xd[j];
-        }
-    }
+    for (int i = 0; i < nvec; ++i) axpy(a, X[i], Y[i]);
 }
 
 int linear_sum_vector_array(int nvec, realtype a, N_Vector* X, realtype b, N_Vector* Y, N_Vector* Z)
