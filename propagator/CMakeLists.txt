@@ -3,6 +3,7 @@ add_library(ocpaudit_propagator
   src/time_budget.cpp
   src/phase_polynomial.cpp
   src/piecewise_chebyshev.cpp
+  src/control_interpolant.cpp
   src/interpolant_factory.cpp
   src/interpolant_cache.cpp
   src/lagrange_interpolant.cpp

@@ -1,6 +1,7 @@
 #include "ocpaudit/core/model.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,6 +18,15 @@ double model::control_distance(std::span<const double> /*x*/, std::span<const do
         d = std::max(d, period > 0.0 ? std::abs(std::remainder(diff, period)) : std::abs(diff));
     }
     return d;
+}
+
+void model::dynamics_under_law(std::span<const double> x, std::span<const double> lambda,
+                               std::span<double> dxdt) const
+{
+    std::array<double, max_model_controls> u{}; // NOTE: make_model refuses a model with more controls
+    const std::span<double> control(u.data(), static_cast<std::size_t>(nu()));
+    optimal_control(x, lambda, control);
+    dynamics(x, control, dxdt);
 }
 
 cartesian_state model::to_cartesian(std::span<const double> /*x*/) const

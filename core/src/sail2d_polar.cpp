@@ -12,6 +12,43 @@ namespace ocpaudit {
 namespace {
 constexpr double half_pi = 1.57079632679489661923;
 
+/// The tangent steering law's root: T = tan(alpha) of H's least value inside
+/// (-pi/2, pi/2), its sqrt(1 + T^2), and whether H is least there (else edge-on).
+struct law_root {
+    double tan;
+    double secant;
+    bool interior;
+};
+
+law_root steering_root(double lu, double lv)
+{
+    // The alpha-dependent part of H is (beta mu / r^2) g(alpha) with
+    // g = lu cos^3 + lv cos^2 sin; at the edge-on bounds g = 0. Inside, with
+    // T = tan(alpha) and cos(alpha) = 1 / sqrt(1 + T^2) > 0,
+    // g = (lu + lv T) / (1 + T^2)^(3/2): no trigonometry until the winner is known.
+    double t = 0.0; // lv = 0: -3 lu tan(alpha) = 0
+    if (lv != 0.0) {
+        // NOTE: 2 lv T^2 + 3 lu T - lv = 0 has discriminant 9 lu^2 + 8 lv^2 > 0,
+        // so two real roots; the product form avoids cancellation. g changes
+        // sign once, at T = -lu / lv, and tends to 0 at both ends, so one root
+        // is its positive maximum and the other its negative minimum. With
+        // q = -(3 lu + sign(lu) disc) / 2, g's numerator at q / (2 lv) is
+        // sign(lu) (|lu| - disc) / 4 (disc > 3 |lu|: no cancellation) and at
+        // -lv / q it is lu + sign(lu) lv^2 / |q|: the minimum is q / (2 lv) when
+        // lu >= 0 (-0 and +0 alike) and -lv / q otherwise.
+        const double disc = std::sqrt(9.0 * lu * lu + 8.0 * lv * lv);
+        const double q = -0.5 * (3.0 * lu + std::copysign(disc, lu == 0.0 ? 1.0 : lu));
+        t = lu >= 0.0 ? q / (2.0 * lv) : -lv / q;
+    }
+    // NOTE: g is not negative there when lu >= 0 with lv = 0, when
+    // (1 + T^2)^(3/2) overflows to make g = -0, and for NaN costates: H is then
+    // least edge-on.
+    const double q = 1.0 + t * t;
+    const double secant = std::sqrt(q);
+    const double g = (lu + lv * t) / (q * secant);
+    return {t, secant, g < 0.0};
+}
+
 } // namespace
 
 sail2d_polar::sail2d_polar(double beta, double mu) : m_beta(beta), m_mu(mu) {}
@@ -49,8 +86,12 @@ const std::vector<std::string>& sail2d_polar::costate_names() const
 
 void sail2d_polar::dynamics(std::span<const double> x, std::span<const double> u, std::span<double> dxdt) const
 {
+    dynamics_at(x, std::cos(u[0]), std::sin(u[0]), dxdt);
+}
+
+void sail2d_polar::dynamics_at(std::span<const double> x, double c, double s, std::span<double> dxdt) const
+{
     const double r = x[0], vr = x[2], vt = x[3];
-    const double c = std::cos(u[0]), s = std::sin(u[0]);
     const double inv_r = 1.0 / r, a_sail = m_beta * m_mu * inv_r * inv_r * c * c;
     dxdt[0] = vr;
     dxdt[1] = vt * inv_r;
@@ -121,38 +162,23 @@ void sail2d_polar::hamiltonian_hessian_u(std::span<const double> x, std::span<co
 void sail2d_polar::optimal_control(std::span<const double> /*x*/, std::span<const double> lambda,
                                    std::span<double> u) const
 {
-    const double lu = lambda[2], lv = lambda[3];
-    // The alpha-dependent part of H is (beta mu / r^2) g(alpha) with
-    // g = lu cos^3 + lv cos^2 sin; at the edge-on bounds g = 0. Inside, with
-    // T = tan(alpha) and cos(alpha) = 1 / sqrt(1 + T^2) > 0,
-    // g = (lu + lv T) / (1 + T^2)^(3/2): no trigonometry until the winner is known.
-    auto g_of_tan = [&](double t) {
-        const double q = 1.0 + t * t;
-        return (lu + lv * t) / (q * std::sqrt(q));
-    };
-    double best_t = 0.0, best_g = 0.0;
-    bool interior = false;
-    auto consider = [&](double t) {
-        const double g = g_of_tan(t);
-        if (g < best_g) {
-            best_g = g;
-            best_t = t;
-            interior = true;
-        }
-    };
-    if (lv == 0.0) {
-        consider(0.0); // -3 lu tan(alpha) = 0
-    } else {
-        // NOTE: 2 lv T^2 + 3 lu T - lv = 0 has discriminant 9 lu^2 + 8 lv^2 > 0,
-        // so two real roots; the product form avoids cancellation.
-        const double disc = std::sqrt(9.0 * lu * lu + 8.0 * lv * lv);
-        const double q = -0.5 * (3.0 * lu + std::copysign(disc, lu == 0.0 ? 1.0 : lu));
-        consider(q / (2.0 * lv));
-        consider(-lv / q);
+    const law_root root = steering_root(lambda[2], lambda[3]);
+    // NOTE: of the two edge-on bounds (equal H) the lower one is returned.
+    u[0] = root.interior ? std::atan(root.tan) : -half_pi;
+}
+
+void sail2d_polar::dynamics_under_law(std::span<const double> x, std::span<const double> lambda,
+                                      std::span<double> dxdt) const
+{
+    const law_root root = steering_root(lambda[2], lambda[3]);
+    if (!root.interior) {
+        // NOTE: as dynamics() has it at -pi/2: cos(-pi/2) in doubles is 6.1e-17.
+        const std::array<double, 1> edge_on{-half_pi};
+        dynamics(x, edge_on, dxdt);
+        return;
     }
-    // NOTE: when no interior root makes g negative, H is least edge-on; of the
-    // two bounds (equal H) the lower one is returned, as before.
-    u[0] = interior ? std::atan(best_t) : -half_pi;
+    const double c = 1.0 / root.secant;
+    dynamics_at(x, c, root.tan * c, dxdt);
 }
 
 void sail2d_polar::control_bounds(std::span<double> lower, std::span<double> upper) const

@@ -74,13 +74,7 @@ knot_crossing unapplied_crossing(const knot& kn)
 
 rhs_function control_rhs(const model& m, const control_interpolant& u)
 {
-    const auto nu = static_cast<std::size_t>(m.nu());
-    return [&m, &u, nu](double t, std::span<const double> x, std::span<double> dxdt) {
-        std::array<double, detail::max_stack_components> control; // the first nu entries are written
-        const std::span<double> control_view(control.data(), nu);
-        u.evaluate(t, x, control_view);
-        m.dynamics(x, control_view, dxdt);
-    };
+    return [&m, &u](double t, std::span<const double> x, std::span<double> dxdt) { u.dynamics(m, t, x, dxdt); };
 }
 
 knot_jump file_delta_v_jump(const solution& sol, std::size_t k, const Eigen::VectorXd& before)

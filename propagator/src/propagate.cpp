@@ -58,17 +58,6 @@ phase_propagation run(const phase& ph, const integrator& integ, const rhs_functi
     return run_at(times, integ, rhs, y0, max_steps);
 }
 
-rhs_function state_rhs(const model& m, const control_interpolant& u)
-{
-    const auto nu = static_cast<std::size_t>(m.nu());
-    return [&m, &u, nu](double t, std::span<const double> x, std::span<double> dxdt) {
-        std::array<double, detail::max_stack_components> control; // the first nu entries are written
-        const std::span<double> control_view(control.data(), nu);
-        u.evaluate(t, x, control_view);
-        m.dynamics(x, control_view, dxdt);
-    };
-}
-
 std::vector<double> first_state(const model& m, const phase& ph)
 {
     std::vector<double> y0(static_cast<std::size_t>(m.nx()));
@@ -82,7 +71,7 @@ phase_propagation propagate_states(const model& m, const phase& ph, const contro
                                    const integrator& integ, std::span<const double> max_steps)
 {
     check_shape(m, ph, false);
-    return run(ph, integ, state_rhs(m, u), first_state(m, ph), max_steps);
+    return run(ph, integ, control_rhs(m, u), first_state(m, ph), max_steps);
 }
 
 phase_propagation propagate_states_at(const model& m, const phase& ph, const control_interpolant& u,
@@ -93,7 +82,7 @@ phase_propagation propagate_states_at(const model& m, const phase& ph, const con
         throw_input_error(where(ph) + ": sample times",
                           times.empty() ? std::string("none") : fmt::format("first at t = {}", times.front()),
                           fmt::format("the first at the first node's time t = {}", ph.time(0)));
-    return run_at(times, integ, state_rhs(m, u), first_state(m, ph), {});
+    return run_at(times, integ, control_rhs(m, u), first_state(m, ph), {});
 }
 
 phase_propagation propagate_with_adjoint(const model& m, const phase& ph, const control_interpolant& u,

@@ -42,18 +42,31 @@ public:
     [[nodiscard]] interpolant_kind kind() const override { return interpolant_kind::steering; }
     void evaluate(double t, std::span<const double> x, std::span<double> u) const override
     {
-        std::array<double, max_stack_components> lambda; // the first nx entries are written below
+        std::array<double, max_stack_components> lambda; // the first nx entries are written
         const std::span<double> lambda_view(lambda.data(), m_nx);
-        // NOTE: the costates depend on t alone and are memoised; the law reads x too, so it runs every time.
-        t = std::clamp(t, m_hold_start, m_hold_end);
-        if (!m_memo.recall(t, lambda_view)) {
-            m_costates.evaluate(t, lambda_view);
-            m_memo.store(t, lambda_view);
-        }
+        costates_at(t, lambda_view);
         m_model->optimal_control(x, lambda_view, u);
+    }
+    void dynamics(const model& /*m: m_model*/, double t, std::span<const double> x,
+                  std::span<double> dxdt) const override
+    {
+        std::array<double, max_stack_components> lambda; // the first nx entries are written
+        const std::span<double> lambda_view(lambda.data(), m_nx);
+        costates_at(t, lambda_view);
+        m_model->dynamics_under_law(x, lambda_view, dxdt);
     }
 
 private:
+    /// The steering costates at @p t (held outside the flat windows).
+    /// NOTE: they depend on t alone and are memoised; the law reads x too, so it runs every time.
+    void costates_at(double t, std::span<double> lambda) const
+    {
+        t = std::clamp(t, m_hold_start, m_hold_end);
+        if (!m_memo.recall(t, lambda)) {
+            m_costates.evaluate(t, lambda);
+            m_memo.store(t, lambda);
+        }
+    }
     /// |d2H/du2| (Frobenius) of the law's control at time t, states from @p states.
     double curvature_at(const phase_polynomial& states, double t) const
     {

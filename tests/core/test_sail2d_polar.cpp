@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -153,6 +154,59 @@ TEST(sail2d_polar, steering_law_minimises_h_over_a_fine_grid)
         }
     }
     EXPECT_GT(unique_checked, samples / 2) << "too few samples with a unique minimum to check the angle";
+}
+
+/// The law's angle by brute force over its candidates: g = lu c^3 + lv c^2 s
+/// evaluated (in trigonometric form) at both stationary points and the less one
+/// kept when negative, -pi/2 (edge-on) otherwise. The roots are the law's own
+/// product form (the textbook formula cancels to 0 when |lv| << |lu|): what is
+/// compared is the choice between them.
+double law_by_both_roots(double lu, double lv)
+{
+    auto g = [&](double a) { return lu * std::pow(std::cos(a), 3) + lv * std::pow(std::cos(a), 2) * std::sin(a); };
+    std::vector<double> candidates{0.0};
+    if (lv != 0.0) {
+        const double disc = std::sqrt(9.0 * lu * lu + 8.0 * lv * lv);
+        const double q = -0.5 * (3.0 * lu + std::copysign(disc, lu == 0.0 ? 1.0 : lu));
+        candidates = {std::atan(q / (2.0 * lv)), std::atan(-lv / q)};
+    }
+    double best = -half_pi, best_g = 0.0;
+    for (const double a : candidates)
+        if (g(a) < best_g) {
+            best_g = g(a);
+            best = a;
+        }
+    return best;
+}
+
+TEST(sail2d_polar, steering_law_takes_the_root_where_g_is_least)
+{
+    // The law picks g's minimum among the two roots by the sign of lambda_u,
+    // without evaluating g at both; the oracle evaluates both. Same roots, so
+    // the same angle bit for bit.
+    const sail2d_polar m(beta, mu);
+    const std::array<double, 4> x{1.0, 0.0, 0.0, 1.0};
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> lam(-15.0, 15.0), exponent(-12.0, 12.0);
+    int compared = 0;
+    for (int i = 0; i < 20000; ++i) {
+        // half the draws of a wide dynamic range: |lu| / |lv| from 1e-12 to 1e12
+        double lu = lam(rng), lv = lam(rng);
+        if (i % 2 == 1) lv = std::copysign(std::pow(10.0, exponent(rng)), lv) * std::abs(lu);
+        if (i % 97 == 0) lu = i % 194 == 0 ? 0.0 : -0.0;
+        std::array<double, 1> u{};
+        m.optimal_control(x, std::array<double, 4>{0.3, 0.2, lu, lv}, u);
+        const double expected = law_by_both_roots(lu, lv);
+        ASSERT_EQ(u[0], expected) << "lambda_u = " << lu << ", lambda_v = " << lv;
+        ++compared;
+    }
+    EXPECT_EQ(compared, 20000);
+    // Non-finite costates are edge-on, not NaN.
+    for (const auto& [lu, lv] : std::vector<std::array<double, 2>>{{std::nan(""), 1.0}, {1.0, std::nan("")}}) {
+        std::array<double, 1> u{};
+        m.optimal_control(x, std::array<double, 4>{0.0, 0.0, lu, lv}, u);
+        EXPECT_EQ(u[0], -half_pi) << "lambda_u = " << lu << ", lambda_v = " << lv;
+    }
 }
 
 TEST(sail2d_polar, steering_law_handles_zero_lambda_v)

@@ -48,6 +48,11 @@ constexpr int grid_points_2d = 301;
 // NOTE: H(u*) may exceed the grid minimum only by rounding: relative 1e-12 of
 // the H scale. The grid can never beat the law by more.
 constexpr double law_tolerance = 1e-12;
+// NOTE: dynamics_under_law may take the law's trigonometry from its own algebra
+// (the planar sail: cos alpha = 1 / sqrt(1 + T^2) instead of cos(atan T)): a few
+// ulp of each O(1) term of dx/dt, 1e-14 relative to max(1, |dx/dt|); a wrong or
+// missing term is O(1e-2) or more at these states.
+constexpr double fused_law_tolerance = 1e-14;
 // NOTE: round trip of the geometry: rounding of a few trigonometric evaluations.
 constexpr double round_trip_tolerance = 1e-13;
 // NOTE: one orbit at rel_tol 1e-12 with odeint-rkf78; the invariants drift by
@@ -199,6 +204,34 @@ TEST_P(conformance, steering_law_is_the_global_minimiser_of_h_over_the_admissibl
             scale = std::max(scale, std::abs(h));
         }
         EXPECT_LE(h_law, best + law_tolerance * std::max(1.0, scale)) << "a grid control has a lower H than the law";
+    }
+}
+
+TEST_P(conformance, dynamics_under_the_law_is_the_dynamics_at_the_laws_control)
+{
+    const int nx = m->nx(), nu = m->nu();
+    std::vector<double> law(nu), expected(nx), fused(nx);
+    auto pts = points(15);
+    // NOTE: and costates where the law is at a bound or degenerate: zero, and
+    // each component alone.
+    for (int j = 0; j < nx; ++j) {
+        sample_point p = pts[static_cast<std::size_t>(j)];
+        std::fill(p.lambda.begin(), p.lambda.end(), 0.0);
+        pts.push_back(p);
+        p.lambda[static_cast<std::size_t>(j)] = 1.0;
+        pts.push_back(p);
+        p.lambda[static_cast<std::size_t>(j)] = -1.0;
+        pts.push_back(p);
+    }
+    for (const auto& p : pts) {
+        m->optimal_control(p.x, p.lambda, law);
+        m->dynamics(p.x, law, expected);
+        m->dynamics_under_law(p.x, p.lambda, fused);
+        double scale = 1.0;
+        for (double v : expected) scale = std::max(scale, std::abs(v));
+        for (int j = 0; j < nx; ++j)
+            EXPECT_NEAR(fused[j], expected[j], fused_law_tolerance * scale)
+                << m->state_names()[j] << "' at the law's control " << law[0];
     }
 }
 

@@ -165,6 +165,37 @@ TEST_P(every_interpolant, clamps_to_end_values_outside_the_phase)
     EXPECT_EQ(after[0], last[0]);
 }
 
+// dynamics() is the right-hand side every propagation of the states calls.
+// Oracle: m.dynamics at evaluate()'s control, bit for bit, except the steering
+// law's, which the planar sail computes from the law's tangent: within a few
+// ulp of each O(1) term (the fused_law_tolerance of the model conformance test).
+TEST_P(every_interpolant, dynamics_is_the_models_at_the_interpolated_control)
+{
+    constexpr double fused_law_tolerance = 1e-14;
+    const sail2d_polar m(0.17, 1.0);
+    const phase ph = random_phase(15, 9);
+    const auto u = make_control_interpolant(GetParam(), ph, m);
+    std::mt19937_64 rng(3u);
+    std::uniform_real_distribution<double> when(ph.t0() - 0.1, ph.tf() + 0.1), wobble(-0.05, 0.05);
+    for (int i = 0; i < 500; ++i) {
+        const double t = i < ph.nodes() ? ph.time(i) : when(rng);
+        const std::array<double, 4> x{1.0 + wobble(rng), wobble(rng), wobble(rng), 1.0 + wobble(rng)};
+        std::array<double, 1> control{};
+        std::array<double, 4> expected{}, got{};
+        u->evaluate(t, x, control);
+        m.dynamics(x, control, expected);
+        u->dynamics(m, t, x, got);
+        for (int j = 0; j < 4; ++j) {
+            if (GetParam() == interpolant_kind::steering) {
+                EXPECT_NEAR(got[j], expected[j], fused_law_tolerance * std::max(1.0, std::abs(expected[j])))
+                    << "component " << j << " at t = " << t;
+            } else {
+                EXPECT_EQ(got[j], expected[j]) << "component " << j << " at t = " << t;
+            }
+        }
+    }
+}
+
 TEST_P(every_interpolant, name_round_trips)
 {
     EXPECT_EQ(interpolant_kind_from_string(to_string(GetParam())), GetParam());

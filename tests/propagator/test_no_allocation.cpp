@@ -48,9 +48,11 @@ TEST_P(no_allocation, evaluate_does_not_allocate)
     double sum = 0.0;
     allocations = 0;
     armed = true;
+    std::array<double, 4> dxdt{};
     for (int i = 0; i <= 1000; ++i) {
         u->evaluate(ph.tf() * i / 1000.0, x, out); // includes both ends (nodes) and interior times
-        sum += out[0];
+        u->dynamics(m, ph.tf() * i / 1000.0, x, dxdt);
+        sum += out[0] + dxdt[3];
     }
     u->evaluate(ph.tf() + 1.0, x, out); // clamped
     armed = false;

@@ -102,6 +102,14 @@ public:
     /// The control minimising H over the admissible set (the steering law).
     virtual void optimal_control(std::span<const double> x, std::span<const double> lambda,
                                  std::span<double> u) const = 0;
+    /// dx/dt under the steering law: dynamics(x, u) at u = optimal_control(x,
+    /// lambda) (the default computes exactly that). Hot path of a propagation
+    /// under the law: no allocation. A model whose law has what the dynamics
+    /// needs before it has the control (the planar sail's cos and sin before its
+    /// angle) may compute it directly; it then equals the default within
+    /// rounding (a few ulp of the terms of dxdt).
+    virtual void dynamics_under_law(std::span<const double> x, std::span<const double> lambda,
+                                    std::span<double> dxdt) const;
     /// Box bounds of the controls, nu entries each.
     virtual void control_bounds(std::span<double> lower, std::span<double> upper) const = 0;
 

@@ -43,6 +43,11 @@ public:
     /// roots and the edge-on bounds alpha = +-pi/2, the one with the least H.
     void optimal_control(std::span<const double> x, std::span<const double> lambda,
                          std::span<double> u) const override;
+    /// The dynamics at the law's angle with the sail's cos and sin taken from
+    /// the law's T (1 / sqrt(1 + T^2) and T / sqrt(1 + T^2)): no atan to an
+    /// angle and no sincos of it.
+    void dynamics_under_law(std::span<const double> x, std::span<const double> lambda,
+                            std::span<double> dxdt) const override;
     void control_bounds(std::span<double> lower, std::span<double> upper) const override;
     /// The angle between the sail normals (cos alpha, sin alpha) as lines, rad:
     /// |alpha1 - alpha2| modulo pi, so edge-on at -pi/2 and +pi/2 is one sail.
@@ -63,6 +68,9 @@ public:
     [[nodiscard]] double mu() const { return m_mu; }
 
 private:
+    /// dx/dt with the sail normal (cos alpha, sin alpha) = (@p c, @p s).
+    void dynamics_at(std::span<const double> x, double c, double s, std::span<double> dxdt) const;
+
     double m_beta;
     double m_mu;
 };

@@ -41,6 +41,12 @@ public:
     /// writes that memo, so one object must not be evaluated from two threads
     /// at once (build one per thread).
     virtual void evaluate(double t, std::span<const double> x, std::span<double> u) const = 0;
+    /// dx/dt under this control at (t, x): m.dynamics at evaluate()'s control
+    /// (the default). The steering interpolant's is model::dynamics_under_law
+    /// (equal within rounding). The right-hand side of a propagation of the
+    /// states alone calls this. Hot path, as evaluate().
+    /// @pre @p m is the model the interpolant was made with.
+    virtual void dynamics(const model& m, double t, std::span<const double> x, std::span<double> dxdt) const;
 };
 
 /// The result keeps a reference to @p m (steering): @p m must outlive it.
