@@ -16,6 +16,7 @@ add_library(ocpaudit_propagator
   src/cvode_integrator.cpp
   src/arkode_integrator.cpp
   src/small_nvector.cpp
+  src/small_dense_solver.cpp
   src/propagate.cpp
   src/chained_propagation.cpp
   src/state_transition.cpp)

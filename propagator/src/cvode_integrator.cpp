@@ -1,4 +1,5 @@
 #include "cvode_integrator.hpp"
+#include "small_dense_solver.hpp"
 
 #include "sundials_support.hpp"
 
@@ -86,10 +87,14 @@ integration_result cvode_integrator::integrate(const rhs_function& rhs, std::spa
         if (setup_failed(CVodeSetNonlinearSolver(mem.get(), nonlinear_solver.get()), "CVodeSetNonlinearSolver"))
             return result;
     } else {
-        // NOTE: SUNLinSol_Dense takes only serial, OpenMP and pthreads vectors;
-        // small_nvector reports the serial id over a serial vector's content.
+        // NOTE: CVODE's difference-quotient Jacobian fills a SUNDenseMatrix; the
+        // small kernels factor it with small_dense_solver, the serial ones (the
+        // tests' oracle) with SUNLinSol_Dense, which takes only serial, OpenMP and
+        // pthreads vectors (small_nvector reports the serial id).
         jacobian.reset(SUNDenseMatrix(data.n, data.n, context));
-        if (jacobian) linear_solver.reset(SUNLinSol_Dense(y.get(), jacobian.get(), context));
+        if (jacobian)
+            linear_solver.reset(m_vectors == nvector_kind::small ? new_small_dense_solver(data.n, context)
+                                                                 : SUNLinSol_Dense(y.get(), jacobian.get(), context));
         if (!linear_solver) {
             fail(result, 1, "CVODE: could not allocate the dense linear solver");
             return result;

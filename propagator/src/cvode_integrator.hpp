@@ -8,8 +8,9 @@ namespace ocpaudit::detail {
 
 class cvode_integrator final : public integrator {
 public:
-    /// @p vectors: the N_Vector the solver works on (nvector_serial only in the
-    /// tests that compare the two).
+    /// @p vectors: the N_Vector the solver works on and, for BDF, its dense
+    /// linear solver: small_nvector and small_dense_solver, or nvector_serial and
+    /// SUNLinSol_Dense (only in the tests that compare the two).
     explicit cvode_integrator(const integrator_settings& settings, nvector_kind vectors = nvector_kind::small)
         : m_settings(settings), m_vectors(vectors)
     {
