@@ -88,10 +88,11 @@ integration_result cvode_integrator::integrate(const rhs_function& rhs, std::spa
             return result;
     } else {
         // NOTE: CVODE's difference-quotient Jacobian fills a SUNDenseMatrix; the
-        // small kernels factor it with small_dense_solver, the serial ones (the
+        // small kernels work on it and factor it with small_dense_solver, the serial ones (the
         // tests' oracle) with SUNLinSol_Dense, which takes only serial, OpenMP and
         // pthreads vectors (small_nvector reports the serial id).
-        jacobian.reset(SUNDenseMatrix(data.n, data.n, context));
+        jacobian.reset(m_vectors == nvector_kind::small ? new_small_dense_matrix(data.n, context)
+                                                        : SUNDenseMatrix(data.n, data.n, context));
         if (jacobian)
             linear_solver.reset(m_vectors == nvector_kind::small ? new_small_dense_solver(data.n, context)
                                                                  : SUNLinSol_Dense(y.get(), jacobian.get(), context));

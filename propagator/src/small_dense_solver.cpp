@@ -112,7 +112,66 @@ int destroy(SUNLinearSolver s)
     return SUNLS_SUCCESS;
 }
 
+// ---- the dense matrix's operations ------------------------------------------
+
+bool same_shape(SUNMatrix a, SUNMatrix b)
+{
+    return SUNMatGetID(a) == SUNMATRIX_DENSE && SUNMatGetID(b) == SUNMATRIX_DENSE && SM_ROWS_D(a) == SM_ROWS_D(b)
+           && SM_COLUMNS_D(a) == SM_COLUMNS_D(b);
+}
+
+int matrix_zero(SUNMatrix a)
+{
+    realtype* d = SM_DATA_D(a);
+    for (sunindextype k = 0; k < SM_LDATA_D(a); ++k) d[k] = 0.0;
+    return SUNMAT_SUCCESS;
+}
+
+int matrix_copy(SUNMatrix a, SUNMatrix b) // b = a
+{
+    if (!same_shape(a, b)) return SUNMAT_ILL_INPUT;
+    const realtype* from = SM_DATA_D(a);
+    realtype* to = SM_DATA_D(b);
+    for (sunindextype k = 0; k < SM_LDATA_D(a); ++k) to[k] = from[k];
+    return SUNMAT_SUCCESS;
+}
+
+int matrix_scale_add_identity(realtype c, SUNMatrix a) // a = c a + I
+{
+    const sunindextype rows = SM_ROWS_D(a), columns = SM_COLUMNS_D(a);
+    for (sunindextype j = 0; j < columns; ++j) {
+        realtype* col = SM_COLUMN_D(a, j);
+        for (sunindextype i = 0; i < rows; ++i) col[i] *= c;
+        if (j < rows) col[j] += 1.0;
+    }
+    return SUNMAT_SUCCESS;
+}
+
+void use_small_operations(SUNMatrix a);
+
+SUNMatrix matrix_clone(SUNMatrix a)
+{
+    SUNMatrix b = SUNDenseMatrix(SM_ROWS_D(a), SM_COLUMNS_D(a), a->sunctx);
+    if (b != nullptr) use_small_operations(b);
+    return b;
+}
+
+void use_small_operations(SUNMatrix a)
+{
+    a->ops->zero = matrix_zero;
+    a->ops->copy = matrix_copy;
+    a->ops->scaleaddi = matrix_scale_add_identity;
+    a->ops->clone = matrix_clone;
+}
+
 } // namespace
+
+SUNMatrix new_small_dense_matrix(sunindextype n, SUNContext context)
+{
+    SUNMatrix a = SUNDenseMatrix(n, n, context);
+    if (a != nullptr) use_small_operations(a);
+    return a;
+}
 
 SUNLinearSolver new_small_dense_solver(sunindextype n, SUNContext context)
 {

@@ -5,6 +5,7 @@
 
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
 #include <sundials/sundials_types.h>
 
 namespace ocpaudit::detail {
@@ -28,5 +29,12 @@ void dense_lu_solve(const realtype* a, sunindextype n, const sunindextype* pivot
 /// pivot, its index + 1 as lastflag, as SUNLinSol_Dense), solve copies b into x
 /// and solves there. Destroy it with SUNLinSolFree. nullptr when out of memory.
 [[nodiscard]] SUNLinearSolver new_small_dense_solver(sunindextype n, SUNContext context);
+
+/// A SUNDenseMatrix of @p n rows and columns (SUNDIALS' own content and id, so
+/// CVODE's difference-quotient Jacobian fills it as any dense matrix) whose
+/// zero, copy, scale-add-identity (A = c A + I) and clone operations are
+/// compiled with the project, element for element SUNMatrix_Dense's; its clones
+/// have them too. Destroy it with SUNMatDestroy. nullptr when out of memory.
+[[nodiscard]] SUNMatrix new_small_dense_matrix(sunindextype n, SUNContext context);
 
 } // namespace ocpaudit::detail

@@ -146,4 +146,45 @@ TEST(small_dense_solver, as_a_sunlinearsolver_it_solves_in_x_and_reports_a_singu
     EXPECT_EQ(SUNLinSolFree(s), SUNLS_SUCCESS);
 }
 
+TEST(small_dense_matrix, zero_copy_scale_add_identity_and_clone_are_bitwise_sundials)
+{
+    const sundials::Context context;
+    std::mt19937_64 rng(5u);
+    for (const sunindextype n : {1, 4, 7}) {
+        SUNMatrix mine = new_small_dense_matrix(n, context), theirs = SUNDenseMatrix(n, n, context);
+        ASSERT_NE(mine, nullptr);
+        EXPECT_EQ(SUNMatGetID(mine), SUNMATRIX_DENSE);
+        const std::vector<double> a = random_matrix(rng, n, 3.7);
+        const auto load = [&](SUNMatrix m) {
+            for (std::size_t k = 0; k < a.size(); ++k) SUNDenseMatrix_Data(m)[k] = a[k];
+        };
+        const auto same = [&](const char* what) {
+            for (sunindextype k = 0; k < n * n; ++k)
+                ASSERT_EQ(bits(SUNDenseMatrix_Data(mine)[k]), bits(SUNDenseMatrix_Data(theirs)[k]))
+                    << what << ", entry " << k << ", n = " << n;
+        };
+        for (const double c : {-0.37, 1.0, 0.0, -1e-3}) {
+            load(mine);
+            load(theirs);
+            ASSERT_EQ(SUNMatScaleAddI(c, mine), SUNMAT_SUCCESS);
+            ASSERT_EQ(SUNMatScaleAddI(c, theirs), SUNMAT_SUCCESS);
+            same("scale_add_identity");
+        }
+        SUNMatrix clone = SUNMatClone(mine);
+        ASSERT_NE(clone, nullptr);
+        EXPECT_EQ(clone->ops->scaleaddi, mine->ops->scaleaddi) << "a clone keeps the small operations";
+        ASSERT_EQ(SUNMatCopy(mine, clone), SUNMAT_SUCCESS);
+        for (sunindextype k = 0; k < n * n; ++k)
+            ASSERT_EQ(bits(SUNDenseMatrix_Data(clone)[k]), bits(SUNDenseMatrix_Data(mine)[k])) << "copy";
+        ASSERT_EQ(SUNMatZero(clone), SUNMAT_SUCCESS);
+        for (sunindextype k = 0; k < n * n; ++k) ASSERT_EQ(bits(SUNDenseMatrix_Data(clone)[k]), bits(0.0));
+        SUNMatrix other = SUNDenseMatrix(n + 1, n + 1, context);
+        EXPECT_EQ(SUNMatCopy(mine, other), SUNMAT_ILL_INPUT) << "a matrix of another size";
+        SUNMatDestroy(other);
+        SUNMatDestroy(clone);
+        SUNMatDestroy(mine);
+        SUNMatDestroy(theirs);
+    }
+}
+
 } // namespace
