@@ -2,6 +2,7 @@
 
 #include "ocpaudit/propagator/time_budget.hpp"
 
+#include "inline_state.hpp"
 #include "integration_support.hpp"
 
 #include <boost/numeric/odeint.hpp>
@@ -15,7 +16,6 @@ namespace ocpaudit::detail {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
-using state_type = std::vector<double>;
 
 // NOTE: a_x = 1, a_dxdt = 0 gives odeint's error weight eps_abs + eps_rel |x|,
 // the same weight SUNDIALS uses, so one rel_tol means the same in both families
@@ -26,18 +26,26 @@ constexpr double error_weight_dxdt = 0.0;
 // controllers shrink it on the first rejected step, so it only needs to be sane.
 constexpr double initial_step_fraction = 1e-3;
 
-using dopri5_stepper = odeint::runge_kutta_dopri5<state_type>;
-using dopri5_controlled = odeint::controlled_runge_kutta<dopri5_stepper>;
-using dopri5_dense = odeint::dense_output_runge_kutta<dopri5_controlled>;
-using rkf78_stepper = odeint::runge_kutta_fehlberg78<state_type>;
-using rkf78_controlled = odeint::controlled_runge_kutta<rkf78_stepper>;
-using bs_controlled = odeint::bulirsch_stoer<state_type>;
-using bs_dense = odeint::bulirsch_stoer_dense_out<state_type>;
+/// The steppers over one state type and its algebra.
+template <class State, class Algebra>
+struct odeint_steppers {
+    using dopri5_stepper = odeint::runge_kutta_dopri5<State, double, State, double, Algebra>;
+    using dopri5_controlled = odeint::controlled_runge_kutta<dopri5_stepper>;
+    using dopri5_dense = odeint::dense_output_runge_kutta<dopri5_controlled>;
+    using rkf78_stepper = odeint::runge_kutta_fehlberg78<State, double, State, double, Algebra>;
+    using rkf78_controlled = odeint::controlled_runge_kutta<rkf78_stepper>;
+    using bs_controlled = odeint::bulirsch_stoer<State, double, State, double, Algebra>;
+    using bs_dense = odeint::bulirsch_stoer_dense_out<State, double, State, double, Algebra>;
+};
 
 /// The odeint system: forwards to the counting rhs.
 struct system_adapter {
     counting_rhs* rhs;
-    void operator()(const state_type& x, state_type& dxdt, double t) const { (*rhs)(t, x, dxdt); }
+    template <class State>
+    void operator()(const State& x, State& dxdt, double t) const
+    {
+        (*rhs)(t, std::span<const double>(x.data(), x.size()), std::span<double>(dxdt.data(), dxdt.size()));
+    }
 };
 
 template <class Controlled>
@@ -61,9 +69,9 @@ constexpr long budget_check_mask = 1023;
 
 /// Steps a controlled stepper to every output time, never over one: the step
 /// before an output is shortened to land on it exactly.
-template <class Controlled>
+template <class Controlled, class State>
 void run_node_to_node(Controlled& stepper, system_adapter sys, const integrator_settings& s,
-                      std::span<const double> times, state_type& x, integration_result& result, const char* name)
+                      std::span<const double> times, State& x, integration_result& result, const char* name)
 {
     double t = times[0];
     double dt = first_step(s, times);
@@ -101,7 +109,7 @@ void run_node_to_node(Controlled& stepper, system_adapter sys, const integrator_
                 } else {
                     dt = dt_try;
                 }
-                if (!all_finite(x)) {
+                if (!all_finite(std::span<const double>(x.data(), x.size()))) {
                     fail(result, i, fmt::format("odeint {}: non-finite state at t = {:.17g}", name, t));
                     return;
                 }
@@ -113,15 +121,15 @@ void run_node_to_node(Controlled& stepper, system_adapter sys, const integrator_
                 }
             }
         }
-        store_row(result, i, x);
+        store_row(result, i, std::span<const double>(x.data(), x.size()));
     }
     result.success = true;
 }
 
 /// Lets a dense-output stepper take its own steps and interpolates the outputs.
-template <class Dense>
+template <class Dense, class State>
 void run_dense(Dense& stepper, system_adapter sys, const integrator_settings& s, std::span<const double> times,
-               state_type& x, integration_result& result, const char* name)
+               State& x, integration_result& result, const char* name)
 {
     stepper.initialize(x, times[0], first_step(s, times));
     std::size_t i = 1;
@@ -129,7 +137,7 @@ void run_dense(Dense& stepper, system_adapter sys, const integrator_settings& s,
     while (i < times.size()) {
         while (i < times.size() && times[i] <= stepper.current_time()) {
             stepper.calc_state(times[i], x);
-            store_row(result, i, x);
+            store_row(result, i, std::span<const double>(x.data(), x.size()));
             ++i;
             steps_here = 0;
         }
@@ -148,7 +156,7 @@ void run_dense(Dense& stepper, system_adapter sys, const integrator_settings& s,
         stepper.do_step(sys);
         ++result.stats.steps;
         ++steps_here;
-        if (!all_finite(stepper.current_state())) {
+        if (const auto& y = stepper.current_state(); !all_finite(std::span<const double>(y.data(), y.size()))) {
             fail(result, i, fmt::format("odeint {}: non-finite state at t = {:.17g}", name, stepper.current_time()));
             return;
         }
@@ -158,6 +166,58 @@ void run_dense(Dense& stepper, system_adapter sys, const integrator_settings& s,
         }
     }
     result.success = true;
+}
+
+/// Integrates over State with Algebra; every result is the same whichever pair
+/// (both algebras apply odeint's operations element by element in index order).
+template <class State, class Algebra>
+void integrate_with(const integrator_settings& s, system_adapter sys, std::span<const double> y0,
+                    std::span<const double> times, integration_result& result)
+{
+    const char* name = to_string(s.kind);
+    State x(y0.begin(), y0.end());
+    using steppers = odeint_steppers<State, Algebra>;
+    // NOTE: odeint signals a step-size adjustment that never succeeds (and the
+    // user's rhs may signal anything) by throwing; a failure is a value here.
+    try {
+        switch (s.kind) {
+        case integrator_kind::odeint_dopri5:
+            if (s.node_to_node) {
+                auto stepper = make_rk_controlled<typename steppers::dopri5_controlled>(s);
+                run_node_to_node(stepper, sys, s, times, x, result, name);
+            } else {
+                typename steppers::dopri5_dense stepper(make_rk_controlled<typename steppers::dopri5_controlled>(s));
+                run_dense(stepper, sys, s, times, x, result, name);
+            }
+            break;
+        case integrator_kind::odeint_rkf78: {
+            // NOTE: odeint has no dense output for Fehlberg 7(8), so it stops at
+            // every output whatever node_to_node says.
+            auto stepper = make_rk_controlled<typename steppers::rkf78_controlled>(s);
+            run_node_to_node(stepper, sys, s, times, x, result, name);
+            break;
+        }
+        case integrator_kind::odeint_bulirsch_stoer:
+            if (s.node_to_node) {
+                typename steppers::bs_controlled stepper(s.abs_tol, s.rel_tol, error_weight_x, error_weight_dxdt,
+                                                         s.max_step);
+                run_node_to_node(stepper, sys, s, times, x, result, name);
+            } else {
+                typename steppers::bs_dense stepper(s.abs_tol, s.rel_tol, error_weight_x, error_weight_dxdt,
+                                                    s.max_step);
+                run_dense(stepper, sys, s, times, x, result, name);
+            }
+            break;
+        default:
+            fail(result, 1, fmt::format("odeint: {} is not an odeint integrator", name));
+            break;
+        }
+    } catch (const std::exception& e) {
+        // Rows integrated before the exception stay valid.
+        Eigen::Index first_unset = 1;
+        while (first_unset < result.y.rows() && !std::isnan(result.y(first_unset, 0))) ++first_unset;
+        fail(result, static_cast<std::size_t>(first_unset), fmt::format("odeint {}: {}", name, e.what()));
+    }
 }
 
 } // namespace
@@ -176,48 +236,13 @@ integration_result odeint_integrator::integrate(const rhs_function& rhs, std::sp
         return result;
     }
     counting_rhs counter(rhs);
-    const system_adapter sys{&counter};
-    state_type x(y0.begin(), y0.end());
-    const integrator_settings& s = m_settings;
-    // NOTE: odeint signals a step-size adjustment that never succeeds (and the
-    // user's rhs may signal anything) by throwing; a failure is a value here.
-    try {
-        switch (s.kind) {
-        case integrator_kind::odeint_dopri5:
-            if (s.node_to_node) {
-                auto stepper = make_rk_controlled<dopri5_controlled>(s);
-                run_node_to_node(stepper, sys, s, times, x, result, name);
-            } else {
-                dopri5_dense stepper(make_rk_controlled<dopri5_controlled>(s));
-                run_dense(stepper, sys, s, times, x, result, name);
-            }
-            break;
-        case integrator_kind::odeint_rkf78: {
-            // NOTE: odeint has no dense output for Fehlberg 7(8), so it stops at
-            // every output whatever node_to_node says.
-            auto stepper = make_rk_controlled<rkf78_controlled>(s);
-            run_node_to_node(stepper, sys, s, times, x, result, name);
-            break;
-        }
-        case integrator_kind::odeint_bulirsch_stoer:
-            if (s.node_to_node) {
-                bs_controlled stepper(s.abs_tol, s.rel_tol, error_weight_x, error_weight_dxdt, s.max_step);
-                run_node_to_node(stepper, sys, s, times, x, result, name);
-            } else {
-                bs_dense stepper(s.abs_tol, s.rel_tol, error_weight_x, error_weight_dxdt, s.max_step);
-                run_dense(stepper, sys, s, times, x, result, name);
-            }
-            break;
-        default:
-            fail(result, 1, fmt::format("odeint: {} is not an odeint integrator", name));
-            break;
-        }
-    } catch (const std::exception& e) {
-        // Rows integrated before the exception stay valid.
-        Eigen::Index first_unset = 1;
-        while (first_unset < result.y.rows() && !std::isnan(result.y(first_unset, 0))) ++first_unset;
-        fail(result, static_cast<std::size_t>(first_unset), fmt::format("odeint {}: {}", name, e.what()));
-    }
+    // NOTE: a stepper over inline_state holds its buffers (2.2 KB each) inline:
+    // 38 KB of stack for rkf78's, the largest.
+    if (y0.size() <= inline_state_capacity)
+        integrate_with<inline_state, inline_state_algebra>(m_settings, system_adapter{&counter}, y0, times, result);
+    else
+        integrate_with<std::vector<double>, odeint::range_algebra>(m_settings, system_adapter{&counter}, y0, times,
+                                                                   result);
     result.stats.rhs_calls = counter.calls();
     return result;
 }
