@@ -91,11 +91,11 @@ integration_result cvode_integrator::integrate(const rhs_function& rhs, std::spa
         // small kernels work on it and factor it with small_dense_solver, the serial ones (the
         // tests' oracle) with SUNLinSol_Dense, which takes only serial, OpenMP and
         // pthreads vectors (small_nvector reports the serial id).
-        jacobian.reset(m_vectors == nvector_kind::small ? new_small_dense_matrix(data.n, context)
-                                                        : SUNDenseMatrix(data.n, data.n, context));
+        const bool small = m_vectors == nvector_kind::small;
+        jacobian.reset(small ? new_small_dense_matrix(data.n, context) : SUNDenseMatrix(data.n, data.n, context));
         if (jacobian)
-            linear_solver.reset(m_vectors == nvector_kind::small ? new_small_dense_solver(data.n, context)
-                                                                 : SUNLinSol_Dense(y.get(), jacobian.get(), context));
+            linear_solver.reset(small ? new_small_dense_solver(data.n, context)
+                                      : SUNLinSol_Dense(y.get(), jacobian.get(), context));
         if (!linear_solver) {
             fail(result, 1, "CVODE: could not allocate the dense linear solver");
             return result;

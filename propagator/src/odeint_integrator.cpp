@@ -44,7 +44,7 @@ struct system_adapter {
     template <class State>
     void operator()(const State& x, State& dxdt, double t) const
     {
-        (*rhs)(t, std::span<const double>(x.data(), x.size()), std::span<double>(dxdt.data(), dxdt.size()));
+        (*rhs)(t, x, dxdt);
     }
 };
 
@@ -109,7 +109,7 @@ void run_node_to_node(Controlled& stepper, system_adapter sys, const integrator_
                 } else {
                     dt = dt_try;
                 }
-                if (!all_finite(std::span<const double>(x.data(), x.size()))) {
+                if (!all_finite(x)) {
                     fail(result, i, fmt::format("odeint {}: non-finite state at t = {:.17g}", name, t));
                     return;
                 }
@@ -121,7 +121,7 @@ void run_node_to_node(Controlled& stepper, system_adapter sys, const integrator_
                 }
             }
         }
-        store_row(result, i, std::span<const double>(x.data(), x.size()));
+        store_row(result, i, x);
     }
     result.success = true;
 }
@@ -137,7 +137,7 @@ void run_dense(Dense& stepper, system_adapter sys, const integrator_settings& s,
     while (i < times.size()) {
         while (i < times.size() && times[i] <= stepper.current_time()) {
             stepper.calc_state(times[i], x);
-            store_row(result, i, std::span<const double>(x.data(), x.size()));
+            store_row(result, i, x);
             ++i;
             steps_here = 0;
         }
@@ -156,7 +156,7 @@ void run_dense(Dense& stepper, system_adapter sys, const integrator_settings& s,
         stepper.do_step(sys);
         ++result.stats.steps;
         ++steps_here;
-        if (const auto& y = stepper.current_state(); !all_finite(std::span<const double>(y.data(), y.size()))) {
+        if (!all_finite(stepper.current_state())) {
             fail(result, i, fmt::format("odeint {}: non-finite state at t = {:.17g}", name, stepper.current_time()));
             return;
         }
