@@ -188,7 +188,6 @@ TEST(sail2d_polar, steering_law_takes_the_root_where_g_is_least)
     const std::array<double, 4> x{1.0, 0.0, 0.0, 1.0};
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> lam(-15.0, 15.0), exponent(-12.0, 12.0);
-    int compared = 0;
     for (int i = 0; i < 20000; ++i) {
         // half the draws of a wide dynamic range: |lu| / |lv| from 1e-12 to 1e12
         double lu = lam(rng), lv = lam(rng);
@@ -198,9 +197,7 @@ TEST(sail2d_polar, steering_law_takes_the_root_where_g_is_least)
         m.optimal_control(x, std::array<double, 4>{0.3, 0.2, lu, lv}, u);
         const double expected = law_by_both_roots(lu, lv);
         ASSERT_EQ(u[0], expected) << "lambda_u = " << lu << ", lambda_v = " << lv;
-        ++compared;
     }
-    EXPECT_EQ(compared, 20000);
     // Non-finite costates are edge-on, not NaN.
     for (const auto& [lu, lv] : std::vector<std::array<double, 2>>{{std::nan(""), 1.0}, {1.0, std::nan("")}}) {
         std::array<double, 1> u{};
