@@ -73,6 +73,8 @@ integration_result arkode_integrator::integrate(const rhs_function& rhs, std::sp
     if (m_settings.max_step > 0.0
         && setup_failed(ERKStepSetMaxStep(mem.get(), m_settings.max_step), "ERKStepSetMaxStep"))
         return result;
+    if (setup_failed(ERKStepSetInitStep(mem.get(), first_step(m_settings, times)), "ERKStepSetInitStep"))
+        return result;
 
     step_to_outputs(
         "ARKODE", "ERKStepSetStopTime", result, y.get(), times, m_settings.node_to_node, data,

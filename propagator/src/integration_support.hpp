@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -18,6 +19,24 @@ namespace ocpaudit::detail {
 // thousand steps in the lowest-order family (dopri5), so 1e5 accepted steps
 // between two output times is far beyond any healthy re-propagation.
 constexpr long max_steps_per_interval = 100'000;
+
+// NOTE: first trial step as a fraction of the first output interval; the
+// controllers shrink it on the first rejected step and grow it after the first
+// accepted one, so it only needs to be sane. Given to the families whose own
+// first-step estimate is not sane on these problems: ARKODE's estimator gives
+// 5.5e-14 on the 40-node flyby (first interval 6.7e-3), and 16 of its 105 steps
+// went into growing out of it.
+constexpr double initial_step_fraction = 1e-3;
+
+/// The first trial step: initial_step_fraction of the first output interval,
+/// at most settings.max_step (when set).
+/// @pre times.size() >= 2
+[[nodiscard]] inline double first_step(const integrator_settings& s, std::span<const double> times)
+{
+    double dt = initial_step_fraction * (times[1] - times[0]);
+    if (s.max_step > 0.0) dt = std::min(dt, s.max_step);
+    return dt;
+}
 
 /// Counts every evaluation of the user's rhs (the integrators' own counters
 /// miss difference-quotient Jacobian evaluations or count stages differently).

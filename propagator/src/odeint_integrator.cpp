@@ -22,9 +22,6 @@ namespace odeint = boost::numeric::odeint;
 // (odeint's default a_dxdt = 1 also loosens the test by dt |dx/dt|).
 constexpr double error_weight_x = 1.0;
 constexpr double error_weight_dxdt = 0.0;
-// NOTE: first trial step as a fraction of the first output interval; the
-// controllers shrink it on the first rejected step, so it only needs to be sane.
-constexpr double initial_step_fraction = 1e-3;
 
 /// The steppers over one state type and its algebra.
 template <class State, class Algebra>
@@ -54,13 +51,6 @@ Controlled make_rk_controlled(const integrator_settings& s)
     using checker = typename Controlled::error_checker_type;
     using adjuster = typename Controlled::step_adjuster_type;
     return Controlled(checker(s.abs_tol, s.rel_tol, error_weight_x, error_weight_dxdt), adjuster(s.max_step));
-}
-
-double first_step(const integrator_settings& s, std::span<const double> times)
-{
-    double dt = initial_step_fraction * (times[1] - times[0]);
-    if (s.max_step > 0.0) dt = std::min(dt, s.max_step);
-    return dt;
 }
 
 /// NOTE: the time budget is looked at every 1024 steps (a clock read costs about
