@@ -2,8 +2,9 @@
 // propagates the 40-node planar sail flyby phase (beta = 0.17) with the
 // Lagrange and the steering interpolants, against a baseline measured in the
 // same benchmark: the same integrator with a constant control.
-// Times are thread CPU times. Counters: ratio = time / baseline time; per_rhs_ratio = the same per rhs call
-// (the trajectories differ, so step counts do too); steps and rhs_calls.
+// Times are thread CPU times. Counters: us = time per propagation; ratio = time / baseline time;
+// per_rhs_ratio = the same per rhs call (the trajectories differ, so step counts do too); steps and
+// rhs_calls.
 
 #include "sail_flyby_phase.hpp"
 
@@ -14,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <fstream>
@@ -72,6 +74,23 @@ void write_phase_csv(const phase& ph)
     }
 }
 
+/// NOTE: with OCPAUDIT_BENCH_PHASE_CSV set, each propagation's states at the
+/// nodes are written beside it too (PATH.NAME.csv, NAME the benchmark's with
+/// '/' as '_'; r, theta, u, v; %.17g), so that bench_scipy.py measures every
+/// propagation's error against one reference solution of the same problem.
+void write_propagated_csv(const std::string& name, const phase_propagation& p)
+{
+    const char* path = std::getenv("OCPAUDIT_BENCH_PHASE_CSV");
+    if (path == nullptr || *path == '\0') return;
+    std::string file_name = name;
+    std::replace(file_name.begin(), file_name.end(), '/', '_');
+    std::ofstream out(std::string(path) + "." + file_name + ".csv");
+    out << "r,theta,u,v\n";
+    for (Eigen::Index i = 0; i < p.states.rows(); ++i)
+        for (Eigen::Index k = 0; k < p.states.cols(); ++k)
+            out << fmt::format("{:.17g}{}", p.states(i, k), k + 1 < p.states.cols() ? "," : "\n");
+}
+
 const fixture& shared_fixture()
 {
     static const fixture f = [] {
@@ -102,7 +121,8 @@ timing time_runs(const model& m, const phase& ph, const control_interpolant& u, 
     return {elapsed / static_cast<double>(runs), std::move(last)};
 }
 
-void bm_propagate(benchmark::State& state, integrator_kind ikind, std::optional<interpolant_kind> ukind)
+void bm_propagate(benchmark::State& state, integrator_kind ikind, std::optional<interpolant_kind> ukind,
+                  const std::string& name)
 {
     const fixture& f = shared_fixture();
     integrator_settings s;
@@ -132,6 +152,8 @@ void bm_propagate(benchmark::State& state, integrator_kind ikind, std::optional<
     // and the reconstruction together, as scipy's run in bench_scipy.py does).
     state.counters["max_error"] = (last.states - f.ph.states).cwiseAbs().maxCoeff();
     state.counters["base_us"] = base.seconds_per_run * 1e6;
+    state.counters["us"] = per_run * 1e6;
+    write_propagated_csv(name, last);
 }
 
 void bm_evaluate(benchmark::State& state, interpolant_kind ukind)
@@ -153,12 +175,15 @@ int register_all()
 {
     for (const integrator_kind ikind : all_integrator_kinds()) {
         const std::string name = std::string("propagate/") + to_string(ikind);
-        benchmark::RegisterBenchmark((name + "/constant").c_str(), bm_propagate, ikind, std::nullopt)
+        benchmark::RegisterBenchmark((name + "/constant").c_str(), bm_propagate, ikind, std::nullopt,
+                                     name + "/constant")
             ->Unit(benchmark::kMicrosecond);
-        for (const interpolant_kind ukind : {interpolant_kind::lagrange, interpolant_kind::steering})
-            benchmark::RegisterBenchmark((name + "/" + to_string(ukind)).c_str(), bm_propagate, ikind,
-                                         std::optional<interpolant_kind>(ukind))
+        for (const interpolant_kind ukind : {interpolant_kind::lagrange, interpolant_kind::steering}) {
+            const std::string full = name + "/" + to_string(ukind);
+            benchmark::RegisterBenchmark(full.c_str(), bm_propagate, ikind, std::optional<interpolant_kind>(ukind),
+                                         full)
                 ->Unit(benchmark::kMicrosecond);
+        }
     }
     for (const interpolant_kind ukind : all_interpolant_kinds())
         benchmark::RegisterBenchmark((std::string("evaluate/") + to_string(ukind)).c_str(), bm_evaluate, ukind);

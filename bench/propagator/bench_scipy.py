@@ -5,13 +5,21 @@ The same 40-node planar sail flyby phase (bench_propagator's, written to CSV by 
 the same control reconstruction (barycentric Lagrange through the node controls:
 scipy.interpolate.BarycentricInterpolator), the same model (sail2d-polar, beta 0.17),
 from the first node to the last with the node times as outputs:
-  - ours: odeint-rkf78 and odeint-dopri5 at rtol 1e-11, atol 1e-12 (bench_propagator,
-    thread CPU time per propagation);
-  - scipy: solve_ivp DOP853 and RK45 at the same tolerances, and DOP853 at the loosest
-    tolerance of 1e-11 * 2^-k whose largest node error is at most ours (the same final
-    error), each the best CPU time of several runs.
-Prints the times, the largest node errors and the ratios. Needs Debian's python3-scipy
-(and numpy); says so and exits 0 (skipped) without them.
+  - ours: odeint-rkf78 and odeint-dopri5 at rtol 1e-11, atol 1e-12 (bench_propagator's
+    thread CPU time per propagation, the best of its repetitions), stopping at every node;
+  - scipy, each the best CPU time of several runs:
+      DOP853 and RK45 over the whole span in one call, node times through t_eval (its
+      dense output steps over the nodes), at the same tolerances;
+      DOP853 node to node (one call per node interval from the end state of the one
+      before, as ours propagates), at the same tolerances;
+      and the cheapest of these DOP853 ways, at the loosest tolerance of 1e-11 * 2^-k,
+      whose error is at most rkf78's: the same final error.
+Errors are against one reference solution of the same problem (same control polynomial):
+scipy DOP853 node to node at rtol 3e-14 (scipy's floor), the largest deviation over
+every node and state. The node states themselves are not the reference: the phase's
+nodes carry the control reconstruction's own 9e-10, which every propagation shares.
+Prints the times, errors and ratios. Needs Debian's python3-scipy (and numpy); says so
+and exits 0 (skipped) without them.
 
 Usage: bench_scipy.py BENCH_PROPAGATOR
 """
@@ -22,6 +30,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import warnings
 
 try:
     import numpy as np
@@ -33,24 +42,29 @@ except ImportError as e:
 
 BETA, MU = 0.17, 1.0
 RTOL, ATOL = 1e-11, 1e-12
+# NOTE: the reference's tolerance: scipy raises any rtol below 100 eps (2.2e-14) to
+# it; atol is rtol / 100 as in the runs it judges.
+REF_RTOL, REF_ATOL = 3e-14, 3e-16
+OURS = ("odeint-rkf78", "odeint-dopri5")
+REPEATS = 5
 
 
 def ours(bench, csv):
+    """Best thread CPU time per propagation (us) over the repetitions, and the states."""
     env = dict(os.environ, OCPAUDIT_BENCH_PHASE_CSV=str(csv))
     out = subprocess.run([bench, "--benchmark_filter=^propagate/odeint-(rkf78|dopri5)/lagrange$",
-                          "--benchmark_format=json", "--benchmark_repetitions=3",
-                          "--benchmark_report_aggregates_only=true"],
+                          "--benchmark_format=json", f"--benchmark_repetitions={REPEATS}"],
                          env=env, check=True, capture_output=True, text=True).stdout
     rows = {}
     for b in json.loads(out)["benchmarks"]:
-        if b.get("aggregate_name") != "min" and not b["name"].endswith("_median"):
+        if b.get("run_type") != "iteration":
             continue
         name = b["run_name"].split("/")[1]
-        # NOTE: bench_propagator measures thread CPU time itself; its "ratio"
-        # counter is per_run / base, so per_run = ratio * base_us.
-        us = b["ratio"] * b["base_us"]
-        if name not in rows or us < rows[name]["us"]:
-            rows[name] = {"us": us, "max_error": b["max_error"], "rhs": b["rhs_calls"]}
+        row = rows.setdefault(name, {"us": float("inf"), "rhs": b["rhs_calls"]})
+        row["us"] = min(row["us"], b["us"])
+    for name, row in rows.items():
+        path = pathlib.Path(f"{csv}.propagate_{name}_lagrange.csv")
+        row["states"] = np.loadtxt(path, delimiter=",", skiprows=1)
     return rows
 
 
@@ -64,23 +78,31 @@ def sail_rhs(control):
     return f
 
 
-def scipy_run(t, x, control, method, rtol, atol, repeats):
-    calls = [0]
-    base = sail_rhs(lambda s: float(control(s)))
+def propagate(f, t, x0, method, rtol, atol, node_to_node):
+    """The states at the node times and the number of rhs calls."""
+    if not node_to_node:
+        sol = solve_ivp(f, (t[0], t[-1]), x0, method=method, t_eval=t, rtol=rtol, atol=atol)
+        if not sol.success:
+            sys.exit(f"scipy {method} failed: {sol.message}")
+        return sol.y.T, sol.nfev
+    states, calls, y = [np.asarray(x0, dtype=float)], 0, np.asarray(x0, dtype=float)
+    for a, b in zip(t[:-1], t[1:]):
+        sol = solve_ivp(f, (a, b), y, method=method, rtol=rtol, atol=atol)
+        if not sol.success:
+            sys.exit(f"scipy {method} failed on [{a}, {b}]: {sol.message}")
+        y = sol.y[:, -1]
+        states.append(y)
+        calls += sol.nfev
+    return np.array(states), calls
 
-    def f(s, y):
-        calls[0] += 1
-        return base(s, y)
 
-    best, sol = float("inf"), None
-    for _ in range(repeats):
-        calls[0] = 0
+def scipy_run(f, t, x0, reference, method, rtol, atol, node_to_node):
+    best, states, calls = float("inf"), None, 0
+    for _ in range(REPEATS):
         start = time.process_time()
-        sol = solve_ivp(f, (t[0], t[-1]), x[0], method=method, t_eval=t, rtol=rtol, atol=atol)
+        states, calls = propagate(f, t, x0, method, rtol, atol, node_to_node)
         best = min(best, time.process_time() - start)
-    if not sol.success:
-        sys.exit(f"scipy {method} failed: {sol.message}")
-    return {"us": best * 1e6, "max_error": float(np.max(np.abs(sol.y.T - x))), "rhs": calls[0]}
+    return {"us": best * 1e6, "rhs": calls, "error": float(np.max(np.abs(states - reference)))}
 
 
 def main():
@@ -92,31 +114,52 @@ def main():
         data = np.loadtxt(csv, delimiter=",", skiprows=1)
     t, x, alpha = data[:, 0], data[:, 1:5], data[:, 5]
     control = BarycentricInterpolator(t, alpha)
-    repeats = 5
-    rows = [("ocpaudit odeint-rkf78", mine["odeint-rkf78"]), ("ocpaudit odeint-dopri5", mine["odeint-dopri5"])]
-    dop = scipy_run(t, x, control, "DOP853", RTOL, ATOL, repeats)
-    rows.append(("scipy DOP853, same tolerances", dop))
-    rows.append(("scipy RK45, same tolerances", scipy_run(t, x, control, "RK45", RTOL, ATOL, repeats)))
-    target = mine["odeint-rkf78"]["max_error"]
-    matched, tol = None, RTOL
-    for _ in range(12):
-        run = scipy_run(t, x, control, "DOP853", tol, tol * ATOL / RTOL, repeats)
-        if run["max_error"] <= target:
-            matched = run
-            break
-        tol /= 2.0
-    if matched:
-        rows.append((f"scipy DOP853, rtol {tol:.3g} (error <= rkf78's)", matched))
-    print(f"40-node flyby phase, Lagrange controls, rtol {RTOL:g}, atol {ATOL:g}; CPU time per propagation")
-    print(f"{'propagation':<48} {'us':>10} {'rhs calls':>10} {'max node error':>15}")
+    f = sail_rhs(lambda s: float(control(s)))
+    warnings.filterwarnings("ignore", message="At least one element of `rtol` is too small")
+    reference, _ = propagate(f, t, x[0], "DOP853", REF_RTOL, REF_ATOL, True)
+    looser, _ = propagate(f, t, x[0], "DOP853", 10 * REF_RTOL, 10 * REF_ATOL, True)
+    for row in mine.values():
+        row["error"] = float(np.max(np.abs(row["states"] - reference)))
+
+    rows = [(f"ocpaudit {name}, node to node", mine[name]) for name in OURS]
+    span = scipy_run(f, t, x[0], reference, "DOP853", RTOL, ATOL, False)
+    n2n = scipy_run(f, t, x[0], reference, "DOP853", RTOL, ATOL, True)
+    rows.append(("scipy DOP853, one call, same tolerances", span))
+    rows.append(("scipy RK45, one call, same tolerances", scipy_run(f, t, x[0], reference, "RK45", RTOL, ATOL, False)))
+    rows.append(("scipy DOP853, node to node, same tolerances", n2n))
+    target = mine["odeint-rkf78"]["error"]
+    matched = []
+    for node_to_node, same_tolerance in ((False, span), (True, n2n)):
+        tol = RTOL
+        for _ in range(12):
+            run = same_tolerance if tol == RTOL else scipy_run(f, t, x[0], reference, "DOP853", tol,
+                                                                tol * ATOL / RTOL, node_to_node)
+            if run["error"] <= target:
+                way = "node to node" if node_to_node else "one call"
+                matched.append((f"scipy DOP853, {way}, rtol {tol:.3g} (error <= rkf78's)", run))
+                break
+            tol /= 2.0
+    rows.extend(matched)
+
+    print(f"40-node flyby phase, Lagrange controls, rtol {RTOL:g}, atol {ATOL:g}; CPU time per propagation "
+          f"(best of {REPEATS})")
+    print(f"errors: largest over nodes and states against scipy DOP853 node to node at rtol {REF_RTOL:g} "
+          f"(which moves by {np.max(np.abs(looser - reference)):.2g} at 10x that tolerance)")
+    print(f"{'propagation':<58} {'us':>10} {'rhs calls':>10} {'error':>10}")
     for name, r in rows:
-        print(f"{name:<48} {r['us']:>10.1f} {r['rhs']:>10.0f} {r['max_error']:>15.3e}")
+        print(f"{name:<58} {r['us']:>10.1f} {r['rhs']:>10.0f} {r['error']:>10.2e}")
     ref = mine["odeint-rkf78"]["us"]
-    print(f"scipy DOP853 (same tolerances) / ocpaudit odeint-rkf78: {dop['us'] / ref:.0f}x (goal 300x)")
+    print(f"same tolerances, one call / ocpaudit odeint-rkf78: {span['us'] / ref:.0f}x (goal 300x)")
+    print(f"same tolerances, node to node / ocpaudit odeint-rkf78: {n2n['us'] / ref:.0f}x")
     if matched:
-        print(f"scipy DOP853 (same final error) / ocpaudit odeint-rkf78: {matched['us'] / ref:.0f}x")
+        name, cheapest = min(matched, key=lambda m: m[1]["us"])
+        print(f"same final error ({name}) / ocpaudit odeint-rkf78: {cheapest['us'] / ref:.0f}x (goal 300x)")
     else:
-        print("scipy DOP853 reached no tolerance down to 2^-11 of 1e-11 with an error at most rkf78's")
+        print("same final error: no DOP853 tolerance down to 2^-11 of 1e-11 reached rkf78's error")
+    one_call = [m for m in matched if "one call" in m[0]]
+    if not one_call:
+        print(f"(one call over the span reached no error as small as rkf78's {target:.2g}: its dense output "
+              f"steps over the nodes)")
 
 
 if __name__ == "__main__":
