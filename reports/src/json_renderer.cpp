@@ -1,11 +1,15 @@
 // The "json" format: the report a CI reads (README.md, "JSON report"), from the
 // document alone. Non-finite numbers are written as null.
+// NOTE: subtrees go into their parents by std::move: an initializer list makes a
+// deep copy of what it is given as an lvalue, and a batch's --jsonl renders every
+// file's report.
 
 #include "ocpaudit/reports/renderers.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <utility>
 
 namespace ocpaudit {
 
@@ -40,13 +44,13 @@ json provenance(const audit_document& doc)
                                {"node_to_node", i.node_to_node}});
     json thresholds = json::object();
     for (const auto& [name, value] : s.thresholds) thresholds[name] = value;
-    out["settings"] = {{"integrators", integrators},
+    out["settings"] = {{"integrators", std::move(integrators)},
                        {"interpolant", s.interpolant},
                        {"compared_interpolants", s.compared_interpolants},
                        {"full_matrix", s.full_matrix},
                        {"samples_per_interval", s.samples_per_interval},
                        {"time_budget_s", s.time_budget_seconds},
-                       {"thresholds", thresholds}};
+                       {"thresholds", std::move(thresholds)}};
     return out;
 }
 
@@ -59,7 +63,7 @@ json solution_json(const solution_summary& sol)
                           {"hamiltonian", ph.hamiltonian}, {"representation", ph.representation}});
     return {{"model", sol.model}, {"cost", sol.cost}, {"producer", sol.producer},
             {"parameters", sol.parameters}, {"static_parameters", sol.static_parameters},
-            {"costates", sol.costates},     {"phases", phases}};
+            {"costates", sol.costates},     {"phases", std::move(phases)}};
 }
 
 json mission_json(const mission_section& mission)
@@ -88,23 +92,23 @@ json mission_json(const mission_section& mission)
                              {"jump_error", vector(k.jump_error)}, {"turn_angle", number(k.turn_angle)},
                              {"time_gap", number(k.time_gap)}});
         chained.push_back({{"mode", c.mode}, {"applicable", c.applicable}, {"success", c.success},
-                           {"message", c.message}, {"final_error", number(c.final_error)}, {"misses", misses},
-                           {"knots", knots}, {"steps", c.steps}, {"rhs_calls", c.rhs_calls}});
+                           {"message", c.message}, {"final_error", number(c.final_error)}, {"misses", std::move(misses)},
+                           {"knots", std::move(knots)}, {"steps", c.steps}, {"rhs_calls", c.rhs_calls}});
     }
     json cyclic = json::array();
     for (const auto& r : mission.cyclic)
         cyclic.push_back({{"name", r.name}, {"unit", r.unit}, {"initial", number(r.initial)},
                           {"final_solution", number(r.final_solution)}, {"final_propagated", number(r.final_propagated)},
                           {"error", number(r.error)}, {"percent", number(r.percent)}});
-    json out{{"encounters", encounters}, {"chained", chained}, {"cyclic", cyclic}};
+    json out{{"encounters", std::move(encounters)}, {"chained", std::move(chained)}, {"cyclic", std::move(cyclic)}};
     if (mission.attribution) {
         const auto& a = *mission.attribution;
         json phases = json::array(), knots = json::array();
         for (const auto& v : a.phase_contributions) phases.push_back(vector(v));
         for (const auto& v : a.knot_contributions) knots.push_back(vector(v));
         out["attribution"] = {{"success", a.success}, {"message", a.message}, {"actual", vector(a.actual)},
-                              {"predicted", vector(a.predicted)}, {"phase_contributions", phases},
-                              {"knot_contributions", knots}};
+                              {"predicted", vector(a.predicted)}, {"phase_contributions", std::move(phases)},
+                              {"knot_contributions", std::move(knots)}};
     }
     return out;
 }
@@ -131,12 +135,12 @@ json report_json(const audit_document& doc)
         }
         props.push_back({{"phase", r.phase}, {"integrator", r.integrator}, {"interpolant", r.interpolant},
                          {"success", r.success}, {"message", r.message}, {"steps", r.steps},
-                         {"rhs_calls", r.rhs_calls}, {"mean_square_error", mse}, {"max_error", max}});
+                         {"rhs_calls", r.rhs_calls}, {"mean_square_error", std::move(mse)}, {"max_error", std::move(max)}});
     }
     json out{{"verdict", doc.verdict_name()},
              {"interpolant", doc.interpolant},
-             {"checks", checks},
-             {"propagations", props},
+             {"checks", std::move(checks)},
+             {"propagations", std::move(props)},
              {"provenance", provenance(doc)}};
     if (doc.solution) out["solution"] = solution_json(*doc.solution);
     if (doc.mission) out["mission"] = mission_json(*doc.mission);
