@@ -17,7 +17,7 @@ std::string sha256_file(const std::string& path)
     const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
     if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1)
         throw std::runtime_error("OpenSSL: cannot initialise SHA-256");
-    std::array<char, 1 << 16> buf{};
+    std::array<char, 1 << 16> buf; // NOTE: not zero-filled: only what read() wrote is hashed
     while (in) {
         in.read(buf.data(), buf.size());
         if (in.gcount() > 0) EVP_DigestUpdate(ctx.get(), buf.data(), static_cast<std::size_t>(in.gcount()));
