@@ -60,7 +60,7 @@ child_result run_sandboxed(const std::function<std::string()>& work, const sandb
     const auto timed_out = [&] { return sandbox_failure(timed_out_message(limits.timeout_seconds)); };
 
     std::string data;
-    std::array<char, 1 << 16> buffer{};
+    std::array<char, 1 << 16> buffer; // NOTE: not zero-filled: only what read() wrote is used
     for (;;) {
         const auto remaining = deadline - sandbox_clock::now();
         if (remaining <= sandbox_clock::duration::zero()) {

@@ -136,7 +136,7 @@ child_result sandbox_worker::run_once(const std::string& request)
     std::string data;
     std::size_t expected = reply_header_bytes; // grows to header + payload + trailer once the header is in
     bool header_read = false;
-    std::array<char, 1 << 16> buffer{};
+    std::array<char, 1 << 16> buffer; // NOTE: not zero-filled: only what read() wrote is used
     while (data.size() < expected) {
         const auto remaining = deadline - sandbox_clock::now();
         if (remaining <= sandbox_clock::duration::zero()) {
