@@ -51,8 +51,8 @@ constexpr auto supervisor_exit_wait = std::chrono::seconds(1);
             result = sandbox_failure(fmt::format("could not be started: {}", e.what()));
         }
         const std::uint64_t started = worker->children_started();
-        if (!send_framed(fd, result.status, result.payload.data(), result.payload.size())
-            || !write_all(fd, &started, count_bytes)) {
+        if (!send_framed(fd, result.status, result.payload.data(), result.payload.size(),
+                         {reinterpret_cast<const char*>(&started), count_bytes})) {
             code = exit_send_failed;
             break;
         }

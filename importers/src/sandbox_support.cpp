@@ -11,6 +11,7 @@
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -69,12 +70,6 @@ rlim_t address_space_bytes()
     for (ssize_t i = 0; i < n && text[static_cast<std::size_t>(i)] >= '0' && text[static_cast<std::size_t>(i)] <= '9'; ++i)
         pages = 10 * pages + static_cast<rlim_t>(text[static_cast<std::size_t>(i)] - '0');
     return pages * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
-}
-
-bool is_socket(int fd)
-{
-    struct stat st {};
-    return ::fstat(fd, &st) == 0 && S_ISSOCK(st.st_mode);
 }
 
 } // namespace
@@ -149,29 +144,62 @@ request_end read_request(int fd, std::string& request)
                                                                                    : request_end::closed_within;
 }
 
-bool write_all(int fd, const void* data, std::size_t size)
+namespace {
+
+/// Every byte of the @p count parts in order, in as few writes as the kernel
+/// takes (one, for these sizes), through EINTR; false on any other error.
+bool write_parts(int fd, iovec* parts, int count)
 {
-    const bool socket = is_socket(fd);
-    const auto* bytes = static_cast<const char*>(data);
-    while (size > 0) {
-        const ssize_t n = socket ? ::send(fd, bytes, size, MSG_NOSIGNAL) : ::write(fd, bytes, size);
+    bool socket = true; // NOTE: until the kernel says otherwise (ENOTSOCK): no fstat per message
+    while (count > 0) {
+        ssize_t n = -1;
+        if (socket) {
+            msghdr message{};
+            message.msg_iov = parts;
+            message.msg_iovlen = static_cast<std::size_t>(count);
+            n = ::sendmsg(fd, &message, MSG_NOSIGNAL);
+            if (n < 0 && errno == ENOTSOCK) {
+                socket = false;
+                continue;
+            }
+        } else {
+            n = ::writev(fd, parts, count);
+        }
         if (n < 0) {
             if (errno == EINTR) continue;
             return false;
         }
-        bytes += n;
-        size -= static_cast<std::size_t>(n);
+        auto left = static_cast<std::size_t>(n);
+        while (count > 0 && left >= parts->iov_len) {
+            left -= parts->iov_len;
+            ++parts;
+            --count;
+        }
+        if (count > 0) {
+            parts->iov_base = static_cast<char*>(parts->iov_base) + left;
+            parts->iov_len -= left;
+        }
     }
     return true;
 }
 
-bool send_framed(int fd, child_result::kind status, const char* data, std::size_t size)
+} // namespace
+
+bool write_all(int fd, const void* data, std::size_t size)
+{
+    iovec part{const_cast<void*>(data), size};
+    return write_parts(fd, &part, 1);
+}
+
+bool send_framed(int fd, child_result::kind status, const char* data, std::size_t size, std::span<const char> suffix)
 {
     std::array<char, reply_header_bytes> header{};
     header[0] = static_cast<char>(status);
     const std::uint64_t length = size;
     std::memcpy(header.data() + 1, &length, sizeof length);
-    return write_all(fd, header.data(), header.size()) && write_all(fd, data, size);
+    std::array<iovec, 3> parts{iovec{header.data(), header.size()}, iovec{const_cast<char*>(data), size},
+                               iovec{const_cast<char*>(suffix.data()), suffix.size()}};
+    return write_parts(fd, parts.data(), static_cast<int>(parts.size()));
 }
 
 void close_all_descriptors_but(int keep_fd)
@@ -241,24 +269,27 @@ std::string out_of_memory_message(const sandbox_limits& limits)
 }
 
 std::optional<child_result::kind> reply_with(int fd, const std::function<std::string()>& work,
-                                             const std::string& out_of_memory)
+                                             const std::string& out_of_memory, reply_suffix suffix)
 {
+    const auto suffix_of = [suffix](child_result::kind kind) {
+        return suffix != nullptr ? suffix(kind) : std::span<const char>();
+    };
     child_result::kind sent_kind = child_result::kind::failure;
     bool sent = false;
     try {
         const std::string payload = work();
         sent_kind = child_result::kind::ok;
-        sent = send_framed(fd, sent_kind, payload.data(), payload.size());
+        sent = send_framed(fd, sent_kind, payload.data(), payload.size(), suffix_of(sent_kind));
     } catch (const input_error& e) {
         sent_kind = child_result::kind::input_error;
-        sent = send_framed(fd, sent_kind, e.what(), std::strlen(e.what()));
+        sent = send_framed(fd, sent_kind, e.what(), std::strlen(e.what()), suffix_of(sent_kind));
     } catch (const std::bad_alloc&) {
-        sent = send_framed(fd, sent_kind, out_of_memory.data(), out_of_memory.size());
+        sent = send_framed(fd, sent_kind, out_of_memory.data(), out_of_memory.size(), suffix_of(sent_kind));
     } catch (const std::exception& e) {
-        sent = send_framed(fd, sent_kind, e.what(), std::strlen(e.what()));
+        sent = send_framed(fd, sent_kind, e.what(), std::strlen(e.what()), suffix_of(sent_kind));
     } catch (...) {
         static constexpr char text[] = "failed with an unknown exception";
-        sent = send_framed(fd, sent_kind, text, sizeof text - 1);
+        sent = send_framed(fd, sent_kind, text, sizeof text - 1, suffix_of(sent_kind));
     }
     if (!sent) return std::nullopt;
     return sent_kind;

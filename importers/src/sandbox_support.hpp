@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 
 namespace ocpaudit::detail {
@@ -86,8 +87,11 @@ request_end read_request(int fd, std::string& request);
 /// A socket is written with MSG_NOSIGNAL, so a peer that is gone is an error,
 /// not a SIGPIPE.
 bool write_all(int fd, const void* data, std::size_t size);
-/// One framed message: header, then @p size bytes of @p data.
-bool send_framed(int fd, child_result::kind status, const char* data, std::size_t size);
+/// One framed message: header, then @p size bytes of @p data, then @p suffix
+/// (a trailer the receiver reads after the frame), in one gathered write, as
+/// write_all writes: the receiver wakes once for the whole message.
+bool send_framed(int fd, child_result::kind status, const char* data, std::size_t size,
+                 std::span<const char> suffix = {});
 
 /// Closes every descriptor of this process but stdio and @p keep_fd.
 void close_all_descriptors_but(int keep_fd);
@@ -115,12 +119,16 @@ enum class cpu_hard_limit {
 /// work gets the same budget.
 void limit_cpu_from_now(double seconds, cpu_hard_limit hard);
 
-/// Runs @p work, maps its result or exception to a reply and sends it on @p fd.
+/// The bytes sent right after a reply of a kind, in the same write (a kept
+/// child's trailer); the span must outlive the call.
+using reply_suffix = std::span<const char> (*)(child_result::kind);
+/// Runs @p work, maps its result or exception to a reply and sends it on @p fd,
+/// followed by @p suffix of the reply's kind when given.
 /// @p out_of_memory is made before the work runs, so that reporting an
 /// exhausted memory limit needs no allocation.
 /// @return the kind sent, or std::nullopt when the reply could not be written.
 std::optional<child_result::kind> reply_with(int fd, const std::function<std::string()>& work,
-                                             const std::string& out_of_memory);
+                                             const std::string& out_of_memory, reply_suffix suffix = nullptr);
 std::string out_of_memory_message(const sandbox_limits& limits);
 
 /// "crashed: signal 11 (SIGSEGV)", "exceeded its CPU time limit: ...".

@@ -25,13 +25,19 @@ namespace {
 constexpr char trailer_stays = 0;
 constexpr char trailer_leaves = 1;
 
+/// The trailer after a reply of @p kind: the child stays after an ok one only.
+std::span<const char> trailer_of(child_result::kind kind)
+{
+    return {kind == child_result::kind::ok ? &trailer_stays : &trailer_leaves, 1};
+}
+
 [[noreturn]] void serve(pid_t parent, int fd, const sandbox_worker::work_function& work, const sandbox_limits& limits)
 {
     const std::string out_of_memory = out_of_memory_message(limits);
     try {
         prepare_child(parent, fd, limits);
     } catch (const std::exception& e) {
-        send_framed(fd, child_result::kind::failure, e.what(), std::strlen(e.what()));
+        send_framed(fd, child_result::kind::failure, e.what(), std::strlen(e.what()), trailer_of(child_result::kind::failure));
         ::_exit(exit_sent);
     }
     std::string request;
@@ -42,16 +48,16 @@ constexpr char trailer_leaves = 1;
         std::optional<child_result::kind> sent;
         try {
             limit_cpu_from_now(limits.timeout_seconds, cpu_hard_limit::unchanged);
-            sent = reply_with(fd, [&] { return work(request); }, out_of_memory);
+            sent = reply_with(fd, [&] { return work(request); }, out_of_memory, trailer_of);
         } catch (const std::exception& e) {
-            sent = send_framed(fd, child_result::kind::failure, e.what(), std::strlen(e.what()))
+            sent = send_framed(fd, child_result::kind::failure, e.what(), std::strlen(e.what()),
+                               trailer_of(child_result::kind::failure))
                        ? std::optional(child_result::kind::failure)
                        : std::nullopt;
         }
         if (!sent) ::_exit(exit_send_failed);
-        const bool stays = *sent == child_result::kind::ok;
-        const char trailer = stays ? trailer_stays : trailer_leaves;
-        if (!write_all(fd, &trailer, 1) || !stays) ::_exit(exit_sent);
+        // NOTE: the trailer went with the reply: only an ok reply's child stays.
+        if (*sent != child_result::kind::ok) ::_exit(exit_sent);
     }
 }
 
