@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
+#include <optional>
 #include <vector>
 
 namespace ocpaudit {
@@ -41,7 +43,13 @@ check_result check_control_bounds(const solution& sol, const model& m, interpola
         // law needs a state there, taken from the polynomials of the node states
         // (per mesh interval where the phase has one).
         const control_interpolant& controls = cache.get(ph, kind);
-        const phase_polynomial states(ph, ph.states);
+        // NOTE: only the steering law reads a state here, and only a model whose law
+        // reads one needs it; otherwise the state is NaN, so that a model that reads
+        // it after all gets NaN controls (a failing excess), never a silent pass.
+        const bool law_reads_state = kind == interpolant_kind::steering && m.capabilities().control_law_reads_state;
+        std::optional<phase_polynomial> states;
+        if (law_reads_state) states.emplace(ph, ph.states);
+        std::fill(xx.begin(), xx.end(), std::numeric_limits<double>::quiet_NaN());
         const Eigen::Index n = ph.nodes();
         Eigen::VectorXd t(samples * (n - 1));
         for (Eigen::Index i = 0; i + 1 < n; ++i)
@@ -50,7 +58,7 @@ check_result check_control_bounds(const solution& sol, const model& m, interpola
         // NOTE: one sample at a time, not evaluate_many: its weight matrix is
         // samples (n - 1) x n, 3.2 GB for a 5000-node phase at 16 samples.
         for (Eigen::Index j = 0; j < t.size(); ++j) {
-            states.evaluate(t(j), xx);
+            if (states) states->evaluate(t(j), xx);
             controls.evaluate(t(j), xx, uu);
             const double e = excess(uu);
             if (e > worst || std::isnan(e)) {

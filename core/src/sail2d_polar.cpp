@@ -64,6 +64,9 @@ const model_capabilities& sail2d_polar::capabilities() const
         .state_units = {"DU", "rad", "VU", "VU"},
         .control_units = {"rad"},
         .control_metric = "angle between the sail normals",
+        // NOTE: the law is g's minimum over alpha, g = lambda_u cos^3 + lambda_v cos^2 sin:
+        // the costates alone (steering_root).
+        .control_law_reads_state = false,
     };
     return caps;
 }

@@ -207,6 +207,24 @@ TEST_P(conformance, steering_law_is_the_global_minimiser_of_h_over_the_admissibl
     }
 }
 
+TEST_P(conformance, a_law_declared_blind_to_the_state_gives_one_control_for_every_state)
+{
+    if (m->capabilities().control_law_reads_state) GTEST_SKIP() << "the law reads the state (declared)";
+    const int nx = m->nx(), nu = m->nu();
+    const std::vector<double> nan_state(nx, std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> at_x(nu), at_other(nu), at_nan(nu);
+    const auto pts = points(16), others = points(17);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        m->optimal_control(pts[i].x, pts[i].lambda, at_x);
+        m->optimal_control(others[i].x, pts[i].lambda, at_other);
+        m->optimal_control(nan_state, pts[i].lambda, at_nan);
+        for (int k = 0; k < nu; ++k) {
+            EXPECT_EQ(at_other[k], at_x[k]) << "the law moved with the state";
+            EXPECT_EQ(at_nan[k], at_x[k]) << "the law read a NaN state";
+        }
+    }
+}
+
 TEST_P(conformance, dynamics_under_the_law_is_the_dynamics_at_the_laws_control)
 {
     const int nx = m->nx(), nu = m->nu();

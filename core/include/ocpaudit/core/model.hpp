@@ -60,6 +60,12 @@ struct model_capabilities {
     std::vector<std::string> control_units;
     /// What control_distance() measures, for reports (e.g. "angle between the sail normals").
     std::string control_metric;
+    /// optimal_control() reads the state (the default, and always safe). A model
+    /// whose law is a function of the costates alone declares false; a caller
+    /// that would evaluate a state only to feed the law may then pass NaN
+    /// instead (the conformance suite holds such a law to one control for every
+    /// state, NaN included).
+    bool control_law_reads_state = true;
 };
 
 class model {
