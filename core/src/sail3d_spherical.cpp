@@ -60,9 +60,14 @@ const std::vector<std::string>& sail3d_spherical::costate_names() const
 
 void sail3d_spherical::dynamics(std::span<const double> x, std::span<const double> u, std::span<double> dxdt) const
 {
+    dynamics_at(x, std::cos(u[0]), std::sin(u[0]), std::sin(u[1]), std::cos(u[1]), dxdt);
+}
+
+void sail3d_spherical::dynamics_at(std::span<const double> x, double c, double s, double sd, double cd,
+                                   std::span<double> dxdt) const
+{
     const double r = x[0], phi = x[2], vr = x[3], wt = x[4], wp = x[5];
     const double cp = std::cos(phi), sp = std::sin(phi);
-    const double c = std::cos(u[0]), s = std::sin(u[0]), sd = std::sin(u[1]), cd = std::cos(u[1]);
     const double inv_r = 1.0 / r, a = m_beta * m_mu * inv_r * inv_r, ac2s = a * c * c * s;
     dxdt[0] = vr;
     dxdt[1] = wt;
@@ -140,6 +145,44 @@ sail_costates sail_costates_of(std::span<const double> x, std::span<const double
     return {lambda[3], lambda[4] / (r * cp), lambda[5] / r};
 }
 
+/// The law's cone: which of the two ends or the interior root has the least
+/// g(alpha) = cos^2 alpha (p_r cos alpha - q sin alpha) = (p_r - q T) / (1 + T^2)^(3/2),
+/// T = tan alpha.
+struct cone_choice {
+    enum class kind { sunward, edge_on, interior } which = kind::sunward;
+    double tan = 0.0;    ///< interior: T
+    double secant = 1.0; ///< interior: sqrt(1 + T^2)
+};
+
+cone_choice choose_cone(double pr, double q)
+{
+    cone_choice out;
+    double best_g = pr; // alpha = 0
+    if (0.0 < best_g) {
+        out.which = cone_choice::kind::edge_on; // g = 0
+        best_g = 0.0;
+    }
+    if (q > 0.0) {
+        // NOTE: 2 q T^2 - 3 p_r T - q = 0: the roots' product is -1/2, so one is
+        // positive; of the two forms of it, the one without cancellation.
+        const double disc = std::sqrt(9.0 * pr * pr + 8.0 * q * q);
+        const double t = pr >= 0.0 ? (3.0 * pr + disc) / (4.0 * q) : 2.0 * q / (disc - 3.0 * pr);
+        const double w = 1.0 + t * t;
+        const double secant = std::sqrt(w);
+        const double g = (pr - q * t) / (w * secant);
+        if (g < best_g) out = {cone_choice::kind::interior, t, secant};
+    }
+    return out;
+}
+
+/// The law's clock: atan2(-p_t, -p_n), in [-pi, pi); 0 where it does not enter H (q = 0).
+double clock_angle(double pt, double pn, double q)
+{
+    double delta = q > 0.0 ? std::atan2(-pt, -pn) : 0.0;
+    if (delta >= pi) delta = -pi; // atan2's +pi is the admissible -pi
+    return delta;
+}
+
 } // namespace
 
 void sail3d_spherical::hamiltonian_gradient_u(std::span<const double> x, std::span<const double> u,
@@ -172,28 +215,38 @@ void sail3d_spherical::optimal_control(std::span<const double> x, std::span<cons
     const auto [pr, pt, pn] = sail_costates_of(x, lambda);
     const double q = std::hypot(pt, pn);
     // NOTE: at q = 0 the clock does not enter H; delta = 0 (the normal tilted north).
-    double delta = q > 0.0 ? std::atan2(-pt, -pn) : 0.0;
-    if (delta >= pi) delta = -pi; // atan2's +pi is the admissible -pi
-    // g(alpha) = cos^2 alpha (p_r cos alpha - q sin alpha) = (p_r - q T) / (1 + T^2)^(3/2), T = tan alpha.
-    double best_alpha = 0.0, best_g = pr; // alpha = 0
-    if (0.0 < best_g) {
-        best_alpha = half_pi; // edge-on: g = 0
-        best_g = 0.0;
+    const cone_choice cone = choose_cone(pr, q);
+    switch (cone.which) {
+    case cone_choice::kind::sunward: u[0] = 0.0; break;
+    case cone_choice::kind::edge_on: u[0] = half_pi; break;
+    case cone_choice::kind::interior: u[0] = std::atan(cone.tan); break;
+    }
+    u[1] = clock_angle(pt, pn, q);
+}
+
+void sail3d_spherical::dynamics_under_law(std::span<const double> x, std::span<const double> lambda,
+                                          std::span<double> dxdt) const
+{
+    const auto [pr, pt, pn] = sail_costates_of(x, lambda);
+    const double q = std::hypot(pt, pn);
+    const cone_choice cone = choose_cone(pr, q);
+    if (cone.which == cone_choice::kind::edge_on) {
+        // NOTE: as dynamics() has it at pi/2: cos(pi/2) in doubles is 6.1e-17.
+        const std::array<double, 2> edge_on{half_pi, clock_angle(pt, pn, q)};
+        dynamics(x, edge_on, dxdt);
+        return;
+    }
+    // NOTE: sunward (alpha = 0) the clock multiplies sin alpha = 0.
+    double c = 1.0, s = 0.0, sd = 0.0, cd = 1.0;
+    if (cone.which == cone_choice::kind::interior) {
+        c = 1.0 / cone.secant;
+        s = cone.tan * c;
     }
     if (q > 0.0) {
-        // NOTE: 2 q T^2 - 3 p_r T - q = 0: the roots' product is -1/2, so one is
-        // positive; of the two forms of it, the one without cancellation.
-        const double disc = std::sqrt(9.0 * pr * pr + 8.0 * q * q);
-        const double t = pr >= 0.0 ? (3.0 * pr + disc) / (4.0 * q) : 2.0 * q / (disc - 3.0 * pr);
-        const double w = 1.0 + t * t;
-        const double g = (pr - q * t) / (w * std::sqrt(w));
-        if (g < best_g) {
-            best_g = g;
-            best_alpha = std::atan(t);
-        }
+        sd = -pt / q;
+        cd = -pn / q;
     }
-    u[0] = best_alpha;
-    u[1] = delta;
+    dynamics_at(x, c, s, sd, cd, dxdt);
 }
 
 void sail3d_spherical::control_bounds(std::span<double> lower, std::span<double> upper) const

@@ -61,6 +61,12 @@ public:
     /// sail normal either.
     void optimal_control(std::span<const double> x, std::span<const double> lambda,
                          std::span<double> u) const override;
+    /// The dynamics at the law's control with the sail's trigonometry taken from
+    /// the law's own algebra: cos alpha = 1 / sqrt(1 + T^2), sin alpha = T cos alpha,
+    /// (sin delta, cos delta) = -(p_t, p_n) / q; no atan, atan2 or sincos of the
+    /// controls. Edge-on (alpha = pi/2) it is dynamics() at the law's control.
+    void dynamics_under_law(std::span<const double> x, std::span<const double> lambda,
+                            std::span<double> dxdt) const override;
     void control_bounds(std::span<double> lower, std::span<double> upper) const override;
     /// The angle between the sail normals n(alpha, delta) as lines, rad, in
     /// [0, pi/2]: the clock angle does not matter at alpha = 0, and edge-on sails
@@ -84,6 +90,11 @@ public:
     [[nodiscard]] double mu() const { return m_mu; }
 
 private:
+    /// dynamics() with the controls' cos and sin given: c = cos alpha, s = sin alpha,
+    /// sd = sin delta, cd = cos delta.
+    void dynamics_at(std::span<const double> x, double c, double s, double sd, double cd,
+                     std::span<double> dxdt) const;
+
     double m_beta;
     double m_mu;
 };
