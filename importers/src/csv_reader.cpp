@@ -319,11 +319,7 @@ bool recognises_csv(const std::string& path)
     // NOTE: the signature is the header row: printable text whose
     // comma-separated fields include `time`. Read with plain I/O, like every
     // signature, before any reader runs.
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::string head(signature_bytes, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(in.gcount()));
+    std::string head = file_head(path, signature_bytes);
     if (head.rfind("\xEF\xBB\xBF", 0) == 0) head.erase(0, 3);
     const auto end = head.find('\n');
     if (end == std::string::npos && head.size() == signature_bytes) return false;

@@ -106,23 +106,22 @@ std::vector<std::string> field_names(const matvar_t* v)
     return names;
 }
 
-/// The first @p n bytes of the file, or "" when it is shorter.
-std::string head_of(const std::string& path, std::size_t n)
-{
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return {};
-    std::string head(n, '\0');
-    const auto got = ::pread(fd, head.data(), n, 0);
-    ::close(fd);
-    return got == static_cast<ssize_t>(n) ? head : std::string();
-}
-
 // NOTE: a MAT-file of version 5 to 7.3 opens with a 116-byte text header
 // "MATLAB 5.0 MAT-file" or "MATLAB 7.3 MAT-file" (MathWorks, "MAT-File
 // Format", level 5; a 7.3 file is HDF5 behind this 512-byte user block).
-// Version 4 files have no signature and are not read.
-bool is_level5(const std::string& path) { return head_of(path, 128).rfind("MATLAB 5.0 MAT-file", 0) == 0; }
-bool is_v73(const std::string& path) { return head_of(path, 128).rfind("MATLAB 7.3 MAT-file", 0) == 0; }
+// Version 4 files have no signature and are not read. The header's 128 bytes
+// (text, subsystem offset, version, endian) must all be there.
+constexpr std::size_t mat_header_bytes = 128;
+
+/// The file's MAT header, or "" when it is shorter.
+std::string mat_header(const std::string& path)
+{
+    std::string head = file_head(path, mat_header_bytes);
+    return head.size() == mat_header_bytes ? head : std::string();
+}
+bool is_level5_header(const std::string& head) { return head.rfind("MATLAB 5.0 MAT-file", 0) == 0; }
+bool is_v73_header(const std::string& head) { return head.rfind("MATLAB 7.3 MAT-file", 0) == 0; }
+bool is_level5(const std::string& path) { return is_level5_header(mat_header(path)); }
 
 constexpr std::uint32_t mi_compressed = 15;
 
@@ -530,7 +529,8 @@ private:
 
 bool recognises_mat(const std::string& path)
 {
-    return is_level5(path) || is_v73(path);
+    const std::string head = mat_header(path); // NOTE: one read for both signatures
+    return is_level5_header(head) || is_v73_header(head);
 }
 
 solution read_mat(const std::string& path, const read_limits& limits, const problem_statement& problem)

@@ -39,6 +39,11 @@ struct raw_reader {
 /// a MAT-file version 7.3 is an HDF5 file behind a 512-byte user block.
 [[nodiscard]] const raw_reader& reader_for(const std::string& path);
 
+/// Up to the first @p n bytes of the file at @p path (fewer when it is shorter),
+/// read with plain POSIX calls (a signature is read before any format's library
+/// runs); "" when it cannot be opened or read.
+[[nodiscard]] std::string file_head(const std::string& path, std::size_t n);
+
 /// The HDF5 (format version 1) raw reader on an in-memory file image instead of
 /// a file, with read_hdf5's checks and messages, @p name standing for the file;
 /// for the fuzz target (fuzz/fuzz_hdf5_reader.cpp), which reads no disk.

@@ -1,6 +1,32 @@
 #include "raw_readers.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+
 namespace ocpaudit::detail {
+
+std::string file_head(const std::string& path, std::size_t n)
+{
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return {};
+    std::string head(n, '\0');
+    std::size_t got = 0;
+    while (got < n) {
+        const ssize_t r = ::pread(fd, head.data() + got, n - got, static_cast<off_t>(got));
+        if (r < 0 && errno == EINTR) continue;
+        if (r < 0) {
+            got = 0;
+            break;
+        }
+        if (r == 0) break;
+        got += static_cast<std::size_t>(r);
+    }
+    ::close(fd);
+    head.resize(got);
+    return head;
+}
 
 // NOTE: the registration list, one line per format: READER(x, states_problem,
 // description) calls `bool recognises_x(const std::string&)` and

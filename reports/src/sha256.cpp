@@ -4,23 +4,45 @@
 #include <fmt/format.h>
 #include <openssl/evp.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <array>
-#include <fstream>
+#include <cerrno>
 #include <memory>
 
 namespace ocpaudit {
 
+namespace {
+
+struct fd_closer {
+    explicit fd_closer(int f) : fd(f) {}
+    fd_closer(const fd_closer&) = delete;
+    fd_closer& operator=(const fd_closer&) = delete;
+    ~fd_closer() { ::close(fd); }
+    int fd;
+};
+
+} // namespace
+
 std::string sha256_file(const std::string& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw_input_error(path, "a file that cannot be opened", "a readable file");
+    // NOTE: plain POSIX reads: a std::ifstream costs more to open than hashing a
+    // small solution file does.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw_input_error(path, "a file that cannot be opened", "a readable file");
+    const fd_closer closer(fd);
     const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
     if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1)
         throw std::runtime_error("OpenSSL: cannot initialise SHA-256");
     std::array<char, 1 << 16> buf; // NOTE: not zero-filled: only what read() wrote is hashed
-    while (in) {
-        in.read(buf.data(), buf.size());
-        if (in.gcount() > 0) EVP_DigestUpdate(ctx.get(), buf.data(), static_cast<std::size_t>(in.gcount()));
+    for (;;) {
+        const ssize_t n = ::read(fd, buf.data(), buf.size());
+        if (n < 0 && errno == EINTR) continue;
+        // NOTE: a read error (a directory: EISDIR) ends the digest as the end of
+        // the file would; the reader, which runs next, names the defect.
+        if (n <= 0) break;
+        EVP_DigestUpdate(ctx.get(), buf.data(), static_cast<std::size_t>(n));
     }
     std::array<unsigned char, EVP_MAX_MD_SIZE> md{};
     unsigned int len = 0;

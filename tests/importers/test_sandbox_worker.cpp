@@ -248,13 +248,16 @@ std::string without_hdf5_reason(std::string answer)
 // reader: each answer is read_solution's, and the good file always reads.
 TEST(solution_reader_process, hostile_files_change_no_other_files_result)
 {
-    // NOTE: on these two HDF5 1.10.8 reads memory it never wrote (the CVE is a
+    // NOTE: on these three HDF5 1.10.8 reads memory it never wrote (the CVE is a
     // heap overread), so its own reason depends on what the reading process's
     // heap held: a child of read_solution, forked from this test's heap as it
     // is now, and a child of the reader's supervisor, forked from it as it was,
     // give "invalid entry size" or "memory allocation failed for on disk image
     // buffer". The kind, the file, the piece and our message must still agree.
-    const std::set<std::string> heap_dependent_reason{"cve-2025-6269-1.h5", "cve-2025-6269-2.h5"};
+    // (-3 differed in about one run of ten, and in every run once the format's
+    // signature was read without a std::ifstream, which moved what the heap held.)
+    const std::set<std::string> heap_dependent_reason{"cve-2025-6269-1.h5", "cve-2025-6269-2.h5",
+                                                      "cve-2025-6269-3.h5"};
     const fs::path hostile = fs::path(OCPAUDIT_SHARED_DIR) / "hostile-hdf5";
     if (!fs::is_directory(hostile)) GTEST_SKIP() << "no hostile files at " << hostile;
     const temp_dir dir;
