@@ -37,7 +37,8 @@ std::span<const char> trailer_of(child_result::kind kind)
     try {
         prepare_child(parent, fd, limits);
     } catch (const std::exception& e) {
-        send_framed(fd, child_result::kind::failure, e.what(), std::strlen(e.what()), trailer_of(child_result::kind::failure));
+        send_framed(fd, child_result::kind::failure, e.what(), std::strlen(e.what()),
+                    trailer_of(child_result::kind::failure));
         ::_exit(exit_sent);
     }
     std::string request;
