@@ -18,15 +18,8 @@ using erkstep_ptr = std::unique_ptr<void, erkstep_deleter>;
 integration_result arkode_integrator::integrate(const rhs_function& rhs, std::span<const double> y0,
                                                 std::span<const double> times) const
 {
-    integration_result result = start_result(y0, times.size());
-    if (std::string problem = check_request(y0, times); !problem.empty()) {
-        fail(result, 0, fmt::format("ARKODE: {}", problem));
-        return result;
-    }
-    if (times.size() == 1) {
-        result.success = true;
-        return result;
-    }
+    integration_result result;
+    if (!begin_integration(result, y0, times, "ARKODE")) return result;
     if (m_settings.kind != integrator_kind::arkode_erk8) {
         fail(result, 1, fmt::format("ARKODE: {} is not an ARKODE integrator", to_string(m_settings.kind)));
         return result;

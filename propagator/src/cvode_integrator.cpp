@@ -26,16 +26,9 @@ constexpr int fixed_point_acceleration_vectors = 0;
 integration_result cvode_integrator::integrate(const rhs_function& rhs, std::span<const double> y0,
                                                std::span<const double> times) const
 {
-    integration_result result = start_result(y0, times.size());
+    integration_result result;
+    if (!begin_integration(result, y0, times, "CVODE")) return result;
     const char* name = to_string(m_settings.kind);
-    if (std::string problem = check_request(y0, times); !problem.empty()) {
-        fail(result, 0, fmt::format("CVODE: {}", problem));
-        return result;
-    }
-    if (times.size() == 1) {
-        result.success = true;
-        return result;
-    }
     const bool adams = m_settings.kind == integrator_kind::cvode_adams;
     if (!adams && m_settings.kind != integrator_kind::cvode_bdf) {
         fail(result, 1, fmt::format("CVODE: {} is not a CVODE integrator", name));

@@ -102,4 +102,23 @@ inline void fail(integration_result& result, std::size_t first_bad_row, std::str
     return {};
 }
 
+/// The start every family's integrate() shares: @p result NaN-filled with y0 in
+/// its first row, then the request checked. A malformed request fails the result
+/// ("<family>: <what is wrong>"); a single output time succeeds at once.
+/// @return true when there is an integration to run from times[0].
+[[nodiscard]] inline bool begin_integration(integration_result& result, std::span<const double> y0,
+                                            std::span<const double> times, const std::string& family)
+{
+    result = start_result(y0, times.size());
+    if (std::string problem = check_request(y0, times); !problem.empty()) {
+        fail(result, 0, fmt::format("{}: {}", family, problem));
+        return false;
+    }
+    if (times.size() == 1) {
+        result.success = true;
+        return false;
+    }
+    return true;
+}
+
 } // namespace ocpaudit::detail

@@ -215,16 +215,8 @@ void integrate_with(const integrator_settings& s, system_adapter sys, std::span<
 integration_result odeint_integrator::integrate(const rhs_function& rhs, std::span<const double> y0,
                                                 std::span<const double> times) const
 {
-    integration_result result = start_result(y0, times.size());
-    const char* name = to_string(m_settings.kind);
-    if (std::string problem = check_request(y0, times); !problem.empty()) {
-        fail(result, 0, fmt::format("odeint {}: {}", name, problem));
-        return result;
-    }
-    if (times.size() == 1) {
-        result.success = true;
-        return result;
-    }
+    integration_result result;
+    if (!begin_integration(result, y0, times, fmt::format("odeint {}", to_string(m_settings.kind)))) return result;
     counting_rhs counter(rhs);
     // NOTE: a stepper over inline_state holds its buffers (2.2 KB each) inline:
     // 38 KB of stack for rkf78's, the largest.
