@@ -59,6 +59,17 @@ std::vector<double> observed(Stepper stepper, std::size_t n)
     return seen;
 }
 
+/// The same number of values, each the same to the bit.
+::testing::AssertionResult same_bits(const std::vector<double>& got, const std::vector<double>& want)
+{
+    if (got.size() != want.size())
+        return ::testing::AssertionFailure() << got.size() << " values, expected " << want.size();
+    for (std::size_t i = 0; i < got.size(); ++i)
+        if (std::memcmp(&got[i], &want[i], sizeof(double)) != 0)
+            return ::testing::AssertionFailure() << "value " << i << " is " << got[i] << ", expected " << want[i];
+    return ::testing::AssertionSuccess();
+}
+
 template <template <class, class, class, class, class> class Method>
 void expect_same_bits_for_every_length()
 {
@@ -70,8 +81,7 @@ void expect_same_bits_for_every_length()
         using vector_method = Method<vector_state, double, vector_state, double, odeint::range_algebra>;
         const auto got = observed<inline_state>(odeint::make_controlled(1e-12, 1e-11, inline_method()), n);
         const auto want = observed<vector_state>(odeint::make_controlled(1e-12, 1e-11, vector_method()), n);
-        ASSERT_EQ(got.size(), want.size()) << "n = " << n;
-        EXPECT_EQ(std::memcmp(got.data(), want.data(), got.size() * sizeof(double)), 0) << "n = " << n;
+        EXPECT_TRUE(same_bits(got, want)) << "n = " << n;
     }
 }
 
@@ -98,8 +108,7 @@ TEST(inline_state_algebra, dopri5_dense_output_gives_range_algebra_bits)
         using vector_method = dopri5_of<vector_state, double, vector_state, double, odeint::range_algebra>;
         const auto got = observed<inline_state>(odeint::make_dense_output(1e-12, 1e-11, inline_method()), n);
         const auto want = observed<vector_state>(odeint::make_dense_output(1e-12, 1e-11, vector_method()), n);
-        ASSERT_EQ(got.size(), want.size()) << "n = " << n;
-        EXPECT_EQ(std::memcmp(got.data(), want.data(), got.size() * sizeof(double)), 0) << "n = " << n;
+        EXPECT_TRUE(same_bits(got, want)) << "n = " << n;
     }
 }
 
@@ -113,8 +122,7 @@ TEST(inline_state_algebra, bulirsch_stoer_gives_range_algebra_bits)
         const auto want = observed<vector_state>(
             odeint::bulirsch_stoer<vector_state, double, vector_state, double, odeint::range_algebra>(1e-12, 1e-11),
             n);
-        ASSERT_EQ(got.size(), want.size()) << "n = " << n;
-        EXPECT_EQ(std::memcmp(got.data(), want.data(), got.size() * sizeof(double)), 0) << "n = " << n;
+        EXPECT_TRUE(same_bits(got, want)) << "n = " << n;
         const auto got_dense = observed<inline_state>(
             odeint::bulirsch_stoer_dense_out<inline_state, double, inline_state, double, inline_state_algebra>(
                 1e-12, 1e-11),
@@ -123,9 +131,7 @@ TEST(inline_state_algebra, bulirsch_stoer_gives_range_algebra_bits)
             odeint::bulirsch_stoer_dense_out<vector_state, double, vector_state, double, odeint::range_algebra>(
                 1e-12, 1e-11),
             n);
-        ASSERT_EQ(got_dense.size(), want_dense.size()) << "n = " << n;
-        EXPECT_EQ(std::memcmp(got_dense.data(), want_dense.data(), got_dense.size() * sizeof(double)), 0)
-            << "n = " << n;
+        EXPECT_TRUE(same_bits(got_dense, want_dense)) << "n = " << n;
     }
 }
 
